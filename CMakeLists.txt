@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(wisp VERSION 0.1.0 LANGUAGES C CXX)
+
+option(WISP_NATIVE "Optimise for this machine's CPU (-march=native); off so a build runs on any x86-64" OFF)
+option(WISP_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(tomlplusplus REQUIRED)
+find_path(DOCTEST_INCLUDE_DIR doctest/doctest.h REQUIRED)
+
+add_library(wisp_core STATIC
+  src/cell_grid.cpp
+  src/neighbour_list.cpp
+  src/scene_setup.cpp
+  src/world.cpp
+  src/scheme_dispatch.cpp
+  src/simulation.cpp
+  io/case_file.cpp
+  io/probes.cpp
+  io/result_file.cpp
+  io/result_info.cpp)
+target_include_directories(wisp_core PUBLIC src kernels io ${HDF5_INCLUDE_DIRS})
+target_link_libraries(wisp_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus)
+target_compile_options(wisp_core PUBLIC -Wall -Wextra)
+if(WISP_NATIVE)
+  target_compile_options(wisp_core PUBLIC -march=native)
+endif()
+if(WISP_SANITIZE)
+  target_compile_options(wisp_core PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(wisp_core PUBLIC -fsanitize=address,undefined)
+endif()
+
+add_executable(wisp src/main.cpp)
+target_link_libraries(wisp PRIVATE wisp_core)
+
+add_subdirectory(perf)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,425 @@
+// Case-file reader: TOML -> Settings, with --set overrides and a clear error for
+// every bad key (DESIGN.md "Case files"). Each error names the file, the key and
+// what was expected; nothing is written before the whole case has been checked.
+#include "case_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "errors.hpp"
+
+namespace wisp {
+namespace {
+
+std::string repr(const toml::node& n) {
+    std::ostringstream os;
+    if (auto s = n.value<std::string>()) os << '"' << *s << '"';
+    else n.visit([&](const auto& v) { os << v; });
+    return os.str();
+}
+
+// Walks the parsed table by dotted key, remembers which keys were read, and
+// turns every wrong type or value into an InputError that names file and key.
+class KeyReader {
+public:
+    KeyReader(const toml::table& root, std::string file) : root_(root), file_(std::move(file)) {}
+
+    [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+        throw InputError(file_ + ": key '" + key + "': " + what);
+    }
+
+    const toml::node* find(const std::string& key) const {
+        const toml::node* cur = &root_;
+        std::size_t start = 0;
+        while (cur) {
+            const std::size_t dot = key.find('.', start);
+            const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+            const toml::table* t = cur->as_table();
+            cur = t ? t->get(part) : nullptr;
+            if (dot == std::string::npos) break;
+            start = dot + 1;
+        }
+        return cur;
+    }
+
+    bool has(const std::string& key) const { return find(key) != nullptr; }
+
+    double number(const std::string& key, double def) {
+        const toml::node* n = mark(key);
+        if (!n) return def;
+        if (!n->is_number()) fail(key, "expected a number, got " + repr(*n));
+        return *n->value<double>();
+    }
+
+    double number_at_least(const std::string& key, double def, double lo, bool strict) {
+        const double v = number(key, def);
+        if (strict ? !(v > lo) : !(v >= lo)) {
+            std::ostringstream os;
+            os << "expected a number " << (strict ? "> " : ">= ") << lo << ", got " << v;
+            fail(key, os.str());
+        }
+        return v;
+    }
+
+    long integer(const std::string& key, long def, long lo) {
+        const toml::node* n = mark(key);
+        if (!n) return def;
+        if (!n->is_integer()) fail(key, "expected an integer, got " + repr(*n));
+        const long v = static_cast<long>(*n->value<int64_t>());
+        if (v < lo) fail(key, "expected an integer >= " + std::to_string(lo) + ", got " + std::to_string(v));
+        return v;
+    }
+
+    bool boolean(const std::string& key, bool def) {
+        const toml::node* n = mark(key);
+        if (!n) return def;
+        if (!n->is_boolean()) fail(key, "expected true or false, got " + repr(*n));
+        return *n->value<bool>();
+    }
+
+    std::string string(const std::string& key, const std::string& def) {
+        const toml::node* n = mark(key);
+        if (!n) return def;
+        if (!n->is_string()) fail(key, "expected a string, got " + repr(*n));
+        return *n->value<std::string>();
+    }
+
+    // A named choice. `later` lists names that are part of the design but not built yet.
+    template <class Enum>
+    Enum choice(const std::string& key, Enum def, const std::vector<std::pair<std::string, Enum>>& names,
+                const std::vector<std::string>& later = {}) {
+        const toml::node* n = find(key);
+        if (!n) { mark(key); return def; }
+        const std::string v = string(key, "");
+        for (const auto& [name, value] : names)
+            if (name == v) return value;
+        for (const auto& name : later)
+            if (name == v) fail(key, "\"" + v + "\" is not implemented yet");
+        std::string expected;
+        for (const auto& [name, value] : names) expected += (expected.empty() ? "\"" : ", \"") + name + "\"";
+        for (const auto& name : later) expected += ", \"" + name + "\" (not implemented yet)";
+        fail(key, "expected one of " + expected + ", got \"" + v + "\"");
+    }
+
+    std::vector<double> numbers(const std::string& key, std::size_t count) {
+        const toml::node* n = mark(key);
+        std::vector<double> out;
+        if (!n) return out;
+        const toml::array* a = n->as_array();
+        if (!a || (count && a->size() != count))
+            fail(key, "expected an array of " + std::to_string(count) + " numbers, got " + repr(*n));
+        for (const auto& e : *a) {
+            if (!e.is_number()) fail(key, "expected numbers, got " + repr(e));
+            out.push_back(*e.value<double>());
+        }
+        return out;
+    }
+
+    const toml::node* mark(const std::string& key) {
+        used_.insert(key);
+        return find(key);
+    }
+
+    // Every key in the file must have been read: an unknown key is an error.
+    void reject_unknown(const toml::table& t, const std::string& prefix) const {
+        for (const auto& [k, v] : t) {
+            const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+            if (used_.count(key)) continue;
+            if (const toml::table* sub = v.as_table()) reject_unknown(*sub, key);
+            else fail(key, "unknown key (see README.md, \"Case files\", for the keys a case file can hold)");
+        }
+    }
+
+    const std::string& file() const { return file_; }
+
+private:
+    const toml::table& root_;
+    std::string file_;
+    std::set<std::string> used_;
+};
+
+// --set KEY=VALUE: VALUE is read as a TOML value; if it is not one, as a string
+// (so that --set method.scheme=isph needs no quotes).
+void apply_override(toml::table& root, const std::string& file, const std::string& assignment) {
+    const std::size_t eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw InputError("--set '" + assignment + "': expected KEY=VALUE, for example --set time.t_end=0.5");
+    const std::string key = assignment.substr(0, eq);
+    const std::string text = assignment.substr(eq + 1);
+    toml::table parsed;
+    try {
+        parsed = toml::parse("v = " + text);
+    } catch (const toml::parse_error&) {
+        parsed = toml::table{{"v", text}};
+    }
+    toml::table* cur = &root;
+    std::size_t start = 0;
+    for (std::size_t dot; (dot = key.find('.', start)) != std::string::npos; start = dot + 1) {
+        const std::string part = key.substr(start, dot - start);
+        if (!cur->contains(part)) cur->insert(part, toml::table{});
+        cur = cur->get_as<toml::table>(part);
+        if (!cur) throw InputError(file + ": --set " + key + ": '" + part + "' is not a table");
+    }
+    const std::string last = key.substr(start);
+    parsed.get("v")->visit([&](const auto& value) { cur->insert_or_assign(last, value); });
+}
+
+ProbeKind parse_probe(KeyReader& r, const toml::table& t, std::size_t index, ProbeSpec& p) {
+    const std::string where = "probes[" + std::to_string(index) + "]";
+    for (const auto& [k, v] : t) {
+        const std::string_view key = k.str();
+        if (key != "name" && key != "kind" && key != "position")
+            r.fail(where + "." + std::string(key), "unknown key (a probe has name, kind, position)");
+    }
+    const auto name = t["name"].value<std::string>();
+    if (!name || name->empty()) r.fail(where + ".name", "expected a non-empty string");
+    p.name = *name;
+    const auto kind = t["kind"].value<std::string>();
+    if (!kind) r.fail(where + ".kind", "expected \"pressure\", \"front\" or \"height\"");
+    const toml::array* pos = t["position"].as_array();
+    auto coord = [&](std::size_t i) {
+        if (!pos || pos->size() <= i || !(*pos)[i].is_number())
+            r.fail(where + ".position", *kind == "pressure" ? "expected [x, z] in m" : "expected [x] in m");
+        return *(*pos)[i].value<double>();
+    };
+    if (*kind == "pressure") { p.x = coord(0); p.z = coord(1); return ProbeKind::pressure; }
+    if (*kind == "height") { p.x = coord(0); return ProbeKind::height; }
+    if (*kind == "front") {
+        if (pos) r.fail(where + ".position", "a front probe takes no position");
+        return ProbeKind::front;
+    }
+    r.fail(where + ".kind", "expected \"pressure\", \"front\" or \"height\", got \"" + *kind + "\"");
+}
+
+void read_probes(KeyReader& r, const toml::table& root, Settings& s) {
+    r.mark("probes");
+    const toml::node* n = root.get("probes");
+    if (!n) return;
+    const toml::array* a = n->as_array();
+    if (!a) r.fail("probes", "expected an array of tables ([[probes]])");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+        const toml::table* t = (*a)[i].as_table();
+        if (!t) r.fail("probes[" + std::to_string(i) + "]", "expected a table");
+        ProbeSpec p;
+        p.kind = parse_probe(r, *t, i, p);
+        if (!names.insert(p.name).second) r.fail("probes[" + std::to_string(i) + "].name", "duplicate name \"" + p.name + "\"");
+        s.probes.push_back(p);
+    }
+}
+
+void read_domain(KeyReader& r, const toml::table& root, Settings& s) {
+    const auto tank = r.numbers("domain.tank", 2);
+    if (tank.empty()) r.fail("domain.tank", "required: [length, height] in m");
+    if (!(tank[0] > 0 && tank[1] > 0)) r.fail("domain.tank", "expected positive length and height");
+    s.domain.tank_length = tank[0];
+    s.domain.tank_height = tank[1];
+    if (!r.has("domain.dr0")) r.fail("domain.dr0", "required: the particle spacing in m");
+    s.domain.dr0 = r.number_at_least("domain.dr0", 0.0, 0.0, true);
+    r.mark("domain.fluid");
+    const toml::array* fluid = root["domain"]["fluid"].as_array();
+    if (!fluid || fluid->empty()) r.fail("domain.fluid", "required: a list of rectangles [[x0, z0, width, height], ...]");
+    const double tol = 1e-9 * std::max(s.domain.tank_length, s.domain.tank_height);
+    for (std::size_t i = 0; i < fluid->size(); ++i) {
+        const toml::array* rect = (*fluid)[i].as_array();
+        const std::string key = "domain.fluid[" + std::to_string(i) + "]";
+        if (!rect || rect->size() != 4) r.fail(key, "expected [x0, z0, width, height] in m");
+        double v[4];
+        for (int k = 0; k < 4; ++k) {
+            if (!(*rect)[k].is_number()) r.fail(key, "expected numbers, got " + repr((*rect)[k]));
+            v[k] = *(*rect)[k].value<double>();
+        }
+        if (!(v[2] > 0 && v[3] > 0)) r.fail(key, "expected positive width and height");
+        if (v[0] < -tol || v[1] < -tol || v[0] + v[2] > s.domain.tank_length + tol || v[1] + v[3] > s.domain.tank_height + tol)
+            r.fail(key, "fluid lies outside the tank [0, " + repr(toml::value<double>(s.domain.tank_length)) + "] x [0, " +
+                            repr(toml::value<double>(s.domain.tank_height)) + "]");
+        s.domain.fluid.push_back({v[0], v[1], v[2], v[3]});
+    }
+}
+
+void check_probe_positions(const KeyReader& r, const Settings& s) {
+    for (std::size_t i = 0; i < s.probes.size(); ++i) {
+        const ProbeSpec& p = s.probes[i];
+        const bool x_out = p.x < 0 || p.x > s.domain.tank_length;
+        const bool z_out = p.kind == ProbeKind::pressure && (p.z < 0 || p.z > s.domain.tank_height);
+        if (p.kind != ProbeKind::front && (x_out || z_out))
+            r.fail("probes[" + std::to_string(i) + "].position", "lies outside the tank");
+    }
+}
+
+// Keys that belong to features of later issues: present in the design, refused until built.
+void refuse_unbuilt(KeyReader& r, const toml::table& root) {
+    if (root.contains("isph")) r.fail("isph", "ISPH is not implemented yet");
+    if (r.has("viscosity.turbulence") && r.string("viscosity.turbulence", "none") != "none")
+        r.fail("viscosity.turbulence", "\"" + r.string("viscosity.turbulence", "") + "\" is not implemented yet; \"none\" is");
+    if (r.boolean("viscosity.surface", false)) r.fail("viscosity.surface", "surface viscosity is not implemented yet");
+    for (const char* key : {"viscosity.cs", "viscosity.alpha_s", "boundary.r_b", "boundary.D"})
+        if (r.has(key)) r.fail(key, "is not implemented yet (its feature comes in a later version)");
+    if (r.boolean("corrections.kernel_gradient", false)) r.fail("corrections.kernel_gradient", "is not implemented yet");
+    if (r.boolean("corrections.tensile", false)) r.fail("corrections.tensile", "is not implemented yet");
+}
+
+void resolve_derived(Settings& s) {
+    double top = 0.0;
+    for (const Rect& f : s.domain.fluid) top = std::max(top, f.z0 + f.height);
+    const double g = std::hypot(s.physics.gx, s.physics.gz);
+    if (s.wcsph.u_ref <= 0.0) s.wcsph.u_ref = std::sqrt(2.0 * g * top);
+    s.sound_speed = s.wcsph.c_s > 0.0 ? s.wcsph.c_s : s.wcsph.c_factor * s.wcsph.u_ref;
+    const int needed = static_cast<int>(std::ceil(2.0 * s.h() / s.domain.dr0 - 1e-9));
+    s.dummy_layers = s.boundary.layers > 0 ? s.boundary.layers : needed;
+}
+
+}  // namespace
+
+Settings load_case(const std::string& path, const std::vector<std::string>& overrides) {
+    if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such case file");
+    toml::table root;
+    try {
+        root = toml::parse_file(path);
+    } catch (const toml::parse_error& e) {
+        std::ostringstream os;
+        os << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
+        throw InputError(os.str());
+    }
+    for (const std::string& o : overrides) apply_override(root, path, o);
+
+    KeyReader r(root, path);
+    Settings s;
+    s.source_file = path;
+    refuse_unbuilt(r, root);
+
+    s.case_info.name = r.string("case.name", std::filesystem::path(path).stem().string());
+    s.case_info.description = r.string("case.description", "");
+    read_domain(r, root, s);
+
+    s.domain.hydrostatic_start = r.string("domain.initial_pressure", "zero") == "hydrostatic";
+    if (!s.domain.hydrostatic_start && r.string("domain.initial_pressure", "zero") != "zero")
+        r.fail("domain.initial_pressure", "expected \"zero\" or \"hydrostatic\", got \"" + r.string("domain.initial_pressure", "") + "\"");
+
+    s.physics.rho0 = r.number_at_least("physics.rho0", s.physics.rho0, 0.0, true);
+    s.physics.nu = r.number_at_least("physics.nu", s.physics.nu, 0.0, false);
+    if (r.has("physics.gravity")) {
+        const auto g = r.numbers("physics.gravity", 2);
+        s.physics.gx = g[0];
+        s.physics.gz = g[1];
+    } else {
+        r.mark("physics.gravity");
+    }
+
+    s.method.scheme = r.choice("method.scheme", SchemeKind::wcsph, {{"wcsph", SchemeKind::wcsph}}, {"isph"});
+    s.method.kernel = r.choice("method.kernel", KernelKind::cubic,
+                               {{"cubic", KernelKind::cubic}, {"wendland", KernelKind::wendland}});
+    s.method.h_factor = r.number_at_least("method.h_factor", s.method.h_factor, 1.0, false);
+    s.method.density = r.choice("method.density", DensityMode::summation,
+                                {{"summation", DensityMode::summation}, {"continuity", DensityMode::continuity}});
+    s.method.surface_beta = r.number_at_least("method.surface_beta", s.method.surface_beta, 0.0, true);
+    if (s.method.surface_beta >= 1.0) r.fail("method.surface_beta", "expected a number in (0, 1)");
+
+    s.viscosity.model = r.choice("viscosity.model", ViscosityModel::laminar,
+                                 {{"laminar", ViscosityModel::laminar}, {"artificial", ViscosityModel::artificial}});
+    s.viscosity.alpha = r.number_at_least("viscosity.alpha", s.viscosity.alpha, 0.0, false);
+
+    s.boundary.treatment = r.choice("boundary.treatment", BoundaryTreatment::dummy,
+                                    {{"dummy", BoundaryTreatment::dummy}}, {"repulsive", "mirror"});
+    s.boundary.layers = static_cast<int>(r.integer("boundary.layers", 0, 0));
+
+    s.wcsph.c_s = r.number_at_least("wcsph.c_s", s.wcsph.c_s, 0.0, false);
+    s.wcsph.c_factor = r.number_at_least("wcsph.c_factor", s.wcsph.c_factor, 0.0, true);
+    s.wcsph.u_ref = r.number_at_least("wcsph.u_ref", s.wcsph.u_ref, 0.0, false);
+    s.wcsph.gamma = r.number_at_least("wcsph.gamma", s.wcsph.gamma, 1.0, false);
+
+    if (!r.has("time.t_end")) r.fail("time.t_end", "required: the simulated time in s");
+    s.time.t_end = r.number_at_least("time.t_end", 0.0, 0.0, true);
+    s.time.courant = r.number_at_least("time.courant", s.time.courant, 0.0, true);
+    if (s.time.courant > 1.0) r.fail("time.courant", "expected a number in (0, 1]");
+    s.time.dt_max = r.number_at_least("time.dt_max", s.time.dt_max, 0.0, false);
+    s.time.max_steps = r.integer("time.max_steps", 0, 0);
+
+    s.output.file = r.string("output.file", s.case_info.name + ".h5");
+    s.output.every = r.number_at_least("output.every", 0.0, 0.0, false);
+    r.mark("output.fields");
+    if (const toml::node* n = r.find("output.fields")) {
+        const toml::array* a = n->as_array();
+        if (!a) r.fail("output.fields", "expected an array of field names");
+        for (const auto& e : *a) {
+            const auto name = e.value<std::string>();
+            const auto& all = all_frame_fields();
+            if (!name || std::find(all.begin(), all.end(), *name) == all.end())
+                r.fail("output.fields", "unknown field " + repr(e) + "; fields are x, z, ux, uz, rho, p, kind, id, surface");
+            s.output.fields.push_back(*name);
+        }
+        for (const char* required : {"x", "z", "id"})
+            if (std::find(s.output.fields.begin(), s.output.fields.end(), required) == s.output.fields.end())
+                r.fail("output.fields", std::string("must include \"") + required + "\" (every frame carries positions and ids)");
+    } else {
+        s.output.fields = all_frame_fields();
+    }
+
+    if (s.domain.hydrostatic_start && s.method.density == DensityMode::summation)
+        r.fail("domain.initial_pressure", "\"hydrostatic\" needs method.density = \"continuity\": density summation "
+                                          "recomputes the density from the positions, so a start pressure would be lost");
+    read_probes(r, root, s);
+    check_probe_positions(r, s);
+    r.reject_unknown(root, "");
+    resolve_derived(s);
+    return s;
+}
+
+namespace {
+template <class Enum>
+std::string name_of(Enum e, const std::vector<std::pair<std::string, Enum>>& names) {
+    for (const auto& [n, v] : names)
+        if (v == e) return n;
+    return "?";
+}
+}  // namespace
+
+std::string settings_to_toml(const Settings& s) {
+    toml::array fluid;
+    for (const Rect& f : s.domain.fluid) fluid.push_back(toml::array{f.x0, f.z0, f.width, f.height});
+    toml::array fields;
+    for (const auto& f : s.output.fields) fields.push_back(f);
+    toml::array probes;
+    for (const ProbeSpec& p : s.probes) {
+        toml::table t{{"name", p.name}};
+        if (p.kind == ProbeKind::pressure) t.insert("kind", "pressure"), t.insert("position", toml::array{p.x, p.z});
+        if (p.kind == ProbeKind::height) t.insert("kind", "height"), t.insert("position", toml::array{p.x});
+        if (p.kind == ProbeKind::front) t.insert("kind", "front");
+        probes.push_back(t);
+    }
+    toml::table root{
+        {"case", toml::table{{"name", s.case_info.name}, {"description", s.case_info.description}}},
+        {"domain", toml::table{{"tank", toml::array{s.domain.tank_length, s.domain.tank_height}},
+                               {"fluid", fluid}, {"dr0", s.domain.dr0},
+                               {"initial_pressure", s.domain.hydrostatic_start ? "hydrostatic" : "zero"}}},
+        {"physics", toml::table{{"rho0", s.physics.rho0}, {"nu", s.physics.nu},
+                                {"gravity", toml::array{s.physics.gx, s.physics.gz}}}},
+        {"method", toml::table{{"scheme", name_of(s.method.scheme, {{"wcsph", SchemeKind::wcsph}, {"isph", SchemeKind::isph}})},
+                               {"kernel", name_of(s.method.kernel, {{"cubic", KernelKind::cubic}, {"wendland", KernelKind::wendland}})},
+                               {"h_factor", s.method.h_factor},
+                               {"density", name_of(s.method.density, {{"summation", DensityMode::summation},
+                                                                      {"continuity", DensityMode::continuity}})},
+                               {"surface_beta", s.method.surface_beta}}},
+        {"viscosity", toml::table{{"model", name_of(s.viscosity.model, {{"laminar", ViscosityModel::laminar},
+                                                                        {"artificial", ViscosityModel::artificial}})},
+                                  {"alpha", s.viscosity.alpha}}},
+        {"boundary", toml::table{{"treatment", "dummy"}, {"layers", s.dummy_layers}}},
+        {"wcsph", toml::table{{"c_s", s.sound_speed}, {"c_factor", s.wcsph.c_factor}, {"u_ref", s.wcsph.u_ref},
+                              {"gamma", s.wcsph.gamma}}},
+        {"time", toml::table{{"t_end", s.time.t_end}, {"courant", s.time.courant}, {"dt_max", s.time.dt_max},
+                             {"max_steps", s.time.max_steps}}},
+        {"output", toml::table{{"file", s.output.file}, {"every", s.output.every}, {"fields", fields}}},
+    };
+    if (!probes.empty()) root.insert("probes", probes);
+    std::ostringstream os;
+    os << root << "\n";
+    return os.str();
+}
+
+}  // namespace wisp

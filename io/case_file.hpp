@@ -1,0 +1,17 @@
+#pragma once
+// Case files (TOML, DESIGN.md "Case files"): read, override with --set, validate, print.
+#include <string>
+#include <vector>
+
+#include "settings.hpp"
+
+namespace wisp {
+
+// Reads `path`, applies each "dotted.key=value" override, checks every key and
+// value, and fills the derived values. Throws InputError naming the file and key.
+Settings load_case(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The resolved settings as a complete TOML case file (every key, defaults filled in).
+std::string settings_to_toml(const Settings& s);
+
+}  // namespace wisp

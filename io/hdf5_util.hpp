@@ -1,0 +1,83 @@
+#pragma once
+// Small helpers over the HDF5 C API: attributes, whole datasets, and 1D datasets
+// that grow by appending (chunked, unlimited).
+#include <hdf5.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wisp::h5 {
+
+template <class T> hid_t type_of();
+template <> inline hid_t type_of<double>() { return H5T_NATIVE_DOUBLE; }
+template <> inline hid_t type_of<std::int64_t>() { return H5T_NATIVE_INT64; }
+template <> inline hid_t type_of<int>() { return H5T_NATIVE_INT; }
+template <> inline hid_t type_of<std::uint8_t>() { return H5T_NATIVE_UINT8; }
+template <> inline hid_t type_of<std::uint32_t>() { return H5T_NATIVE_UINT32; }
+
+template <class T>
+void attr(hid_t obj, const char* name, T value) {
+    if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate2(obj, name, type_of<T>(), space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, type_of<T>(), &value);
+    H5Aclose(a);
+    H5Sclose(space);
+}
+
+inline void attr(hid_t obj, const char* name, const std::string& value) {
+    if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, value.empty() ? 1 : value.size());
+    H5Tset_cset(type, H5T_CSET_UTF8);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, type, value.empty() ? "" : value.c_str());
+    H5Aclose(a);
+    H5Sclose(space);
+    H5Tclose(type);
+}
+
+template <class T>
+void dataset(hid_t group, const char* name, const std::vector<T>& data) {
+    const hsize_t n = data.size();
+    const hid_t space = H5Screate_simple(1, &n, nullptr);
+    const hid_t d = H5Dcreate2(group, name, type_of<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (n) H5Dwrite(d, type_of<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+    H5Dclose(d);
+    H5Sclose(space);
+}
+
+template <class T>
+void create_growing(hid_t group, const char* name) {
+    const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = 4096;
+    const hid_t space = H5Screate_simple(1, &zero, &unlimited);
+    const hid_t props = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(props, 1, &chunk);
+    const hid_t d = H5Dcreate2(group, name, type_of<T>(), space, H5P_DEFAULT, props, H5P_DEFAULT);
+    H5Dclose(d);
+    H5Pclose(props);
+    H5Sclose(space);
+}
+
+template <class T>
+void append(hid_t group, const char* name, const std::vector<T>& rows) {
+    if (rows.empty()) return;
+    const hid_t d = H5Dopen2(group, name, H5P_DEFAULT);
+    hid_t space = H5Dget_space(d);
+    hsize_t old_size = 0;
+    H5Sget_simple_extent_dims(space, &old_size, nullptr);
+    H5Sclose(space);
+    const hsize_t count = rows.size(), new_size = old_size + count;
+    H5Dset_extent(d, &new_size);
+    space = H5Dget_space(d);
+    H5Sselect_hyperslab(space, H5S_SELECT_SET, &old_size, nullptr, &count, nullptr);
+    const hid_t mem = H5Screate_simple(1, &count, nullptr);
+    H5Dwrite(d, type_of<T>(), mem, space, H5P_DEFAULT, rows.data());
+    H5Sclose(mem);
+    H5Sclose(space);
+    H5Dclose(d);
+}
+
+}  // namespace wisp::h5

@@ -1,0 +1,73 @@
+#include "probes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "kernel_cubic.hpp"
+#include "kernel_wendland.hpp"
+
+namespace wisp {
+
+namespace {
+template <class Kernel>
+double shepard_pressure(const World& w, const Kernel& kernel, double x, double z) {
+    const ParticleStore& ps = w.ps;
+    const int c = w.grid.cell_of(x, z);
+    const int cx = c % w.grid.cells_x(), cz = c / w.grid.cells_x();
+    double weighted = 0.0, weights = 0.0;
+    for (int dz = -1; dz <= 1; ++dz) {
+        if (cz + dz < 0 || cz + dz >= w.grid.cells_z()) continue;
+        const IndexRange r = w.grid.row(cx, cz + dz);
+        for (std::uint32_t j = r.begin; j < r.end; ++j) {
+            if (ps.kind[j] != fluid) continue;
+            const double wv = kernel.W(std::hypot(x - ps.x[j], z - ps.z[j])) * ps.mass[j] / ps.rho[j];
+            weighted += ps.p[j] * wv;
+            weights += wv;
+        }
+    }
+    return weights > 0.0 ? weighted / weights : 0.0;
+}
+}  // namespace
+
+double probe_pressure(const World& w, double x, double z) {
+    const double h = w.settings.h();
+    if (w.settings.method.kernel == KernelKind::cubic) return shepard_pressure(w, CubicSpline(h), x, z);
+    return shepard_pressure(w, WendlandC2(h), x, z);
+}
+
+double probe_front(const World& w) {
+    const ParticleStore& ps = w.ps;
+    const double z_max = 2.0 * w.settings.domain.dr0;
+    double front = 0.0;
+    const std::size_t n = ps.size();
+#pragma omp parallel for reduction(max : front) schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+        if (ps.kind[i] == fluid && ps.z[i] < z_max) front = std::max(front, ps.x[i]);
+    return front;
+}
+
+double probe_height(const World& w, double x) {
+    const ParticleStore& ps = w.ps;
+    const double dr0 = w.settings.domain.dr0;
+    double height = 0.0;
+    const std::size_t n = ps.size();
+#pragma omp parallel for reduction(max : height) schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+        if (ps.kind[i] == fluid && std::fabs(ps.x[i] - x) < dr0) height = std::max(height, ps.z[i]);
+    return height;
+}
+
+void evaluate_probes(const World& w, std::vector<double>& values) {
+    const auto& probes = w.settings.probes;
+    values.resize(probes.size());
+    for (std::size_t k = 0; k < probes.size(); ++k) {
+        const ProbeSpec& p = probes[k];
+        switch (p.kind) {
+            case ProbeKind::pressure: values[k] = probe_pressure(w, p.x, p.z); break;
+            case ProbeKind::front: values[k] = probe_front(w); break;
+            case ProbeKind::height: values[k] = probe_height(w, p.x); break;
+        }
+    }
+}
+
+}  // namespace wisp

@@ -1,0 +1,20 @@
+#pragma once
+// Probes (DESIGN.md [[probes]]), evaluated on the particles at every step:
+// - pressure: kernel-weighted, Shepard-normalised pressure of the fluid particles
+//   around a point, sum_j P_j W_j V_j / sum_j W_j V_j (0 Pa where no fluid is near);
+// - front: the largest x of fluid particles within 2 dr0 of the floor (m);
+// - height: the largest z of fluid particles within dr0 of the probe's x (m; 0 if none).
+#include <vector>
+
+#include "world.hpp"
+
+namespace wisp {
+
+double probe_pressure(const World& w, double x, double z);
+double probe_front(const World& w);
+double probe_height(const World& w, double x);
+
+// Every probe of the case, in the order of the case file.
+void evaluate_probes(const World& w, std::vector<double>& values);
+
+}  // namespace wisp

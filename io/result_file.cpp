@@ -1,0 +1,206 @@
+#include "result_file.hpp"
+
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+
+#include "errors.hpp"
+#include "hdf5_util.hpp"
+#include "version.hpp"
+
+namespace wisp {
+
+namespace {
+
+std::string now_iso8601() {
+    const std::time_t now = std::time(nullptr);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    return buf;
+}
+
+std::string frame_name(int index) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%06d", index);
+    return buf;
+}
+
+// Fields in particle-id order, so that frames line up without a lookup.
+template <class T>
+std::vector<T> by_id(const std::vector<T>& field, const ParticleStore& ps) {
+    std::vector<T> out(field.size());
+    for (std::size_t i = 0; i < field.size(); ++i) out[ps.id[i]] = field[i];
+    return out;
+}
+
+const char* series_names[] = {"t", "dt", "mean_density_error", "max_speed", "kinetic_energy",
+                              "ppe_iterations", "ppe_residual", "step_wall_s"};
+
+}  // namespace
+
+ResultFile::ResultFile(const std::string& path, const World& w, const std::string& scheme, const std::string& case_toml)
+    : path_(path), fields_(w.settings.output.fields), particles_(w.ps.size()) {
+    const std::filesystem::path p(path);
+    xdmf_path_ = std::filesystem::path(p).replace_extension(".xdmf").string();
+    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (file_ < 0) throw InputError(path + ": cannot create the result file");
+    h5::attr(file_, "wisp_version", std::string(wisp_version));
+    h5::attr(file_, "scheme", scheme);
+    h5::attr(file_, "case_toml", case_toml);
+    h5::attr(file_, "created", now_iso8601());
+    H5Gclose(H5Gcreate2(file_, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+
+    const hid_t series = H5Gcreate2(file_, "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    for (const char* name : series_names) {
+        if (std::string(name) == "ppe_iterations") h5::create_growing<int>(series, name);
+        else h5::create_growing<double>(series, name);
+    }
+    H5Gclose(series);
+
+    const hid_t probes = H5Gcreate2(file_, "probes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    for (const ProbeSpec& spec : w.settings.probes) {
+        const hid_t g = H5Gcreate2(probes, spec.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        h5::create_growing<double>(g, "t");
+        h5::create_growing<double>(g, "value");
+        const char* kind = spec.kind == ProbeKind::pressure ? "pressure" : spec.kind == ProbeKind::front ? "front" : "height";
+        h5::attr(g, "kind", std::string(kind));
+        h5::attr(g, "unit", std::string(spec.kind == ProbeKind::pressure ? "Pa" : "m"));
+        if (spec.kind == ProbeKind::pressure) h5::attr(g, "position", std::to_string(spec.x) + " " + std::to_string(spec.z));
+        if (spec.kind == ProbeKind::height) h5::attr(g, "position", std::to_string(spec.x));
+        H5Gclose(g);
+        probe_names_.push_back(spec.name);
+    }
+    H5Gclose(probes);
+    probe_values_.resize(probe_names_.size());
+    flush();
+}
+
+ResultFile::~ResultFile() {
+    if (file_ >= 0) {
+        flush();
+        H5Fclose(file_);
+    }
+}
+
+void ResultFile::write_frame(const World& w) {
+    const ParticleStore& ps = w.ps;
+    const std::string name = "frames/" + frame_name(frames());
+    const hid_t g = H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0) throw RunFailure(path_ + ": cannot write " + name);
+    h5::attr(g, "t", w.t);
+    h5::attr(g, "step", static_cast<std::int64_t>(w.step));
+    for (const std::string& f : fields_) {
+        if (f == "x") h5::dataset(g, "x", by_id(ps.x, ps));
+        else if (f == "z") h5::dataset(g, "z", by_id(ps.z, ps));
+        else if (f == "ux") h5::dataset(g, "ux", by_id(ps.ux, ps));
+        else if (f == "uz") h5::dataset(g, "uz", by_id(ps.uz, ps));
+        else if (f == "rho") h5::dataset(g, "rho", by_id(ps.rho, ps));
+        else if (f == "p") h5::dataset(g, "p", by_id(ps.p, ps));
+        else if (f == "kind") h5::dataset(g, "kind", by_id(ps.kind, ps));
+        else if (f == "id") h5::dataset(g, "id", by_id(ps.id, ps));
+        else if (f == "surface") h5::dataset(g, "surface", by_id(ps.surface, ps));
+    }
+    H5Gclose(g);
+    frame_times_.push_back(w.t);
+    flush();
+    write_xdmf();
+}
+
+void ResultFile::add_probes(double t, const std::vector<double>& values) {
+    probe_t_.push_back(t);
+    for (std::size_t k = 0; k < values.size(); ++k) probe_values_[k].push_back(values[k]);
+}
+
+void ResultFile::flush() {
+    if (!series_.empty()) {
+        const hid_t g = H5Gopen2(file_, "series", H5P_DEFAULT);
+        auto column = [&](const char* name, auto member) {
+            std::vector<std::decay_t<decltype(series_[0].*member)>> col;
+            col.reserve(series_.size());
+            for (const SeriesRow& r : series_) col.push_back(r.*member);
+            h5::append(g, name, col);
+        };
+        column("t", &SeriesRow::t);
+        column("dt", &SeriesRow::dt);
+        column("mean_density_error", &SeriesRow::mean_density_error);
+        column("max_speed", &SeriesRow::max_speed);
+        column("kinetic_energy", &SeriesRow::kinetic_energy);
+        column("ppe_iterations", &SeriesRow::ppe_iterations);
+        column("ppe_residual", &SeriesRow::ppe_residual);
+        column("step_wall_s", &SeriesRow::step_wall_s);
+        H5Gclose(g);
+        series_.clear();
+    }
+    if (!probe_t_.empty()) {
+        for (std::size_t k = 0; k < probe_names_.size(); ++k) {
+            const hid_t g = H5Gopen2(file_, ("probes/" + probe_names_[k]).c_str(), H5P_DEFAULT);
+            h5::append(g, "t", probe_t_);
+            h5::append(g, "value", probe_values_[k]);
+            H5Gclose(g);
+            probe_values_[k].clear();
+        }
+        probe_t_.clear();
+    }
+    if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) throw RunFailure(path_ + ": cannot flush the result file");
+}
+
+void ResultFile::write_summary(const RunSummary& s) {
+    flush();
+    const hid_t g = H5Gcreate2(file_, "summary", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    h5::attr(g, "status", s.status);
+    h5::attr(g, "wall_s", s.wall_s);
+    h5::attr(g, "t", s.t);
+    h5::attr(g, "steps", static_cast<std::int64_t>(s.steps));
+    h5::attr(g, "particles", static_cast<std::int64_t>(s.particles));
+    h5::attr(g, "boundary_particles", static_cast<std::int64_t>(s.boundary_particles));
+    h5::attr(g, "mean_dt", s.mean_dt);
+    h5::attr(g, "ppe_iters_mean", s.ppe_iters_mean);
+    h5::attr(g, "neighbours", s.times.neighbours);
+    h5::attr(g, "density", s.times.density);
+    h5::attr(g, "forces", s.times.forces);
+    h5::attr(g, "integration", s.times.integration);
+    h5::attr(g, "output", s.times.output);
+    h5::attr(g, "ppe_assemble", 0.0);
+    h5::attr(g, "ppe_solve", 0.0);
+    H5Gclose(g);
+    flush();
+}
+
+// ParaView reads the frames through this file: one temporal collection of point sets.
+void ResultFile::write_xdmf() const {
+    const std::string h5_name = std::filesystem::path(path_).filename().string();
+    const std::string tmp = xdmf_path_ + ".tmp";
+    std::ofstream out(tmp);
+    out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+        << "  <Grid Name=\"frames\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    auto item = [&](const std::string& frame, const std::string& field, const char* type, int precision) {
+        out << "     <DataItem Dimensions=\"" << particles_ << "\" NumberType=\"" << type << "\" Precision=\""
+            << precision << "\" Format=\"HDF\">" << h5_name << ":/frames/" << frame << "/" << field << "</DataItem>\n";
+    };
+    for (int k = 0; k < frames(); ++k) {
+        const std::string frame = frame_name(k);
+        out << "   <Grid Name=\"" << frame << "\" GridType=\"Uniform\">\n"
+            << "    <Time Value=\"" << frame_times_[k] << "\"/>\n"
+            << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << particles_ << "\" NodesPerElement=\"1\"/>\n"
+            << "    <Geometry GeometryType=\"X_Y\">\n";
+        item(frame, "x", "Float", 8);
+        item(frame, "z", "Float", 8);
+        out << "    </Geometry>\n";
+        for (const std::string& f : fields_) {
+            if (f == "x" || f == "z") continue;
+            const bool small = f == "kind" || f == "surface";
+            out << "    <Attribute Name=\"" << f << "\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+            item(frame, f, small ? "UChar" : (f == "id" ? "UInt" : "Float"), small ? 1 : (f == "id" ? 4 : 8));
+            out << "    </Attribute>\n";
+        }
+        out << "   </Grid>\n";
+    }
+    out << "  </Grid>\n </Domain>\n</Xdmf>\n";
+    out.close();
+    std::filesystem::rename(tmp, xdmf_path_);
+}
+
+}  // namespace wisp

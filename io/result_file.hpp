@@ -1,0 +1,62 @@
+#pragma once
+// HDF5 result file, laid out as DESIGN.md "Result files" says, with an XDMF file
+// beside it. Every frame is flushed to disk with the series and probe rows before it,
+// so a run that fails keeps everything it wrote.
+#include <hdf5.h>
+
+#include <string>
+#include <vector>
+
+#include "world.hpp"
+
+namespace wisp {
+
+// One row of /series: the step that ended at t.
+struct SeriesRow {
+    double t, dt, mean_density_error, max_speed, kinetic_energy;
+    int ppe_iterations;
+    double ppe_residual, step_wall_s;
+};
+
+struct RunSummary {
+    std::string status;   // "completed", "stopped at max_steps" or "failed: ..."
+    double wall_s = 0, t = 0, mean_dt = 0;
+    long steps = 0;
+    std::size_t particles = 0, boundary_particles = 0;
+    double ppe_iters_mean = 0;
+    PhaseTimes times;
+};
+
+class ResultFile {
+public:
+    // Creates (or replaces) the file and writes the root attributes.
+    ResultFile(const std::string& path, const World& w, const std::string& scheme, const std::string& case_toml);
+    ~ResultFile();
+    ResultFile(const ResultFile&) = delete;
+    ResultFile& operator=(const ResultFile&) = delete;
+
+    void write_frame(const World& w);
+    void add_series(const SeriesRow& row) { series_.push_back(row); }
+    void add_probes(double t, const std::vector<double>& values);
+    void write_summary(const RunSummary& s);
+    // Writes the buffered series and probe rows and flushes the file to disk.
+    void flush();
+
+    int frames() const { return static_cast<int>(frame_times_.size()); }
+    const std::string& path() const { return path_; }
+
+private:
+    void write_xdmf() const;
+
+    std::string path_, xdmf_path_;
+    hid_t file_ = -1;
+    std::vector<std::string> fields_;
+    std::vector<std::string> probe_names_;
+    std::vector<SeriesRow> series_;
+    std::vector<double> probe_t_;
+    std::vector<std::vector<double>> probe_values_;   // [probe][row]
+    std::vector<double> frame_times_;
+    std::size_t particles_ = 0;
+};
+
+}  // namespace wisp

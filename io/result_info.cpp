@@ -1,0 +1,128 @@
+#include "result_info.hpp"
+
+#include <hdf5.h>
+
+#include <filesystem>
+#include <ostream>
+#include <vector>
+
+#include "errors.hpp"
+
+namespace wisp {
+
+namespace {
+
+bool has_attr(hid_t obj, const char* name) { return H5Aexists(obj, name) > 0; }
+
+std::string string_attr(hid_t obj, const char* name) {
+    if (!has_attr(obj, name)) return "";
+    const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
+    const hid_t type = H5Aget_type(a);
+    std::string out(H5Tget_size(type), '\0');
+    H5Aread(a, type, out.data());
+    H5Tclose(type);
+    H5Aclose(a);
+    while (!out.empty() && out.back() == '\0') out.pop_back();
+    return out;
+}
+
+double number_attr(hid_t obj, const char* name) {
+    double v = 0.0;
+    if (!has_attr(obj, name)) return v;
+    const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
+    H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+    H5Aclose(a);
+    return v;
+}
+
+hsize_t dataset_length(hid_t loc, const char* name) {
+    if (H5Lexists(loc, name, H5P_DEFAULT) <= 0) return 0;
+    const hid_t d = H5Dopen2(loc, name, H5P_DEFAULT);
+    const hid_t space = H5Dget_space(d);
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(space, &n, nullptr);
+    H5Sclose(space);
+    H5Dclose(d);
+    return n;
+}
+
+std::vector<std::string> children(hid_t group) {
+    std::vector<std::string> names;
+    H5G_info_t info;
+    H5Gget_info(group, &info);
+    for (hsize_t k = 0; k < info.nlinks; ++k) {
+        const ssize_t len = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+        std::string name(static_cast<std::size_t>(len), '\0');
+        H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, name.data(), len + 1, H5P_DEFAULT);
+        names.push_back(name);
+    }
+    return names;
+}
+
+}  // namespace
+
+void print_result_info(const std::string& path, std::ostream& os) {
+    if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path + ": not an HDF5 file");
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0 || !has_attr(f, "wisp_version")) {
+        if (f >= 0) H5Fclose(f);
+        throw InputError(path + ": not a wisp result file (no wisp_version attribute)");
+    }
+    os << "file:        " << path << "\n"
+       << "wisp:        " << string_attr(f, "wisp_version") << ", created " << string_attr(f, "created") << "\n"
+       << "scheme:      " << string_attr(f, "scheme") << "\n";
+    const std::string toml = string_attr(f, "case_toml");
+    const std::size_t name_at = toml.find("name = ");
+    if (name_at != std::string::npos) os << "case:        " << toml.substr(name_at + 7, toml.find('\n', name_at) - name_at - 7) << "\n";
+
+    const hid_t frames = H5Gopen2(f, "frames", H5P_DEFAULT);
+    const auto names = children(frames);
+    os << "frames:      " << names.size();
+    if (!names.empty()) {
+        const hid_t first = H5Gopen2(frames, names.front().c_str(), H5P_DEFAULT);
+        const hid_t last = H5Gopen2(frames, names.back().c_str(), H5P_DEFAULT);
+        os << " (t = " << number_attr(first, "t") << " .. " << number_attr(last, "t") << " s, "
+           << dataset_length(first, "id") << " particles each; fields:";
+        for (const auto& field : children(first)) os << " " << field;
+        os << ")";
+        H5Gclose(first);
+        H5Gclose(last);
+    }
+    os << "\n";
+    H5Gclose(frames);
+
+    const hid_t series = H5Gopen2(f, "series", H5P_DEFAULT);
+    os << "series:      " << dataset_length(series, "t") << " steps\n";
+    H5Gclose(series);
+
+    const hid_t probes = H5Gopen2(f, "probes", H5P_DEFAULT);
+    for (const auto& name : children(probes)) {
+        const hid_t g = H5Gopen2(probes, name.c_str(), H5P_DEFAULT);
+        os << "probe:       " << name << " (" << string_attr(g, "kind") << ", " << string_attr(g, "unit");
+        const std::string pos = string_attr(g, "position");
+        if (!pos.empty()) os << ", at " << pos;
+        os << "): " << dataset_length(g, "value") << " values\n";
+        H5Gclose(g);
+    }
+    H5Gclose(probes);
+
+    if (H5Lexists(f, "summary", H5P_DEFAULT) > 0) {
+        const hid_t g = H5Gopen2(f, "summary", H5P_DEFAULT);
+        os << "summary:     " << string_attr(g, "status") << "; t = " << number_attr(g, "t") << " s, steps = "
+           << number_attr(g, "steps") << ", particles = " << number_attr(g, "particles") << " fluid + "
+           << number_attr(g, "boundary_particles") << " boundary, wall_s = " << number_attr(g, "wall_s")
+           << ", mean_dt = " << number_attr(g, "mean_dt") << "\n"
+           << "phases (s):  neighbours " << number_attr(g, "neighbours") << ", density " << number_attr(g, "density")
+           << ", forces " << number_attr(g, "forces") << ", integration " << number_attr(g, "integration")
+           << ", output " << number_attr(g, "output") << ", ppe_assemble " << number_attr(g, "ppe_assemble")
+           << ", ppe_solve " << number_attr(g, "ppe_solve") << "\n";
+        H5Gclose(g);
+    } else {
+        os << "summary:     none (the run is still going, or it was killed before it ended)\n";
+    }
+    H5Fclose(f);
+}
+
+}  // namespace wisp

@@ -1,0 +1,34 @@
+#pragma once
+// Wendland C2 kernel, 2D (Dehnen & Aly 2012): METHOD.md section 2.
+// W = 7 / (4 pi h^2) (1 - q/2)^4 (2q + 1), 0 <= q <= 2.
+#include <cmath>
+#include <numbers>
+
+namespace wisp {
+
+struct WendlandC2 {
+    double h;
+    double sigma;   // 7 / (4 pi h^2)
+    double inv_h;
+
+    explicit WendlandC2(double h_) : h(h_), sigma(7.0 / (4.0 * std::numbers::pi * h_ * h_)), inv_h(1.0 / h_) {}
+
+    static constexpr const char* name = "wendland";
+    double support() const { return 2.0 * h; }
+
+    double W(double r) const {
+        const double q = r * inv_h;
+        const double t = std::fmax(1.0 - 0.5 * q, 0.0);
+        const double t2 = t * t;
+        return sigma * t2 * t2 * (2.0 * q + 1.0);
+    }
+
+    // F(r) = (1/r) dW/dr = -5 sigma / h^2 (1 - q/2)^3; finite at r = 0.
+    double F(double r) const {
+        const double q = r * inv_h;
+        const double t = std::fmax(1.0 - 0.5 * q, 0.0);
+        return -5.0 * sigma * inv_h * inv_h * t * t * t;
+    }
+};
+
+}  // namespace wisp

@@ -1,0 +1,42 @@
+#pragma once
+// What one pair (i, j) contributes to each SPH operator: METHOD.md sections 3 and 6.
+// Every function takes F = (1/r) dW/dr, so that grad_i W_ij = F r_ij, and returns a
+// scalar; the caller multiplies by the vector it belongs to. Pure and inline, so
+// that each can be tested on its own and the neighbour loop stays generic.
+#include <algorithm>
+
+namespace wisp::pair {
+
+// Eq. 13, density summation: rho_i += m_j W_ij.
+inline double density(double m_j, double W) { return m_j * W; }
+
+// Eq. 14, continuity: D rho_i/Dt += m_j u_ij . grad_i W_ij.
+inline double continuity(double m_j, double F, double u_dot_r) { return m_j * F * u_dot_r; }
+
+// Eq. 15, symmetric pressure gradient: (grad P / rho)_i += s r_ij with
+// s = m_j (P_i/rho_i^2 + P_j/rho_j^2) F; the acceleration is -s r_ij.
+// p_rho2 is P / rho^2, computed once per particle.
+inline double pressure_gradient(double m_j, double p_rho2_i, double p_rho2_j, double F) {
+    return m_j * (p_rho2_i + p_rho2_j) * F;
+}
+
+// Eq. 17, laminar viscous term (Shao & Lo 2003), mu = rho nu:
+// acceleration += c u_ij with c = 4 m_j (mu_i + mu_j) (r_ij . grad W) / ((rho_i + rho_j)^2 (r^2 + eta^2)).
+inline double laminar_viscosity(double m_j, double mu_i, double mu_j, double rho_i, double rho_j,
+                                double F, double r2, double eta2) {
+    const double rho_sum = rho_i + rho_j;
+    return 4.0 * m_j * (mu_i + mu_j) * F * r2 / (rho_sum * rho_sum * (r2 + eta2));
+}
+
+// Eq. 21, artificial viscosity (Monaghan 1992): acceleration -= m_j Pi_ij grad W = -(m_j Pi_ij F) r_ij,
+// Pi_ij = -alpha c_s mu_ij / rho_bar for approaching pairs (u_ij . r_ij < 0), else 0,
+// mu_ij = h u_ij . r_ij / (r^2 + 0.01 h^2). Returns m_j Pi_ij F.
+inline double artificial_viscosity(double m_j, double alpha_cs_h, double rho_i, double rho_j,
+                                   double F, double u_dot_r, double r2, double h2) {
+    const double approaching = std::min(u_dot_r, 0.0);
+    const double mu_ij = approaching / (r2 + 0.01 * h2);
+    const double pi_ij = -alpha_cs_h * mu_ij * 2.0 / (rho_i + rho_j);
+    return m_j * pi_ij * F;
+}
+
+}  // namespace wisp::pair

@@ -1,0 +1,70 @@
+#include "cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+namespace wisp {
+
+void CellGrid::configure(double xmin, double zmin, double xmax, double zmax, double cell_size) {
+    xmin_ = xmin;
+    zmin_ = zmin;
+    inv_cell_ = 1.0 / cell_size;
+    ncx_ = std::max(1, static_cast<int>(std::ceil((xmax - xmin) * inv_cell_)));
+    ncz_ = std::max(1, static_cast<int>(std::ceil((zmax - zmin) * inv_cell_)));
+    bin_start_.assign(static_cast<std::size_t>(kind_count) * cell_count() + 1, 0);
+}
+
+int CellGrid::cell_of(double x, double z) const {
+    // Clamping keeps columns adjacent, so neighbours are still found for a particle
+    // that has left the grid (a splash above the tank); only the search gets slower.
+    const int cx = std::clamp(static_cast<int>(std::floor((x - xmin_) * inv_cell_)), 0, ncx_ - 1);
+    const int cz = std::clamp(static_cast<int>(std::floor((z - zmin_) * inv_cell_)), 0, ncz_ - 1);
+    return cz * ncx_ + cx;
+}
+
+IndexRange CellGrid::row(int cx, int cz) const {
+    const int first = cz * ncx_ + std::max(cx - 1, 0);
+    const int last = cz * ncx_ + std::min(cx + 1, ncx_ - 1);
+    return {bin_start_[kind_count * first], bin_start_[kind_count * (last + 1)]};
+}
+
+void CellGrid::sort(const ParticleStore& ps, std::vector<std::uint32_t>& order) {
+    const std::size_t n = ps.size();
+    const std::size_t bins = bin_start_.size() - 1;
+    bin_of_.resize(n);
+    order.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+        bin_of_[i] = static_cast<std::uint32_t>(kind_count * cell_of(ps.x[i], ps.z[i]) + ps.kind[i]);
+    // Count, scan, place. Sequential and stable: the order within a bin is the old
+    // order, so the result does not depend on the thread count.
+    std::fill(bin_start_.begin(), bin_start_.end(), 0u);
+    for (std::size_t i = 0; i < n; ++i) ++bin_start_[bin_of_[i] + 1];
+    for (std::size_t b = 0; b < bins; ++b) bin_start_[b + 1] += bin_start_[b];
+    cursor_.assign(bin_start_.begin(), bin_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order[cursor_[bin_of_[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+namespace {
+template <class T>
+void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
+    const std::size_t n = field.size();
+    scratch.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) scratch[i] = field[order[i]];
+    field.swap(scratch);
+}
+}  // namespace
+
+void reorder(ParticleStore& ps, const std::vector<std::uint32_t>& order, ReorderBuffers& buffers) {
+    ps.for_each_state_field([&](auto& field) {
+        using T = typename std::decay_t<decltype(field)>::value_type;
+        if constexpr (std::is_same_v<T, double>) permute(field, order, buffers.f64);
+        else if constexpr (std::is_same_v<T, std::uint8_t>) permute(field, order, buffers.u8);
+        else permute(field, order, buffers.u32);
+    });
+    ps.rebuild_index_of_id();
+}
+
+}  // namespace wisp

@@ -1,0 +1,141 @@
+// wisp command line (DESIGN.md "Command line"): run, check, info.
+// Exit status: 0 success, 1 the run failed, 2 bad input.
+#include <omp.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "case_file.hpp"
+#include "errors.hpp"
+#include "result_file.hpp"
+#include "result_info.hpp"
+#include "simulation.hpp"
+#include "version.hpp"
+
+namespace {
+
+const char* usage = R"(wisp - WCSPH and ISPH for free-surface flows
+
+usage:
+  wisp run CASE.toml [--set KEY=VALUE]... [--out FILE.h5] [--threads N] [--quiet]
+  wisp check CASE.toml [--set KEY=VALUE]...
+  wisp info FILE.h5
+  wisp --help | --version
+
+run     runs the case and writes FILE.h5 (HDF5) and FILE.xdmf (for ParaView);
+        prints one summary line on stdout
+check   validates the case file and prints the resolved settings as TOML
+info    prints what a result file holds
+
+options:
+  --set KEY=VALUE   overrides a case key by its dotted path, e.g. --set time.t_end=0.5,
+                    --set method.density=continuity, --set domain.dr0=0.0025
+                    (VALUE is read as TOML; a bare word is a string)
+  --out FILE.h5     result file (default: output.file of the case, else CASE_NAME.h5)
+  --threads N       OpenMP threads (default: OMP_NUM_THREADS, else every core)
+  --quiet           no progress line
+
+exit status: 0 success, 1 the run failed (diverged), 2 bad input
+)";
+
+struct Args {
+    std::string command, target, out;
+    std::vector<std::string> overrides;
+    int threads = 0;
+    bool quiet = false;
+};
+
+Args parse_args(int argc, char** argv) {
+    Args a;
+    std::vector<std::string> rest(argv + 1, argv + argc);
+    if (rest.empty()) throw wisp::InputError("no command given; try wisp --help");
+    a.command = rest[0];
+    for (std::size_t k = 1; k < rest.size(); ++k) {
+        const std::string& arg = rest[k];
+        auto value = [&]() -> const std::string& {
+            if (k + 1 >= rest.size()) throw wisp::InputError(arg + ": needs a value");
+            return rest[++k];
+        };
+        if (arg == "--set") a.overrides.push_back(value());
+        else if (arg.rfind("--set=", 0) == 0) a.overrides.push_back(arg.substr(6));
+        else if (arg == "--out") a.out = value();
+        else if (arg == "--threads") {
+            const std::string& v = value();
+            char* end = nullptr;
+            const long n = std::strtol(v.c_str(), &end, 10);
+            if (*end || n < 1 || n > 4096) throw wisp::InputError("--threads: expected a whole number >= 1, got '" + v + "'");
+            a.threads = static_cast<int>(n);
+        } else if (arg == "--quiet") a.quiet = true;
+        else if (arg.rfind("--", 0) == 0) throw wisp::InputError("unknown option " + arg + "; try wisp --help");
+        else if (a.target.empty()) a.target = arg;
+        else throw wisp::InputError("unexpected argument '" + arg + "'");
+    }
+    if (a.target.empty()) throw wisp::InputError(a.command + ": needs a file; try wisp --help");
+    if (a.command != "run" && (a.threads || a.quiet || !a.out.empty()))
+        throw wisp::InputError(a.command + ": --out, --threads and --quiet belong to 'wisp run'");
+    if (a.command == "info" && !a.overrides.empty()) throw wisp::InputError("info: --set belongs to 'wisp run' and 'wisp check'");
+    return a;
+}
+
+int run(const Args& a) {
+    wisp::Settings s = wisp::load_case(a.target, a.overrides);
+    if (!a.out.empty()) s.output.file = a.out;
+    if (a.threads) omp_set_num_threads(a.threads);
+    wisp::Simulation sim(s);   // refuses what is not built yet before any file is written
+    if (std::filesystem::exists(s.output.file) && !a.quiet)
+        std::fprintf(stderr, "wisp: replacing %s\n", s.output.file.c_str());
+    wisp::ResultFile out(s.output.file, sim.world(), "wcsph", wisp::settings_to_toml(s));
+    try {
+        const wisp::RunSummary r = sim.run(&out, !a.quiet);
+        std::printf("wisp: scheme=wcsph particles=%zu steps=%ld t=%.6g wall_s=%.3f mean_dt=%.4g ppe_iters_mean=%.3g "
+                    "boundary=%zu threads=%d frames=%d status=\"%s\" out=%s\n",
+                    r.particles, r.steps, r.t, r.wall_s, r.mean_dt, r.ppe_iters_mean, r.boundary_particles,
+                    omp_get_max_threads(), out.frames(), r.status.c_str(), out.path().c_str());
+        return 0;
+    } catch (const wisp::RunFailure& e) {
+        std::fprintf(stderr, "wisp: error: %s\nwisp: %d frames written before it are kept in %s\n", e.what(),
+                     out.frames(), out.path().c_str());
+        return 1;
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" || std::string(argv[1]) == "help")) {
+            std::fputs(usage, stdout);
+            return 0;
+        }
+        if (argc >= 2 && std::string(argv[1]) == "--version") {
+            std::printf("wisp %s\n", wisp::wisp_version);
+            return 0;
+        }
+        const Args a = parse_args(argc, argv);
+        if (a.command == "run") return run(a);
+        if (a.command == "check") {
+            const wisp::Settings s = wisp::load_case(a.target, a.overrides);
+            wisp::make_scheme(s);   // the same refusals as 'run'
+            std::fputs(wisp::settings_to_toml(s).c_str(), stdout);
+            return 0;
+        }
+        if (a.command == "info") {
+            wisp::print_result_info(a.target, std::cout);
+            return 0;
+        }
+        throw wisp::InputError("unknown command '" + a.command + "'; try wisp --help");
+    } catch (const wisp::InputError& e) {
+        std::fprintf(stderr, "wisp: error: %s\n", e.what());
+        return 2;
+    } catch (const wisp::RunFailure& e) {
+        std::fprintf(stderr, "wisp: error: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "wisp: internal error: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,56 @@
+#pragma once
+// Structure-of-arrays particle store (DESIGN.md "Data"). One flat array per field.
+// The state fields - everything that lives from one step to the next - are listed
+// once, in for_each_state_field(); the reorder walks that list, so a field added
+// to it can never be left unsorted. Scratch fields are recomputed inside a step
+// and are only resized.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace wisp {
+
+enum Kind : std::uint8_t { fluid = 0, wall = 1, dummy = 2 };
+inline constexpr int kind_count = 3;
+
+struct ParticleStore {
+    // State, reordered every step.
+    std::vector<double> x, z;        // m
+    std::vector<double> ux, uz;      // m/s
+    std::vector<double> rho;         // kg/m^3 (summation or integrated, per method.density)
+    std::vector<double> p;           // Pa
+    std::vector<double> mass;        // kg (per unit depth)
+    std::vector<std::uint8_t> kind;     // Kind
+    std::vector<std::uint8_t> surface;  // 1 where rho_sum < beta rho0 (Eq. 24)
+    std::vector<std::uint32_t> id;      // stable identity across reorders and frames
+    std::vector<std::uint32_t> anchor;  // dummy: id of the nearest wall particle; others: own id
+
+    // Scratch, valid only inside a step.
+    std::vector<double> ax, az;        // acceleration
+    std::vector<double> drho;          // D rho / Dt (continuity)
+    std::vector<double> x_n, z_n, ux_n, uz_n, rho_n;  // state at the start of the step
+    std::vector<double> p_rho2;        // P / rho^2, per particle once per pass
+    std::vector<double> rho_sum;       // Eq. 13 summation density (the surface test of Eq. 24)
+    std::vector<std::uint32_t> index_of_id;  // inverse of id, rebuilt after each reorder
+
+    template <class F>
+    void for_each_state_field(F&& f) {
+        f(x); f(z); f(ux); f(uz); f(rho); f(p); f(mass); f(kind); f(surface); f(id); f(anchor);
+    }
+
+    std::size_t size() const { return x.size(); }
+
+    void resize(std::size_t n) {
+        for_each_state_field([n](auto& v) { v.resize(n); });
+        for (auto* v : {&ax, &az, &drho, &x_n, &z_n, &ux_n, &uz_n, &rho_n, &p_rho2, &rho_sum}) v->resize(n);
+        index_of_id.resize(n);
+    }
+
+    void rebuild_index_of_id() {
+        const std::size_t n = size();
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) index_of_id[id[i]] = static_cast<std::uint32_t>(i);
+    }
+};
+
+}  // namespace wisp

@@ -1,0 +1,115 @@
+#include "scene_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <limits>
+
+namespace wisp {
+
+namespace {
+
+bool inside_fluid(const Settings& s, double x, double z) {
+    for (const Rect& r : s.domain.fluid)
+        if (x > r.x0 && x < r.x0 + r.width && z > r.z0 && z < r.z0 + r.height) return true;
+    return false;
+}
+
+void push(ParticleStore& ps, double x, double z, Kind kind, double mass, double rho0) {
+    ps.x.push_back(x);
+    ps.z.push_back(z);
+    ps.ux.push_back(0.0);
+    ps.uz.push_back(0.0);
+    ps.rho.push_back(rho0);
+    ps.p.push_back(0.0);
+    ps.mass.push_back(mass);
+    ps.kind.push_back(kind);
+    ps.surface.push_back(0);
+    const auto id = static_cast<std::uint32_t>(ps.id.size());
+    ps.id.push_back(id);
+    ps.anchor.push_back(id);
+}
+
+// Each dummy particle takes its pressure from the nearest wall particle; walls do not
+// move, so the pairing is found once here (ties go to the smaller id).
+void anchor_dummies(ParticleStore& ps) {
+    std::vector<std::uint32_t> walls;
+    for (std::uint32_t i = 0; i < ps.size(); ++i)
+        if (ps.kind[i] == wall) walls.push_back(i);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != dummy) continue;
+        double best = std::numeric_limits<double>::infinity();
+        for (std::uint32_t w : walls) {
+            const double d = std::hypot(ps.x[i] - ps.x[w], ps.z[i] - ps.z[w]);
+            if (d < best - 1e-12 * d) best = d, ps.anchor[i] = ps.id[w];
+        }
+    }
+}
+
+// Height of the fluid column above x: the highest top of the rectangles over x.
+double column_top(const Settings& s, double x) {
+    double top = 0.0;
+    for (const Rect& r : s.domain.fluid)
+        if (x >= r.x0 && x <= r.x0 + r.width) top = std::max(top, r.z0 + r.height);
+    return top;
+}
+
+// domain.initial_pressure = "hydrostatic": P = rho0 g (H(x) - z), and the density that
+// gives it by the Tait equation (Eq. 4), so a still tank starts at rest.
+void set_hydrostatic(const Settings& s, double tank_length, ParticleStore& ps) {
+    const double g = std::hypot(s.physics.gx, s.physics.gz);
+    const double tait_b = s.physics.rho0 * s.sound_speed * s.sound_speed / s.wcsph.gamma;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        const double x = std::clamp(ps.x[i], 0.0, tank_length);
+        const double p = s.physics.rho0 * g * std::max(column_top(s, x) - ps.z[i], 0.0);
+        ps.p[i] = p;
+        ps.rho[i] = s.physics.rho0 * std::pow(1.0 + p / tait_b, 1.0 / s.wcsph.gamma);
+    }
+}
+
+}  // namespace
+
+SceneExtent build_scene(const Settings& s, ParticleStore& ps) {
+    const double dr0 = s.domain.dr0;
+    const long nx = std::lround(s.domain.tank_length / dr0);
+    const long nz = std::lround(s.domain.tank_height / dr0);
+    SceneExtent e{};
+    e.tank_length = nx * dr0;
+    e.tank_height = nz * dr0;
+    const double mass = s.physics.rho0 * dr0 * dr0;
+    ps = ParticleStore{};
+
+    // Fluid: lattice points (i + 1/2, k + 1/2) dr0 strictly inside a fluid rectangle.
+    for (long k = 0; k < nz; ++k)
+        for (long i = 0; i < nx; ++i) {
+            const double x = (i + 0.5) * dr0, z = (k + 0.5) * dr0;
+            if (inside_fluid(s, x, z)) push(ps, x, z, fluid, mass, s.physics.rho0);
+        }
+
+    // Walls: the same lattice continued outside the tank (left, right, floor). The first
+    // line outside is the wall line; `layers` lines of dummies lie behind it. The level of
+    // a point is its lattice distance from the tank interior (Chebyshev, so corners fill).
+    const long layers = s.dummy_layers;
+    for (long k = -(layers + 1); k < nz; ++k)
+        for (long i = -(layers + 1); i < nx + layers + 1; ++i) {
+            const long out_x = i < 0 ? -i - 1 : (i >= nx ? i - nx : -1);
+            const long out_z = k < 0 ? -k - 1 : -1;
+            const long level = std::max(out_x, out_z);
+            if (level < 0) continue;  // inside the tank
+            push(ps, (i + 0.5) * dr0, (k + 0.5) * dr0, level == 0 ? wall : dummy, mass, s.physics.rho0);
+        }
+    anchor_dummies(ps);
+    if (s.domain.hydrostatic_start) set_hydrostatic(s, e.tank_length, ps);
+    ps.resize(ps.x.size());
+    ps.rebuild_index_of_id();
+
+    const double margin = (layers + 1) * dr0;
+    e.xmin = -margin;
+    e.zmin = -margin;
+    e.xmax = e.tank_length + margin;
+    e.zmax = e.tank_height;
+    return e;
+}
+
+}  // namespace wisp

@@ -1,0 +1,18 @@
+#pragma once
+// Builds the initial particles of a case: fluid on a square lattice of spacing dr0,
+// and the fixed-dummy-particle walls (METHOD.md section 9, Shao & Lo 2003).
+#include "particle_store.hpp"
+#include "settings.hpp"
+
+namespace wisp {
+
+struct SceneExtent {
+    double tank_length;   // m, the case's length rounded to a whole number of dr0
+    double tank_height;   // m, likewise
+    double xmin, zmin, xmax, zmax;   // m, the box that holds every particle at the start
+};
+
+// Fills `ps` (resized) and returns the extent. Fluid ids come first (0 .. fluid-1).
+SceneExtent build_scene(const Settings& s, ParticleStore& ps);
+
+}  // namespace wisp

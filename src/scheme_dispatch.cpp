@@ -1,0 +1,35 @@
+// The one dispatch point (STYLE.md): the kernel, density mode and viscosity model
+// named in the case file become template parameters of the scheme here, once per run.
+#include "errors.hpp"
+#include "kernel_cubic.hpp"
+#include "kernel_wendland.hpp"
+#include "scheme.hpp"
+#include "wcsph.hpp"
+
+namespace wisp {
+
+namespace {
+
+template <class Kernel, DensityMode D>
+std::unique_ptr<Scheme> with_viscosity(const Settings& s) {
+    if (s.viscosity.model == ViscosityModel::laminar) return std::make_unique<Wcsph<Kernel, D, ViscosityModel::laminar>>(s);
+    return std::make_unique<Wcsph<Kernel, D, ViscosityModel::artificial>>(s);
+}
+
+template <class Kernel>
+std::unique_ptr<Scheme> with_density(const Settings& s) {
+    if (s.method.density == DensityMode::summation) return with_viscosity<Kernel, DensityMode::summation>(s);
+    return with_viscosity<Kernel, DensityMode::continuity>(s);
+}
+
+}  // namespace
+
+std::unique_ptr<Scheme> make_scheme(const Settings& s) {
+    if (s.method.scheme != SchemeKind::wcsph) throw InputError(s.source_file + ": method.scheme: ISPH is not implemented yet");
+    if (s.boundary.treatment != BoundaryTreatment::dummy)
+        throw InputError(s.source_file + ": boundary.treatment: only \"dummy\" is implemented yet");
+    if (s.method.kernel == KernelKind::cubic) return with_density<CubicSpline>(s);
+    return with_density<WendlandC2>(s);
+}
+
+}  // namespace wisp

@@ -1,0 +1,100 @@
+#pragma once
+// The resolved settings of one run: every case-file key with its default filled in.
+// io/case_file.cpp turns a TOML file into this; nothing else reads TOML.
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace wisp {
+
+enum class SchemeKind { wcsph, isph };
+enum class KernelKind { cubic, wendland };
+enum class DensityMode { summation, continuity };
+enum class ViscosityModel { laminar, artificial };
+enum class BoundaryTreatment { dummy, repulsive, mirror };
+enum class ProbeKind { pressure, front, height };
+
+struct Rect {
+    double x0, z0, width, height;
+};
+
+struct ProbeSpec {
+    std::string name;
+    ProbeKind kind;
+    double x = 0.0, z = 0.0;   // pressure: the point; height: x only; front: unused
+};
+
+struct Settings {
+    std::string source_file;   // the case file, for messages
+
+    struct {
+        std::string name;
+        std::string description;
+    } case_info;
+
+    struct {
+        double tank_length = 0.0, tank_height = 0.0;   // m; the tank's inner walls are x = 0, x = L, z = 0
+        std::vector<Rect> fluid;                       // m
+        double dr0 = 0.0;                              // m, initial particle spacing
+        bool hydrostatic_start = false;                // initial_pressure = "hydrostatic" (continuity only)
+    } domain;
+
+    struct {
+        double rho0 = 1000.0;   // kg/m^3
+        double nu = 1.0e-6;     // m^2/s
+        double gx = 0.0, gz = -9.81;   // m/s^2
+    } physics;
+
+    struct {
+        SchemeKind scheme = SchemeKind::wcsph;
+        KernelKind kernel = KernelKind::cubic;
+        double h_factor = 1.2;                       // h = h_factor dr0
+        DensityMode density = DensityMode::summation;
+        double surface_beta = 0.9;                   // Eq. 24: free surface where rho_sum < beta rho0
+    } method;
+
+    struct {
+        ViscosityModel model = ViscosityModel::laminar;
+        double alpha = 0.1;   // Eq. 21
+    } viscosity;
+
+    struct {
+        BoundaryTreatment treatment = BoundaryTreatment::dummy;
+        int layers = 0;       // dummy lines behind the wall line; 0 = enough to fill 2h
+    } boundary;
+
+    struct {
+        double c_s = 0.0;        // m/s; 0 = c_factor * u_ref
+        double c_factor = 10.0;
+        double u_ref = 0.0;      // m/s; 0 = sqrt(2 g H), H the tallest fluid rectangle's top
+        double gamma = 7.0;
+    } wcsph;
+
+    struct {
+        double t_end = 0.0;      // s
+        double courant = 0.1;    // C_t of Eq. 23
+        double dt_max = 0.0;     // s; 0 = no cap
+        long max_steps = 0;      // 0 = no cap (the run stops at t_end)
+    } time;
+
+    struct {
+        std::string file;        // result path; empty = "<case name>.h5" in the working directory
+        double every = 0.0;      // s between frames; 0 = first and last frame only
+        std::vector<std::string> fields;
+    } output;
+
+    std::vector<ProbeSpec> probes;
+
+    // Derived values, filled by resolve_derived() once the keys are read.
+    double h() const { return method.h_factor * domain.dr0; }
+    double sound_speed = 0.0;    // m/s, the c_s of the run
+    int dummy_layers = 0;        // the number actually used
+};
+
+// Every per-frame field a result file can hold (DESIGN.md, /frames).
+inline const std::vector<std::string>& all_frame_fields() {
+    static const std::vector<std::string> names = {"x", "z", "ux", "uz", "rho", "p", "kind", "id", "surface"};
+    return names;
+}
+
+}  // namespace wisp

@@ -1,0 +1,135 @@
+#include "simulation.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "errors.hpp"
+#include "probes.hpp"
+
+namespace wisp {
+
+namespace {
+
+// One line on stderr, rewritten in place, at most twice a second.
+class ProgressLine {
+public:
+    ProgressLine(bool enabled, double t_end) : enabled_(enabled && isatty(STDERR_FILENO)), t_end_(t_end) {}
+
+    void update(double t, long step) {
+        if (!enabled_) return;
+        const double now = omp_get_wtime();
+        if (now - last_ < 0.5) return;
+        const double elapsed = now - start_;
+        const double rate = step / std::max(elapsed, 1e-9);
+        const double eta = t > 0 ? elapsed * (t_end_ - t) / t : 0.0;
+        std::fprintf(stderr, "\rwisp: t = %.4f s (%5.1f%%)  %7.0f steps/s  ETA %6.0f s ", t, 100.0 * t / t_end_, rate, eta);
+        std::fflush(stderr);
+        last_ = now;
+        shown_ = true;
+    }
+
+    ~ProgressLine() {
+        if (shown_) std::fprintf(stderr, "\r%80s\r", "");
+    }
+
+private:
+    bool enabled_;
+    double t_end_;
+    double start_ = omp_get_wtime(), last_ = 0.0;
+    bool shown_ = false;
+};
+
+}  // namespace
+
+Simulation::Simulation(const Settings& s) : world_(s), scheme_(make_scheme(s)) {}
+
+SeriesRow Simulation::series_row(double step_wall_s) const {
+    const ParticleStore& ps = world_.ps;
+    const double rho0 = world_.settings.physics.rho0;
+    double err = 0.0, u2max = 0.0, ke = 0.0;
+    long interior = 0;
+    const std::size_t n = ps.size();
+#pragma omp parallel for reduction(+ : err, ke, interior) reduction(max : u2max) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        if (ps.kind[i] != fluid) continue;
+        const double u2 = ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i];
+        u2max = std::max(u2max, u2);
+        ke += 0.5 * ps.mass[i] * u2;
+        if (!ps.surface[i]) err += (ps.rho[i] - rho0) / rho0, ++interior;
+    }
+    return {world_.t, world_.last_dt, interior ? err / interior : 0.0, std::sqrt(u2max), ke, 0, 0.0, step_wall_s};
+}
+
+RunSummary Simulation::summary(const std::string& status, double wall_s) const {
+    RunSummary s;
+    s.status = status;
+    s.wall_s = wall_s;
+    s.t = world_.t;
+    s.steps = world_.step;
+    s.mean_dt = world_.step ? dt_sum_ / world_.step : 0.0;
+    s.particles = world_.fluid_count;
+    s.boundary_particles = world_.ps.size() - world_.fluid_count;
+    s.times = world_.times;
+    return s;
+}
+
+RunSummary Simulation::run(ResultFile* out, bool progress) {
+    World& w = world_;
+    const Settings& s = w.settings;
+    const double start = omp_get_wtime();
+    const double t_end = s.time.t_end;
+    const double every = s.output.every > 0 ? s.output.every : t_end;
+    const double eps = 1e-9 * every;
+    int next_frame = 1;
+    double last_frame_t = -1.0;
+    std::vector<double> probe_values;
+    ProgressLine line(progress, t_end);
+
+    auto record = [&](double step_wall_s, bool first) {
+        const double t0 = omp_get_wtime();
+        if (out) {
+            evaluate_probes(w, probe_values);
+            out->add_probes(w.t, probe_values);
+            if (!first) out->add_series(series_row(step_wall_s));
+            const double frame_t = std::min(next_frame * every, t_end);
+            if (first || w.t >= frame_t - eps) {
+                out->write_frame(w);
+                last_frame_t = w.t;
+                if (!first) ++next_frame;
+            }
+        }
+        w.times.output += omp_get_wtime() - t0;
+    };
+
+    std::string status = "completed";
+    try {
+        scheme_->prepare(w);
+        record(0.0, true);
+        while (w.t < t_end - eps) {
+            if (s.time.max_steps && w.step >= s.time.max_steps) {
+                status = "stopped at time.max_steps";
+                if (out && w.t != last_frame_t) out->write_frame(w);
+                break;
+            }
+            const double step_start = omp_get_wtime();
+            const double target = std::min(next_frame * every, t_end);
+            const double dt = scheme_->advance(w, target - w.t);
+            if (w.t >= target - eps) w.t = target;   // output times are hit exactly
+            dt_sum_ += dt;
+            scheme_->prepare(w);
+            record(omp_get_wtime() - step_start, false);
+            line.update(w.t, w.step);
+        }
+    } catch (const RunFailure& e) {
+        if (out) out->write_summary(summary(std::string("failed: ") + e.what(), omp_get_wtime() - start));
+        throw;
+    }
+    RunSummary result = summary(status, omp_get_wtime() - start);
+    if (out) out->write_summary(result);
+    return result;
+}
+
+}  // namespace wisp

@@ -1,0 +1,220 @@
+#pragma once
+// Weakly compressible SPH (METHOD.md section 4): Tait equation of state (Eq. 4),
+// predictor-corrector in time (Monaghan 1989), density by summation (Eq. 13) or
+// continuity (Eq. 14), laminar (Eq. 17) or artificial (Eq. 21) viscosity, P = 0 on
+// the free surface (Eq. 24), fixed dummy-particle walls (section 9).
+// The kernel, density mode and viscosity model are template parameters, chosen once
+// in scheme_dispatch.cpp, so a term that is off costs nothing per pair.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "errors.hpp"
+#include "pair_terms.hpp"
+#include "scheme.hpp"
+
+namespace wisp {
+
+template <class Kernel, DensityMode density_mode, ViscosityModel viscosity_model>
+class Wcsph final : public Scheme {
+public:
+    explicit Wcsph(const Settings& s)
+        : kernel_(s.h()), rho0_(s.physics.rho0), gamma_(s.wcsph.gamma), c_s_(s.sound_speed),
+          tait_b_(s.physics.rho0 * s.sound_speed * s.sound_speed / s.wcsph.gamma),
+          beta_rho0_(s.method.surface_beta * s.physics.rho0), nu_(s.physics.nu),
+          eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
+          gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max) {}
+
+    void prepare(World& w) override {
+        // The list must hold every pair that can come within 2h by the corrector stage:
+        // in half a step no particle moves more than dt/2 u_max, and dt <= C_t h / c_s.
+        const double dt_bound = courant_ * kernel_.h / c_s_;
+        const double skin = 1.05 * dt_bound * max_speed(w.ps) + 1e-9 * kernel_.h;
+        w.sort_and_find_neighbours(skin);
+        update_fields(w);
+    }
+
+    double advance(World& w, double dt_cap) override {
+        ParticleStore& ps = w.ps;
+        compute_forces(w);
+        const double t0 = omp_get_wtime();
+        const double dt = time_step(w, dt_cap);
+        const std::size_t n = ps.size();
+        // Predictor: phi^(n+1/2) = phi^n + dt/2 (D phi/Dt)^n.
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            ps.x_n[i] = ps.x[i], ps.z_n[i] = ps.z[i], ps.ux_n[i] = ps.ux[i], ps.uz_n[i] = ps.uz[i];
+            ps.rho_n[i] = ps.rho[i];
+            if (ps.kind[i] == fluid) {
+                ps.x[i] += 0.5 * dt * ps.ux[i];
+                ps.z[i] += 0.5 * dt * ps.uz[i];
+                ps.ux[i] += 0.5 * dt * ps.ax[i];
+                ps.uz[i] += 0.5 * dt * ps.az[i];
+            }
+            if constexpr (density_mode == DensityMode::continuity)
+                if (ps.kind[i] != dummy) ps.rho[i] += 0.5 * dt * ps.drho[i];
+        }
+        w.times.integration += omp_get_wtime() - t0;
+
+        update_fields(w);
+        compute_forces(w);
+
+        const double t1 = omp_get_wtime();
+        // Corrector: phi^(n+1) = 2 phi^(n+1/2) - phi^n = phi^n + dt (D phi/Dt)^(n+1/2);
+        // positions with the averaged velocity (Eq. 11).
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            if (ps.kind[i] == fluid) {
+                ps.ux[i] = ps.ux_n[i] + dt * ps.ax[i];
+                ps.uz[i] = ps.uz_n[i] + dt * ps.az[i];
+                ps.x[i] = ps.x_n[i] + 0.5 * dt * (ps.ux_n[i] + ps.ux[i]);
+                ps.z[i] = ps.z_n[i] + 0.5 * dt * (ps.uz_n[i] + ps.uz[i]);
+            }
+            if constexpr (density_mode == DensityMode::continuity)
+                if (ps.kind[i] != dummy) ps.rho[i] = ps.rho_n[i] + dt * ps.drho[i];
+        }
+        w.t += dt;
+        ++w.step;
+        w.last_dt = dt;
+        check_health(w);
+        w.times.integration += omp_get_wtime() - t1;
+        return dt;
+    }
+
+private:
+    // Density (Eq. 13 or the integrated one), free-surface flag (Eq. 24), pressure
+    // (Eq. 4, P = 0 on the surface), then dummies copy their wall particle.
+    void update_fields(World& w) {
+        const double t0 = omp_get_wtime();
+        ParticleStore& ps = w.ps;
+        const std::uint32_t* nbr = w.neighbours.data();
+        double* rho_sum = density_mode == DensityMode::summation ? ps.rho.data() : ps.rho_sum.data();
+        for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
+            const double xi = ps.x[i], zi = ps.z[i];
+            double sum = 0.0;
+            for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
+                const std::uint32_t j = nbr[k];
+                const double dx = xi - ps.x[j], dz = zi - ps.z[j];
+                sum += pair::density(ps.mass[j], kernel_.W(std::sqrt(dx * dx + dz * dz)));
+            }
+            rho_sum[i] = sum;
+            ps.surface[i] = sum < beta_rho0_;
+            ps.p[i] = ps.surface[i] ? 0.0 : tait_b_ * (std::pow(ps.rho[i] / rho0_, gamma_) - 1.0);
+            ps.p_rho2[i] = ps.p[i] / (ps.rho[i] * ps.rho[i]);
+        });
+        for_each_particle(w.grid, dummy, dummy, [&](std::uint32_t i) {
+            const std::uint32_t a = ps.index_of_id[ps.anchor[i]];
+            ps.rho[i] = ps.rho[a];
+            ps.p[i] = ps.p[a];
+            ps.p_rho2[i] = ps.p_rho2[a];
+        });
+        w.times.density += omp_get_wtime() - t0;
+    }
+
+    // Acceleration of fluid particles (Eqs. 15, 17 or 21, gravity) and, with
+    // continuity, D rho/Dt (Eq. 14) of fluid and wall particles.
+    void compute_forces(World& w) {
+        const double t0 = omp_get_wtime();
+        ParticleStore& ps = w.ps;
+        const std::uint32_t* nbr = w.neighbours.data();
+        const double h2 = kernel_.h * kernel_.h;
+        constexpr Kind last = density_mode == DensityMode::continuity ? wall : fluid;
+        for_each_particle(w.grid, fluid, last, [&](std::uint32_t i) {
+            const double xi = ps.x[i], zi = ps.z[i], uxi = ps.ux[i], uzi = ps.uz[i];
+            const double rhoi = ps.rho[i], pr2i = ps.p_rho2[i], mui = rhoi * nu_;
+            double ax = 0.0, az = 0.0, drho = 0.0;
+            for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
+                const std::uint32_t j = nbr[k];
+                const double dx = xi - ps.x[j], dz = zi - ps.z[j];
+                const double r2 = dx * dx + dz * dz;
+                const double F = kernel_.F(std::sqrt(r2));
+                const double mj = ps.mass[j];
+                const double dux = uxi - ps.ux[j], duz = uzi - ps.uz[j];
+                const double u_dot_r = dux * dx + duz * dz;
+                const double s = pair::pressure_gradient(mj, pr2i, ps.p_rho2[j], F);
+                ax -= s * dx;
+                az -= s * dz;
+                if constexpr (viscosity_model == ViscosityModel::laminar) {
+                    const double c = pair::laminar_viscosity(mj, mui, ps.rho[j] * nu_, rhoi, ps.rho[j], F, r2, eta2_);
+                    ax += c * dux;
+                    az += c * duz;
+                } else {
+                    const double c = pair::artificial_viscosity(mj, alpha_cs_h_, rhoi, ps.rho[j], F, u_dot_r, r2, h2);
+                    ax -= c * dx;
+                    az -= c * dz;
+                }
+                if constexpr (density_mode == DensityMode::continuity) drho += pair::continuity(mj, F, u_dot_r);
+            }
+            if (ps.kind[i] == fluid) {
+                ps.ax[i] = ax + gx_;
+                ps.az[i] = az + gz_;
+            }
+            if constexpr (density_mode == DensityMode::continuity) ps.drho[i] = drho;
+        });
+        w.times.forces += omp_get_wtime() - t0;
+    }
+
+    static double max_speed(const ParticleStore& ps) {
+        double u2 = 0.0;
+        const std::size_t n = ps.size();
+#pragma omp parallel for reduction(max : u2) schedule(static)
+        for (std::size_t i = 0; i < n; ++i) u2 = std::max(u2, ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i]);
+        return std::sqrt(u2);
+    }
+
+    // Eq. 23: dt = C_t min(h / c_s, sqrt(h / f_a), h^2 / nu_max), capped by dt_max and dt_cap.
+    double time_step(const World& w, double dt_cap) const {
+        const ParticleStore& ps = w.ps;
+        double a2 = 0.0;
+        const std::size_t n = ps.size();
+#pragma omp parallel for reduction(max : a2) schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+            if (ps.kind[i] == fluid) a2 = std::max(a2, ps.ax[i] * ps.ax[i] + ps.az[i] * ps.az[i]);
+        const double h = kernel_.h;
+        // Artificial viscosity acts like nu = alpha c_s h / 8 in 2D (Monaghan 1992).
+        const double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
+        double dt = h / c_s_;
+        if (a2 > 0) dt = std::min(dt, std::sqrt(h / std::sqrt(a2)));
+        if (nu_max > 0) dt = std::min(dt, h * h / nu_max);
+        dt *= courant_;
+        if (dt_max_ > 0) dt = std::min(dt, dt_max_);
+        // Split what is left before an output time evenly rather than end on a sliver.
+        if (dt_cap <= dt) return dt_cap;
+        if (dt_cap < 2.0 * dt) return 0.5 * dt_cap;
+        return dt;
+    }
+
+    // A diverging run stops here with the step, time and particle.
+    static void check_health(const World& w) {
+        const ParticleStore& ps = w.ps;
+        const SceneExtent& e = w.extent;
+        std::uint32_t bad = std::numeric_limits<std::uint32_t>::max();
+        const std::size_t n = ps.size();
+#pragma omp parallel for reduction(min : bad) schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            if (ps.kind[i] != fluid) continue;
+            const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]) && std::isfinite(ps.ux[i]) &&
+                                std::isfinite(ps.uz[i]) && std::isfinite(ps.p[i]);
+            const bool inside = ps.x[i] > e.xmin && ps.x[i] < e.xmax && ps.z[i] > e.zmin;
+            if (!finite || !inside) bad = std::min(bad, ps.id[i]);
+        }
+        if (bad == std::numeric_limits<std::uint32_t>::max()) return;
+        const std::uint32_t i = ps.index_of_id[bad];
+        char msg[320];
+        std::snprintf(msg, sizeof msg,
+                      "run diverged at step %ld, t = %.6g s: particle %u %s at x = %.6g m, z = %.6g m, "
+                      "u = (%.4g, %.4g) m/s, p = %.6g Pa",
+                      w.step, w.t, bad,
+                      std::isfinite(ps.x[i] + ps.z[i] + ps.ux[i] + ps.uz[i] + ps.p[i]) ? "left the tank"
+                                                                                      : "has a non-finite value",
+                      ps.x[i], ps.z[i], ps.ux[i], ps.uz[i], ps.p[i]);
+        throw RunFailure(msg);
+    }
+
+    Kernel kernel_;
+    double rho0_, gamma_, c_s_, tait_b_, beta_rho0_, nu_, eta2_, alpha_cs_h_, gx_, gz_, courant_, dt_max_;
+};
+
+}  // namespace wisp

@@ -1,0 +1,23 @@
+#include "world.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+
+namespace wisp {
+
+World::World(const Settings& s) : settings(s) {
+    extent = build_scene(settings, ps);
+    fluid_count = static_cast<std::size_t>(std::count(ps.kind.begin(), ps.kind.end(), fluid));
+    grid.configure(extent.xmin, extent.zmin, extent.xmax, extent.zmax, 2.0 * settings.h());
+}
+
+void World::sort_and_find_neighbours(double skin) {
+    const double t0 = omp_get_wtime();
+    grid.sort(ps, order);
+    reorder(ps, order, reorder_buffers);
+    neighbours.build(ps, grid, 2.0 * settings.h() + skin);
+    times.neighbours += omp_get_wtime() - t0;
+}
+
+}  // namespace wisp

@@ -1,0 +1,44 @@
+#pragma once
+// Everything a scheme advances: the particles, their cell grid and neighbour list,
+// the clock, and where the step's time went.
+#include <cstdint>
+#include <vector>
+
+#include "cell_grid.hpp"
+#include "neighbour_list.hpp"
+#include "particle_store.hpp"
+#include "scene_setup.hpp"
+#include "settings.hpp"
+
+namespace wisp {
+
+// Seconds spent in each phase, summed over the run (DESIGN.md /summary).
+struct PhaseTimes {
+    double neighbours = 0;    // cell sort, reorder, neighbour list
+    double density = 0;       // density, equation of state, free surface, dummies
+    double forces = 0;        // acceleration and continuity passes
+    double integration = 0;   // predictor, corrector, dt, health check
+    double output = 0;        // probes, series, frames
+};
+
+struct World {
+    Settings settings;
+    ParticleStore ps;
+    SceneExtent extent{};
+    CellGrid grid;
+    NeighbourList neighbours;
+    ReorderBuffers reorder_buffers;
+    std::vector<std::uint32_t> order;
+    PhaseTimes times;
+    double t = 0.0;
+    long step = 0;
+    double last_dt = 0.0;
+    std::size_t fluid_count = 0;
+
+    explicit World(const Settings& s);
+
+    // Cell sort, reorder of every state field, and a neighbour list of radius 2h + skin.
+    void sort_and_find_neighbours(double skin);
+};
+
+}  // namespace wisp
