@@ -1,0 +1,142 @@
+// Case files: defaults, overrides, and one clear error per kind of bad input, naming
+// the file and the key (DESIGN.md "Case files"; DEVELOPERS.md "Bad input").
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "errors.hpp"
+#include "scheme.hpp"
+#include "test_support.hpp"
+
+using namespace wisp;
+
+namespace {
+// The error message of loading `name` with `overrides`, or "" if it loads.
+std::string error_of(const std::vector<std::string>& overrides, const std::string& name = "dambreak_wet.toml") {
+    try {
+        const Settings s = test::load(name, overrides);
+        make_scheme(s);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+std::string write_temp(const std::string& text) {
+    const auto path = std::filesystem::temp_directory_path() / "wisp_test_case.toml";
+    std::ofstream(path) << text;
+    return path.string();
+}
+}  // namespace
+
+TEST_CASE("every shipped case file loads, and its resolved settings load back to the same") {
+    for (const char* name : {"dambreak_wet.toml", "dambreak_box.toml", "dambreak_dry.toml", "hydrostatic.toml"}) {
+        CAPTURE(name);
+        const Settings s = test::load(name);
+        const std::string resolved = settings_to_toml(s);
+        const Settings again = load_case(write_temp(resolved));
+        CHECK(settings_to_toml(again) == resolved);
+    }
+}
+
+TEST_CASE("case A: the paper's numbers") {
+    const Settings s = test::load("dambreak_wet.toml");
+    CHECK(s.h() == doctest::Approx(0.006));
+    CHECK(s.sound_speed == doctest::Approx(10.0 * std::sqrt(2.0 * 9.81 * 0.25)));
+    CHECK(s.dummy_layers == 3);   // 2h = 2.4 dr0 behind the wall line
+    CHECK(s.probes.size() == 2);
+}
+
+TEST_CASE("--set overrides any key, with or without quotes") {
+    const Settings s = test::load("dambreak_wet.toml", {"method.density=continuity", "time.t_end=0.5",
+                                                         "viscosity.model=\"laminar\"", "wcsph.c_s=30"});
+    CHECK(s.method.density == DensityMode::continuity);
+    CHECK(s.time.t_end == 0.5);
+    CHECK(s.viscosity.model == ViscosityModel::laminar);
+    CHECK(s.sound_speed == 30.0);
+}
+
+TEST_CASE("bad input names the file, the key and what was expected") {
+    auto has = [](const std::string& msg, const std::string& part) {
+        CAPTURE(msg);
+        CHECK(msg.find(part) != std::string::npos);
+    };
+    const std::string file = "dambreak_wet.toml";
+    std::string e = error_of({"method.h_factr=1.2"});
+    has(e, file), has(e, "method.h_factr"), has(e, "unknown key");
+    e = error_of({"domain.dr0=0"});
+    has(e, "domain.dr0"), has(e, "> 0");
+    e = error_of({"domain.dr0=-0.01"});
+    has(e, "domain.dr0");
+    e = error_of({"method.h_factor=0.9"});
+    has(e, "method.h_factor"), has(e, ">= 1");
+    e = error_of({"method.h_factor=\"big\""});
+    has(e, "method.h_factor"), has(e, "expected a number"), has(e, "\"big\"");
+    e = error_of({"domain.fluid=[[0.0, 0.0, 1.0, 0.25]]"});
+    has(e, "domain.fluid[0]"), has(e, "outside the tank");
+    e = error_of({"method.scheme=sph"});
+    has(e, "method.scheme"), has(e, "\"wcsph\""), has(e, "\"sph\"");
+    e = error_of({"method.kernel=gauss"});
+    has(e, "method.kernel"), has(e, "\"cubic\", \"wendland\"");
+    e = error_of({"time.t_end=-1"});
+    has(e, "time.t_end");
+    e = error_of({"output.fields=[\"x\", \"q\"]"});
+    has(e, "output.fields"), has(e, "\"q\"");
+    e = error_of({"output.fields=[\"p\"]"});
+    has(e, "must include");
+    e = error_of({"domain.initial_pressure=hydrostatic"});
+    has(e, "domain.initial_pressure"), has(e, "continuity");
+    e = error_of({"boundary.layers=-1"});
+    has(e, "boundary.layers");
+    e = error_of({"time.t_end"});
+    has(e, "KEY=VALUE");
+    CHECK(error_of({}, "no_such_case.toml").find("no such case file") != std::string::npos);
+}
+
+TEST_CASE("a malformed file gives its line; a missing required key is named") {
+    std::string path = write_temp("[domain]\ntank = [0.4, 0.4\n");
+    try {
+        load_case(path);
+        FAIL("expected an error");
+    } catch (const InputError& e) {
+        CHECK(std::string(e.what()).find(path + ":2") != std::string::npos);
+    }
+    path = write_temp("[domain]\ntank = [0.4, 0.4]\nfluid = [[0, 0, 0.1, 0.1]]\n[time]\nt_end = 1.0\n");
+    try {
+        load_case(path);
+        FAIL("expected an error");
+    } catch (const InputError& e) {
+        CHECK(std::string(e.what()).find("domain.dr0") != std::string::npos);
+    }
+}
+
+TEST_CASE("probes: bad kinds, positions and duplicates are refused") {
+    const std::string base = "[domain]\ntank = [0.4, 0.4]\nfluid = [[0, 0, 0.1, 0.1]]\ndr0 = 0.01\n[time]\nt_end = 1.0\n";
+    auto err = [&](const std::string& probes) {
+        try {
+            load_case(write_temp(base + probes));
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    CHECK(err("[[probes]]\nname = \"a\"\nkind = \"pressure\"\nposition = [0.1, 0.0]\n").empty());
+    CHECK(err("[[probes]]\nname = \"a\"\nkind = \"speed\"\n").find("probes[0].kind") != std::string::npos);
+    CHECK(err("[[probes]]\nname = \"a\"\nkind = \"pressure\"\n").find("probes[0].position") != std::string::npos);
+    CHECK(err("[[probes]]\nname = \"a\"\nkind = \"pressure\"\nposition = [0.9, 0.0]\n").find("outside the tank") != std::string::npos);
+    CHECK(err("[[probes]]\nname = \"a\"\nkind = \"front\"\n[[probes]]\nname = \"a\"\nkind = \"front\"\n").find("duplicate") != std::string::npos);
+    CHECK(err("[[probes]]\nname = \"a\"\nkind = \"front\"\ncolour = 1\n").find("probes[0].colour") != std::string::npos);
+}
+
+TEST_CASE("features of later issues are refused as not implemented yet") {
+    for (const auto& o : std::vector<std::string>{"method.scheme=isph", "boundary.treatment=repulsive", "boundary.treatment=mirror",
+                                                  "corrections.kernel_gradient=true", "corrections.tensile=true",
+                                                  "viscosity.surface=true", "viscosity.turbulence=smagorinsky", "isph.tol=0.01"}) {
+        CAPTURE(o);
+        CHECK(error_of({o}).find("not implemented yet") != std::string::npos);
+    }
+    // Their off values are accepted.
+    CHECK(error_of({"corrections.kernel_gradient=false", "viscosity.turbulence=none"}).empty());
+}

@@ -1,0 +1,105 @@
+// The production neighbour machinery against brute force (STYLE.md, after SWIFT's
+// test27cells), and the reorder's promise that every state field follows its particle.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "kernel_cubic.hpp"
+#include "test_support.hpp"
+#include "world.hpp"
+
+using namespace wisp;
+
+namespace {
+// 2,000 fluid particles at uniformly random places in the tank, walls as built.
+World random_box() {
+    World w(test::load("hydrostatic.toml", {"domain.tank=[0.4, 0.4]", "domain.fluid=[[0.0, 0.0, 0.4, 0.2]]",
+                                            "domain.dr0=0.004"}));
+    REQUIRE(w.fluid_count == 5000);
+    std::mt19937_64 rng(42);
+    std::uniform_real_distribution<double> ux(0.0, 0.4), uz(0.0, 0.4);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < w.ps.size(); ++i)
+        if (w.ps.kind[i] == fluid) {
+            w.ps.x[i] = ux(rng);
+            w.ps.z[i] = uz(rng);
+            w.ps.ux[i] = ux(rng) - 0.2;
+            if (++kept > 2000) w.ps.kind[i] = dummy;   // only 2,000 stay fluid; the rest do nothing
+        }
+    return w;
+}
+}  // namespace
+
+TEST_CASE("neighbour-list sums equal an all-pairs loop on 2,000 random particles (relative 1e-12)") {
+    World w = random_box();
+    w.sort_and_find_neighbours(0.1 * w.settings.h());
+    const ParticleStore& ps = w.ps;
+    const CubicSpline k(w.settings.h());
+    std::size_t checked = 0;
+    double max_rel = 0.0;
+    for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
+        double rho_list = 0, gx_list = 0, div_list = 0;
+        for (std::uint32_t e = w.neighbours.begin(i); e < w.neighbours.end(i); ++e) {
+            const std::uint32_t j = w.neighbours.data()[e];
+            const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j], r = std::hypot(dx, dz);
+            rho_list += ps.mass[j] * k.W(r);
+            gx_list += ps.mass[j] * k.F(r) * dx;
+            div_list += ps.mass[j] * k.F(r) * (ps.ux[i] - ps.ux[j]) * dx;
+        }
+        double rho_all = 0, gx_all = 0, div_all = 0;
+        for (std::size_t j = 0; j < ps.size(); ++j) {
+            const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j], r = std::hypot(dx, dz);
+            rho_all += ps.mass[j] * k.W(r);
+            gx_all += ps.mass[j] * k.F(r) * dx;
+            div_all += ps.mass[j] * k.F(r) * (ps.ux[i] - ps.ux[j]) * dx;
+        }
+        const double scale_g = std::fabs(gx_all) + 1e-6 * std::fabs(rho_all) / w.settings.h();
+        max_rel = std::max({max_rel, std::fabs(rho_list - rho_all) / rho_all, std::fabs(gx_list - gx_all) / scale_g,
+                            std::fabs(div_list - div_all) / (std::fabs(div_all) + 1e-300)});
+#pragma omp atomic
+        ++checked;
+    });
+    const auto walls = std::count(ps.kind.begin(), ps.kind.end(), wall);
+    CHECK(checked == 2000 + static_cast<std::size_t>(walls));
+    CHECK(max_rel < 1e-12);
+}
+
+TEST_CASE("the reorder keeps every state field of every particle, checked by id") {
+    World w = random_box();
+    ParticleStore& ps = w.ps;
+    // Give every field of every particle a value of its own, then remember it by id.
+    int field_index = 0;
+    std::vector<std::vector<double>> by_id;
+    ps.for_each_state_field([&](auto& field) {
+        ++field_index;
+        if (static_cast<void*>(&field) != static_cast<void*>(&ps.id) && static_cast<void*>(&field) != static_cast<void*>(&ps.kind) &&
+            static_cast<void*>(&field) != static_cast<void*>(&ps.x) && static_cast<void*>(&field) != static_cast<void*>(&ps.z))
+            for (std::size_t i = 0; i < field.size(); ++i)
+                field[i] = static_cast<typename std::decay_t<decltype(field)>::value_type>((ps.id[i] * 7 + field_index) % 251);
+    });
+    ps.for_each_state_field([&](auto& field) {
+        std::vector<double> copy(field.size());
+        for (std::size_t i = 0; i < field.size(); ++i) copy[ps.id[i]] = static_cast<double>(field[i]);
+        by_id.push_back(copy);
+    });
+    w.sort_and_find_neighbours(0.0);
+    std::size_t k = 0, mismatches = 0;
+    ps.for_each_state_field([&](auto& field) {
+        for (std::size_t i = 0; i < field.size(); ++i) mismatches += static_cast<double>(field[i]) != by_id[k][ps.id[i]];
+        ++k;
+    });
+    CHECK(k == by_id.size());
+    CHECK(mismatches == 0);
+    // The order really changed, and index_of_id is its inverse.
+    bool moved = false;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        moved |= ps.id[i] != i;
+        CHECK(ps.index_of_id[ps.id[i]] == i);
+    }
+    CHECK(moved);
+    // Sorted by (cell, kind): cells never decrease along the arrays.
+    for (std::size_t i = 1; i < ps.size(); ++i)
+        CHECK(w.grid.cell_of(ps.x[i - 1], ps.z[i - 1]) * 3 + ps.kind[i - 1] <= w.grid.cell_of(ps.x[i], ps.z[i]) * 3 + ps.kind[i]);
+}
