@@ -4,6 +4,8 @@
 #include "case_file.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -371,54 +373,65 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     return s;
 }
 
+
 namespace {
-template <class Enum>
-std::string name_of(Enum e, const std::vector<std::pair<std::string, Enum>>& names) {
-    for (const auto& [n, v] : names)
-        if (v == e) return n;
-    return "?";
+// Shortest text that reads back as the same double.
+std::string num(double v) {
+    char buf[32];
+    const auto res = std::to_chars(buf, buf + sizeof buf, v);
+    std::string out(buf, res.ptr);
+    if (out.find_first_of(".eEn") == std::string::npos) out += ".0";
+    return out;
+}
+// A TOML basic string: double quotes, with backslash, quote and control characters escaped.
+std::string str(const std::string& v) {
+    std::string out = "\"";
+    for (const char c : v) {
+        if (c == '"' || c == '\\') out += '\\', out += c;
+        else if (c == '\n') out += "\\n";
+        else if (static_cast<unsigned char>(c) < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", c);
+            out += buf;
+        } else out += c;
+    }
+    return out + "\"";
 }
 }  // namespace
 
 std::string settings_to_toml(const Settings& s) {
-    toml::array fluid;
-    for (const Rect& f : s.domain.fluid) fluid.push_back(toml::array{f.x0, f.z0, f.width, f.height});
-    toml::array fields;
-    for (const auto& f : s.output.fields) fields.push_back(f);
-    toml::array probes;
-    for (const ProbeSpec& p : s.probes) {
-        toml::table t{{"name", p.name}};
-        if (p.kind == ProbeKind::pressure) t.insert("kind", "pressure"), t.insert("position", toml::array{p.x, p.z});
-        if (p.kind == ProbeKind::height) t.insert("kind", "height"), t.insert("position", toml::array{p.x});
-        if (p.kind == ProbeKind::front) t.insert("kind", "front");
-        probes.push_back(t);
-    }
-    toml::table root{
-        {"case", toml::table{{"name", s.case_info.name}, {"description", s.case_info.description}}},
-        {"domain", toml::table{{"tank", toml::array{s.domain.tank_length, s.domain.tank_height}},
-                               {"fluid", fluid}, {"dr0", s.domain.dr0},
-                               {"initial_pressure", s.domain.hydrostatic_start ? "hydrostatic" : "zero"}}},
-        {"physics", toml::table{{"rho0", s.physics.rho0}, {"nu", s.physics.nu},
-                                {"gravity", toml::array{s.physics.gx, s.physics.gz}}}},
-        {"method", toml::table{{"scheme", name_of(s.method.scheme, {{"wcsph", SchemeKind::wcsph}, {"isph", SchemeKind::isph}})},
-                               {"kernel", name_of(s.method.kernel, {{"cubic", KernelKind::cubic}, {"wendland", KernelKind::wendland}})},
-                               {"h_factor", s.method.h_factor},
-                               {"density", name_of(s.method.density, {{"summation", DensityMode::summation},
-                                                                      {"continuity", DensityMode::continuity}})},
-                               {"surface_beta", s.method.surface_beta}}},
-        {"viscosity", toml::table{{"model", name_of(s.viscosity.model, {{"laminar", ViscosityModel::laminar},
-                                                                        {"artificial", ViscosityModel::artificial}})},
-                                  {"alpha", s.viscosity.alpha}}},
-        {"boundary", toml::table{{"treatment", "dummy"}, {"layers", s.dummy_layers}}},
-        {"wcsph", toml::table{{"c_s", s.sound_speed}, {"c_factor", s.wcsph.c_factor}, {"u_ref", s.wcsph.u_ref},
-                              {"gamma", s.wcsph.gamma}}},
-        {"time", toml::table{{"t_end", s.time.t_end}, {"courant", s.time.courant}, {"dt_max", s.time.dt_max},
-                             {"max_steps", s.time.max_steps}}},
-        {"output", toml::table{{"file", s.output.file}, {"every", s.output.every}, {"fields", fields}}},
-    };
-    if (!probes.empty()) root.insert("probes", probes);
     std::ostringstream os;
-    os << root << "\n";
+    const char* scheme = s.method.scheme == SchemeKind::wcsph ? "wcsph" : "isph";
+    const char* kernel = s.method.kernel == KernelKind::cubic ? "cubic" : "wendland";
+    const char* density = s.method.density == DensityMode::summation ? "summation" : "continuity";
+    const char* viscosity = s.viscosity.model == ViscosityModel::laminar ? "laminar" : "artificial";
+    os << "[case]\nname = " << str(s.case_info.name) << "\ndescription = " << str(s.case_info.description) << "\n\n";
+    os << "[domain]\ntank = [" << num(s.domain.tank_length) << ", " << num(s.domain.tank_height) << "]\nfluid = [";
+    for (std::size_t k = 0; k < s.domain.fluid.size(); ++k) {
+        const Rect& f = s.domain.fluid[k];
+        os << (k ? ", " : "") << "[" << num(f.x0) << ", " << num(f.z0) << ", " << num(f.width) << ", " << num(f.height) << "]";
+    }
+    os << "]\ndr0 = " << num(s.domain.dr0) << "\ninitial_pressure = \"" << (s.domain.hydrostatic_start ? "hydrostatic" : "zero")
+       << "\"\n\n";
+    os << "[physics]\nrho0 = " << num(s.physics.rho0) << "\nnu = " << num(s.physics.nu) << "\ngravity = ["
+       << num(s.physics.gx) << ", " << num(s.physics.gz) << "]\n\n";
+    os << "[method]\nscheme = \"" << scheme << "\"\nkernel = \"" << kernel << "\"\nh_factor = " << num(s.method.h_factor)
+       << "\ndensity = \"" << density << "\"\nsurface_beta = " << num(s.method.surface_beta) << "\n\n";
+    os << "[viscosity]\nmodel = \"" << viscosity << "\"\nalpha = " << num(s.viscosity.alpha) << "\n\n";
+    os << "[boundary]\ntreatment = \"dummy\"\nlayers = " << s.dummy_layers << "\n\n";
+    os << "[wcsph]\nc_s = " << num(s.sound_speed) << "\nc_factor = " << num(s.wcsph.c_factor) << "\nu_ref = "
+       << num(s.wcsph.u_ref) << "\ngamma = " << num(s.wcsph.gamma) << "\n\n";
+    os << "[time]\nt_end = " << num(s.time.t_end) << "\ncourant = " << num(s.time.courant) << "\ndt_max = "
+       << num(s.time.dt_max) << "\nmax_steps = " << s.time.max_steps << "\n\n";
+    os << "[output]\nfile = " << str(s.output.file) << "\nevery = " << num(s.output.every) << "\nfields = [";
+    for (std::size_t k = 0; k < s.output.fields.size(); ++k) os << (k ? ", " : "") << str(s.output.fields[k]);
+    os << "]\n";
+    for (const ProbeSpec& p : s.probes) {
+        os << "\n[[probes]]\nname = " << str(p.name) << "\n";
+        if (p.kind == ProbeKind::pressure) os << "kind = \"pressure\"\nposition = [" << num(p.x) << ", " << num(p.z) << "]\n";
+        if (p.kind == ProbeKind::height) os << "kind = \"height\"\nposition = [" << num(p.x) << "]\n";
+        if (p.kind == ProbeKind::front) os << "kind = \"front\"\n";
+    }
     return os.str();
 }
 

@@ -69,7 +69,7 @@ RunSummary Simulation::summary(const std::string& status, double wall_s) const {
     s.wall_s = wall_s;
     s.t = world_.t;
     s.steps = world_.step;
-    s.mean_dt = world_.step ? dt_sum_ / world_.step : 0.0;
+    s.mean_dt = world_.step ? world_.t / world_.step : 0.0;
     s.particles = world_.fluid_count;
     s.boundary_particles = world_.ps.size() - world_.fluid_count;
     s.times = world_.times;
@@ -90,15 +90,15 @@ RunSummary Simulation::run(ResultFile* out, bool progress) {
 
     auto record = [&](double step_wall_s, bool first) {
         const double t0 = omp_get_wtime();
+        const bool frame_due = first || w.t >= std::min(next_frame * every, t_end) - eps;
+        if (frame_due && !first) ++next_frame;
         if (out) {
             evaluate_probes(w, probe_values);
             out->add_probes(w.t, probe_values);
             if (!first) out->add_series(series_row(step_wall_s));
-            const double frame_t = std::min(next_frame * every, t_end);
-            if (first || w.t >= frame_t - eps) {
+            if (frame_due) {
                 out->write_frame(w);
                 last_frame_t = w.t;
-                if (!first) ++next_frame;
             }
         }
         w.times.output += omp_get_wtime() - t0;
@@ -116,9 +116,8 @@ RunSummary Simulation::run(ResultFile* out, bool progress) {
             }
             const double step_start = omp_get_wtime();
             const double target = std::min(next_frame * every, t_end);
-            const double dt = scheme_->advance(w, target - w.t);
+            scheme_->advance(w, target - w.t);
             if (w.t >= target - eps) w.t = target;   // output times are hit exactly
-            dt_sum_ += dt;
             scheme_->prepare(w);
             record(omp_get_wtime() - step_start, false);
             line.update(w.t, w.step);

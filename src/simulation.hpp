@@ -26,7 +26,6 @@ private:
 
     World world_;
     std::unique_ptr<Scheme> scheme_;
-    double dt_sum_ = 0.0;
 };
 
 }  // namespace wisp

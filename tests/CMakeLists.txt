@@ -1,6 +1,6 @@
 # Each file is one doctest executable, registered with CTest.
 set(WISP_TESTS test_kernels test_operators test_neighbours test_threads test_case_file
-               )
+               test_output test_hydrostatic test_dambreak_dry)
 foreach(name ${WISP_TESTS})
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${DOCTEST_INCLUDE_DIR})
@@ -11,6 +11,6 @@ endforeach()
 set_tests_properties(test_threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
 
 # The command line as users meet it: exit codes, messages, files written or not.
-#add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR})
 # The Python reader and the plotting script on a short run (Debian's python3).
-#add_test(NAME python_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR})
+add_test(NAME python_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR})

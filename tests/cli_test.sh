@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# The command line as a user meets it: exit codes 0/1/2, one-line errors that name
+# file and key, no result file on bad input, frames kept on a failed run.
+set -u
+wisp=$1
+src=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+cd "$dir"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+expect() {   # expect STATUS PATTERN-IN-OUTPUT -- ARGS...
+    local want=$1 pattern=$2; shift 3
+    "$wisp" "$@" >out.txt 2>err.txt
+    local got=$?
+    [ "$got" -eq "$want" ] || fail "wisp $* exited $got, expected $want: $(cat err.txt)"
+    grep -q -- "$pattern" out.txt err.txt || fail "wisp $*: output lacks '$pattern': $(cat out.txt err.txt)"
+}
+
+expect 0 "usage:" -- --help
+expect 0 "wisp 0" -- --version
+expect 2 "no command" --
+expect 2 "unknown command" -- frobnicate x
+expect 2 "no such case file" -- run nowhere.toml
+expect 2 "dambreak_wet.toml: key 'method.h_factr': unknown key" -- run "$src/cases/dambreak_wet.toml" --set method.h_factr=1 --out bad.h5
+expect 2 "key 'domain.dr0'" -- run "$src/cases/dambreak_wet.toml" --set domain.dr0=0 --out bad.h5
+expect 2 "key 'method.h_factor'" -- run "$src/cases/dambreak_wet.toml" --set method.h_factor=0.5 --out bad.h5
+expect 2 "outside the tank" -- run "$src/cases/dambreak_wet.toml" --set "domain.fluid=[[0.0, 0.0, 2.0, 0.2]]" --out bad.h5
+expect 2 "expected one of" -- run "$src/cases/dambreak_wet.toml" --set method.scheme=pcisph --out bad.h5
+expect 2 "not implemented yet" -- run "$src/cases/dambreak_wet.toml" --set method.scheme=isph --out bad.h5
+expect 2 "not implemented yet" -- run "$src/cases/dambreak_wet.toml" --set boundary.treatment=mirror --out bad.h5
+expect 2 "threads" -- run "$src/cases/dambreak_wet.toml" --threads zero --out bad.h5
+expect 2 "unknown option" -- run "$src/cases/dambreak_wet.toml" --fast
+[ -e bad.h5 ] && fail "a result file was written for bad input"
+[ "$(wc -l < err.txt)" -eq 1 ] || fail "a bad-input error should be one line: $(cat err.txt)"
+
+expect 0 "scheme = \"wcsph\"" -- check "$src/cases/dambreak_wet.toml" --set method.density=continuity
+grep -q 'density = "continuity"' out.txt || fail "check does not print the resolved override"
+
+expect 0 "wisp: scheme=wcsph particles=820 steps=" -- run "$src/cases/dambreak_wet.toml" --set domain.dr0=0.01 --set time.t_end=0.01 --out ok/run.h5 --threads 2 --quiet
+[ -s ok/run.h5 ] && [ -s ok/run.xdmf ] || fail "run did not write its HDF5 and XDMF"
+expect 0 "frames:      2" -- info ok/run.h5
+expect 0 "floor_x0.4" -- info ok/run.h5
+expect 2 "not an HDF5 file" -- info "$src/cases/dambreak_wet.toml"
+
+# A run that diverges: exit 1, the step, time and particle named, frames kept.
+expect 1 "run diverged at step" -- run "$src/cases/hydrostatic.toml" --set wcsph.c_s=0.3 --set output.every=0.02 \
+    --set method.density=summation --set domain.initial_pressure=zero --out failed.h5 --quiet
+grep -q "frames written before it are kept" err.txt || fail "failed run does not say that its frames are kept"
+expect 0 "summary:     failed: run diverged" -- info failed.h5
+
+[ "$failures" -eq 0 ] && echo "cli: all checks passed"
+exit "$failures"

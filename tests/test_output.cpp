@@ -1,0 +1,129 @@
+// The result file's layout (DESIGN.md "Result files"), read back through the HDF5 C API.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include <hdf5.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "errors.hpp"
+#include "simulation.hpp"
+#include "test_support.hpp"
+
+using namespace wisp;
+
+namespace {
+template <class T>
+std::vector<T> read(hid_t file, const std::string& path, hid_t type) {
+    const hid_t d = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+    REQUIRE(d >= 0);
+    const hid_t space = H5Dget_space(d);
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(space, &n, nullptr);
+    std::vector<T> out(n);
+    if (n) H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
+    H5Sclose(space);
+    H5Dclose(d);
+    return out;
+}
+
+double attr(hid_t obj, const char* name) {
+    double v = 0;
+    const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
+    REQUIRE(a >= 0);
+    H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+    H5Aclose(a);
+    return v;
+}
+}  // namespace
+
+TEST_CASE("a short dam break writes frames, series, probes and summary as DESIGN.md lays them out") {
+    const std::string path = (std::filesystem::temp_directory_path() / "wisp_test_output.h5").string();
+    const Settings s = test::load("dambreak_wet.toml", {"domain.dr0=0.01", "time.t_end=0.02", "output.every=0.01"});
+    Simulation sim(s);
+    long steps = 0;
+    {
+        ResultFile out(path, sim.world(), "wcsph", settings_to_toml(s));
+        const RunSummary r = sim.run(&out, false);
+        steps = r.steps;
+        CHECK(r.status == "completed");
+        CHECK(out.frames() == 3);
+        CHECK(r.t == 0.02);
+    }
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    REQUIRE(f >= 0);
+    for (const char* a : {"wisp_version", "scheme", "case_toml", "created"}) CHECK(H5Aexists(f, a) > 0);
+    // Frames hit the output times exactly, particles in id order.
+    const char* frames[] = {"000000", "000001", "000002"};
+    const double times[] = {0.0, 0.01, 0.02};
+    for (int k = 0; k < 3; ++k) {
+        const hid_t g = H5Gopen2(f, (std::string("frames/") + frames[k]).c_str(), H5P_DEFAULT);
+        REQUIRE(g >= 0);
+        CHECK(attr(g, "t") == times[k]);
+        H5Gclose(g);
+        const auto id = read<std::uint32_t>(f, std::string("frames/") + frames[k] + "/id", H5T_NATIVE_UINT32);
+        REQUIRE(id.size() == sim.world().ps.size());
+        for (std::size_t i = 0; i < id.size(); ++i) CHECK(id[i] == i);
+        const auto kind = read<std::uint8_t>(f, std::string("frames/") + frames[k] + "/kind", H5T_NATIVE_UINT8);
+        CHECK(std::count(kind.begin(), kind.end(), 0) == 820);   // case A at dr0 = 0.01: the paper's 820
+        for (const char* field : {"x", "z", "ux", "uz", "rho", "p", "surface"})
+            CHECK(read<double>(f, std::string("frames/") + frames[k] + "/" + field, H5T_NATIVE_DOUBLE).size() == id.size());
+    }
+    // One series row per step, one probe value per step and one at the start.
+    for (const char* col : {"t", "dt", "mean_density_error", "max_speed", "kinetic_energy", "ppe_iterations", "ppe_residual", "step_wall_s"})
+        CHECK(read<double>(f, std::string("series/") + col, H5T_NATIVE_DOUBLE).size() == static_cast<std::size_t>(steps));
+    const auto t = read<double>(f, "series/t", H5T_NATIVE_DOUBLE);
+    const auto dt = read<double>(f, "series/dt", H5T_NATIVE_DOUBLE);
+    double sum = 0;
+    for (double d : dt) sum += d;
+    CHECK(sum == doctest::Approx(0.02).epsilon(1e-9));
+    CHECK(t.back() == 0.02);
+    CHECK(read<double>(f, "probes/floor_x0.4/value", H5T_NATIVE_DOUBLE).size() == static_cast<std::size_t>(steps + 1));
+    const auto front = read<double>(f, "probes/front/value", H5T_NATIVE_DOUBLE);
+    CHECK(front.front() == doctest::Approx(0.875));   // the bed's last particle, x = 0.88 - dr0/2
+    const hid_t summary = H5Gopen2(f, "summary", H5P_DEFAULT);
+    for (const char* a : {"wall_s", "steps", "particles", "mean_dt", "neighbours", "forces", "ppe_assemble", "ppe_solve", "output"})
+        CHECK(H5Aexists(summary, a) > 0);
+    CHECK(attr(summary, "steps") == steps);
+    H5Gclose(summary);
+    H5Fclose(f);
+    // The XDMF sidecar names every frame.
+    std::ifstream xdmf(std::filesystem::path(path).replace_extension(".xdmf"));
+    std::stringstream text;
+    text << xdmf.rdbuf();
+    CHECK(text.str().find("wisp_test_output.h5:/frames/000002/p") != std::string::npos);
+}
+
+TEST_CASE("a diverging run stops with step, time and particle, and keeps the frames written before it") {
+    const std::string path = (std::filesystem::temp_directory_path() / "wisp_test_diverge.h5").string();
+    // A sound speed far too low for the column: the water falls through the floor.
+    const Settings s = test::load("hydrostatic.toml", {"wcsph.c_s=0.3", "output.every=0.02", "method.density=summation",
+                                                       "domain.initial_pressure=zero"});
+    Simulation sim(s);
+    int frames = 0;
+    {
+        ResultFile out(path, sim.world(), "wcsph", settings_to_toml(s));
+        try {
+            sim.run(&out, false);
+            FAIL("the run should have diverged");
+        } catch (const RunFailure& e) {
+            const std::string msg = e.what();
+            CHECK(msg.find("at step") != std::string::npos);
+            CHECK(msg.find("t = ") != std::string::npos);
+            CHECK(msg.find("particle") != std::string::npos);
+        }
+        frames = out.frames();
+    }
+    CHECK(frames >= 2);
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    REQUIRE(f >= 0);
+    H5G_info_t info;
+    const hid_t g = H5Gopen2(f, "frames", H5P_DEFAULT);
+    H5Gget_info(g, &info);
+    CHECK(static_cast<int>(info.nlinks) == frames);
+    H5Gclose(g);
+    CHECK(H5Lexists(f, "summary", H5P_DEFAULT) > 0);
+    H5Fclose(f);
+}
