@@ -1,6 +1,7 @@
 #pragma once
 // Cubic B-spline kernel of Monaghan (1992), 2D: METHOD.md section 2.
 // sigma = 10 / (7 pi h^2); support radius 2h.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -19,20 +20,29 @@ struct CubicSpline {
     // W(r). Branch-free so that loops over neighbours vectorise.
     double W(double r) const {
         const double q = r * inv_h;
-        const double t2 = std::fmax(2.0 - q, 0.0);
-        const double t1 = std::fmax(1.0 - q, 0.0);
+        const double t2 = std::max(2.0 - q, 0.0);
+        const double t1 = std::max(1.0 - q, 0.0);
         return sigma * 0.25 * (t2 * t2 * t2 - 4.0 * t1 * t1 * t1);
     }
 
-    // F(r) = (1/r) dW/dr, so that grad_i W_ij = F(r) r_ij. Finite at r = 0,
-    // which lets the self pair contribute exactly zero without a branch.
+    // F(r) = (1/r) dW/dr, so that grad_i W_ij = F(r) r_ij. Branch-free:
+    // dW/dq = sigma (3 t1^2 - 0.75 t2^2) with t1 = max(1 - q, 0), t2 = max(2 - q, 0).
+    // At r = 0 the numerator is exactly 0, so the self pair contributes exactly zero;
+    // for q -> 0 the cancellation costs about 1e-16 / q in relative accuracy of F,
+    // which F r_ij (proportional to q) turns into an absolute error below 1e-15 h.
     double F(double r) const {
+        double W_unused, F_value;
+        W_and_F(r, W_unused, F_value);
+        return F_value;
+    }
+
+    // Both at once, sharing q, t1 and t2 (the density pass needs both).
+    void W_and_F(double r, double& W_value, double& F_value) const {
         const double q = r * inv_h;
-        const double s = sigma * inv_h * inv_h;
-        const double inner = s * (-3.0 + 2.25 * q);                 // 0 <= q < 1
-        const double t2 = 2.0 - q;
-        const double outer = -0.75 * s * t2 * t2 / std::fmax(q, 1.0); // 1 <= q < 2
-        return q < 1.0 ? inner : (q < 2.0 ? outer : 0.0);
+        const double t2 = std::max(2.0 - q, 0.0);
+        const double t1 = std::max(1.0 - q, 0.0);
+        W_value = sigma * 0.25 * (t2 * t2 * t2 - 4.0 * t1 * t1 * t1);
+        F_value = sigma * inv_h * inv_h * (3.0 * t1 * t1 - 0.75 * t2 * t2) / std::max(q, 1e-300);
     }
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 // Wendland C2 kernel, 2D (Dehnen & Aly 2012): METHOD.md section 2.
 // W = 7 / (4 pi h^2) (1 - q/2)^4 (2q + 1), 0 <= q <= 2.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -18,7 +19,7 @@ struct WendlandC2 {
 
     double W(double r) const {
         const double q = r * inv_h;
-        const double t = std::fmax(1.0 - 0.5 * q, 0.0);
+        const double t = std::max(1.0 - 0.5 * q, 0.0);
         const double t2 = t * t;
         return sigma * t2 * t2 * (2.0 * q + 1.0);
     }
@@ -26,8 +27,16 @@ struct WendlandC2 {
     // F(r) = (1/r) dW/dr = -5 sigma / h^2 (1 - q/2)^3; finite at r = 0.
     double F(double r) const {
         const double q = r * inv_h;
-        const double t = std::fmax(1.0 - 0.5 * q, 0.0);
+        const double t = std::max(1.0 - 0.5 * q, 0.0);
         return -5.0 * sigma * inv_h * inv_h * t * t * t;
+    }
+
+    void W_and_F(double r, double& W_value, double& F_value) const {
+        const double q = r * inv_h;
+        const double t = std::max(1.0 - 0.5 * q, 0.0);
+        const double t3 = t * t * t;
+        W_value = sigma * t3 * t * (2.0 * q + 1.0);
+        F_value = -5.0 * sigma * inv_h * inv_h * t3;
     }
 };
 

@@ -44,6 +44,17 @@ void CellGrid::sort(const ParticleStore& ps, std::vector<std::uint32_t>& order) 
     for (std::size_t b = 0; b < bins; ++b) bin_start_[b + 1] += bin_start_[b];
     cursor_.assign(bin_start_.begin(), bin_start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) order[cursor_[bin_of_[i]]++] = static_cast<std::uint32_t>(i);
+
+    // Blocks of cells with about n / threads particles each.
+    const int threads = std::max(1, omp_get_max_threads());
+    block_cell_.assign(threads + 1, cell_count());
+    block_cell_[0] = 0;
+    int c = 0;
+    for (int b = 1; b < threads; ++b) {
+        const std::size_t goal = n * b / threads;
+        while (c < cell_count() && bin_start_[kind_count * c] < goal) ++c;
+        block_cell_[b] = c;
+    }
 }
 
 namespace {

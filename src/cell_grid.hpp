@@ -4,6 +4,8 @@
 // (cell, kind), so inside each cell fluid comes first, then wall, then dummy: a pass
 // over fluid targets is a range per cell, and once sorted, the three cells x-1..x+1 of
 // a row are one contiguous index range.
+#include <omp.h>
+
 #include <cstdint>
 #include <vector>
 
@@ -35,13 +37,64 @@ public:
     // All particles of the cells (cx-1..cx+1, cz), clipped to the grid.
     IndexRange row(int cx, int cz) const;
 
+    // Each thread owns one contiguous block of cells, and so one contiguous range of
+    // particle indices, with about the same number of particles; every pass uses the
+    // same blocks, so a particle's data stays in the cache of the core that owns it.
+    int blocks() const { return static_cast<int>(block_cell_.size()) - 1; }
+    int block_first_cell(int b) const { return block_cell_[b]; }
+    std::uint32_t block_first_particle(int b) const { return bin_start_[kind_count * block_cell_[b]]; }
+
 private:
     double xmin_ = 0, zmin_ = 0, inv_cell_ = 1;
     int ncx_ = 0, ncz_ = 0;
     std::vector<std::uint32_t> bin_of_;     // per particle, scratch of sort()
     std::vector<std::uint32_t> bin_start_;  // kind_count * cells + 1 offsets
     std::vector<std::uint32_t> cursor_;     // next free slot per bin, scratch of sort()
+    std::vector<int> block_cell_;           // blocks() + 1 cell offsets, set by sort()
 };
+
+// Runs body(i) for every particle of a kind in [first, last], each thread over its own
+// block of cells. Each call writes only particle i's outputs (gather form): no atomics,
+// and the result is the same for any thread count.
+template <class Body>
+void for_each_particle(const CellGrid& grid, Kind first, Kind last, Body&& body) {
+#pragma omp parallel num_threads(grid.blocks())
+    {
+        const int b = omp_get_thread_num();
+        for (int c = grid.block_first_cell(b); c < grid.block_first_cell(b + 1); ++c) {
+            const IndexRange r = grid.range(c, first, last);
+            for (std::uint32_t i = r.begin; i < r.end; ++i) body(i);
+        }
+    }
+}
+
+// Combines value(i) over every particle with `combine` (an exact one such as max or
+// min, so the result does not depend on the thread count), each thread over its block.
+template <class T, class Combine, class Value>
+T reduce_particles(const CellGrid& grid, T init, Combine&& combine, Value&& value) {
+    std::vector<T> partial(grid.blocks(), init);
+#pragma omp parallel num_threads(grid.blocks())
+    {
+        const int b = omp_get_thread_num();
+        T acc = init;
+        for (std::uint32_t i = grid.block_first_particle(b), e = grid.block_first_particle(b + 1); i < e; ++i)
+            acc = combine(acc, value(i));
+        partial[b] = acc;
+    }
+    T result = init;
+    for (const T& v : partial) result = combine(result, v);
+    return result;
+}
+
+// Runs body(begin, end) once per thread over its block's particle index range.
+template <class Body>
+void for_each_block(const CellGrid& grid, Body&& body) {
+#pragma omp parallel num_threads(grid.blocks())
+    {
+        const int b = omp_get_thread_num();
+        body(grid.block_first_particle(b), grid.block_first_particle(b + 1));
+    }
+}
 
 // Reused buffers of reorder(), one per element type, so a warm run allocates nothing.
 struct ReorderBuffers {

@@ -1,21 +1,34 @@
 #include "neighbour_list.hpp"
 
+#include <omp.h>
+
+#include <algorithm>
+
 namespace wisp {
 
 namespace {
-// Calls visit(j) for every particle j within `radius` of particle i, in index order.
-template <class Visit>
-void scan_candidates(const ParticleStore& ps, const CellGrid& grid, std::uint32_t i, double radius2, Visit&& visit) {
+// Appends to `out` every particle j within `radius` of particle i, in index order.
+// The compaction is branch-free (write always, advance when inside), as whether a
+// candidate is inside is close to a coin toss for the branch predictor.
+void gather_neighbours(const ParticleStore& ps, const CellGrid& grid, std::uint32_t i, double radius2,
+                       std::vector<std::uint32_t>& out) {
     const int c = grid.cell_of(ps.x[i], ps.z[i]);
     const int cx = c % grid.cells_x(), cz = c / grid.cells_x();
     const double xi = ps.x[i], zi = ps.z[i];
+    const double* x = ps.x.data();
+    const double* z = ps.z.data();
     for (int dz = -1; dz <= 1; ++dz) {
         if (cz + dz < 0 || cz + dz >= grid.cells_z()) continue;
         const IndexRange r = grid.row(cx, cz + dz);
+        std::size_t k = out.size();
+        out.resize(k + (r.end - r.begin) + 1);
+        std::uint32_t* slot = out.data();
         for (std::uint32_t j = r.begin; j < r.end; ++j) {
-            const double dx = xi - ps.x[j], dzz = zi - ps.z[j];
-            if (dx * dx + dzz * dzz < radius2) visit(j);
+            const double dx = xi - x[j], dzz = zi - z[j];
+            slot[k] = j;
+            k += dx * dx + dzz * dzz < radius2;
         }
+        out.resize(k);
     }
 }
 }  // namespace
@@ -24,19 +37,39 @@ void NeighbourList::build(const ParticleStore& ps, const CellGrid& grid, double 
     radius_ = radius;
     const double radius2 = radius * radius;
     const std::size_t n = ps.size();
-    offset_.assign(n + 1, 0);
-    // Count, scan, fill: two sweeps over the candidates, no per-particle allocation.
-    for_each_particle(grid, fluid, wall, [&](std::uint32_t i) {
-        std::uint32_t count = 0;
-        scan_candidates(ps, grid, i, radius2, [&](std::uint32_t) { ++count; });
-        offset_[i + 1] = count;
-    });
-    for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
-    nbr_.resize(offset_[n]);
-    for_each_particle(grid, fluid, wall, [&](std::uint32_t i) {
-        std::uint32_t k = offset_[i];
-        scan_candidates(ps, grid, i, radius2, [&](std::uint32_t j) { nbr_[k++] = j; });
-    });
+    offset_.resize(n + 1);
+    offset_[0] = 0;
+    block_nbr_.resize(grid.blocks());
+    // One sweep over the candidates: each block fills its own list (and, for now, block-local
+    // offsets); the blocks are contiguous in index, so their lists joined in block order are
+    // the CSR list, the same for any thread count.
+#pragma omp parallel num_threads(grid.blocks())
+    {
+        const int b = omp_get_thread_num();
+        // Work on a vector of this thread's own: the vector headers of block_nbr_ share a
+        // cache line, and writing them from two cores would bounce it on every append.
+        std::vector<std::uint32_t> local;
+        local.swap(block_nbr_[b]);
+        local.clear();
+        const std::uint32_t first = grid.block_first_particle(b), last = grid.block_first_particle(b + 1);
+        for (std::uint32_t i = first; i < last; ++i) {
+            if (ps.kind[i] != dummy) gather_neighbours(ps, grid, i, radius2, local);
+            offset_[i + 1] = static_cast<std::uint32_t>(local.size());
+        }
+        const std::size_t local_size = local.size();
+        local.swap(block_nbr_[b]);   // hand back, keeping the capacity for the next build
+#pragma omp barrier
+#pragma omp single
+        {
+            std::size_t total = 0;
+            for (const auto& l : block_nbr_) total += l.size();
+            nbr_.resize(total);
+        }
+        std::uint32_t base = 0;
+        for (int k = 0; k < b; ++k) base += static_cast<std::uint32_t>(block_nbr_[k].size());
+        std::copy_n(block_nbr_[b].begin(), local_size, nbr_.begin() + base);
+        for (std::uint32_t i = first; i < last; ++i) offset_[i + 1] += base;
+    }
 }
 
 }  // namespace wisp

@@ -26,19 +26,7 @@ private:
     double radius_ = 0.0;
     std::vector<std::uint32_t> offset_;
     std::vector<std::uint32_t> nbr_;
+    std::vector<std::vector<std::uint32_t>> block_nbr_;   // per block, reused between builds
 };
-
-// Runs body(i) for every particle of a kind in [first, last], parallel over cells.
-// Each call writes only particle i's outputs (gather form): no atomics, and the
-// result is the same for any thread count.
-template <class Body>
-void for_each_particle(const CellGrid& grid, Kind first, Kind last, Body&& body) {
-    const int cells = grid.cell_count();
-#pragma omp parallel for schedule(dynamic, 16)
-    for (int c = 0; c < cells; ++c) {
-        const IndexRange r = grid.range(c, first, last);
-        for (std::uint32_t i = r.begin; i < r.end; ++i) body(i);
-    }
-}
 
 }  // namespace wisp

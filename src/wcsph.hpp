@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "errors.hpp"
 #include "pair_terms.hpp"
@@ -25,14 +26,16 @@ public:
           tait_b_(s.physics.rho0 * s.sound_speed * s.sound_speed / s.wcsph.gamma),
           beta_rho0_(s.method.surface_beta * s.physics.rho0), nu_(s.physics.nu),
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
-          gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max) {}
+          gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max) {
+        if (gamma_ == std::round(gamma_) && gamma_ <= 16) gamma_whole_ = static_cast<int>(gamma_);
+    }
 
     void prepare(World& w) override {
         // The list must hold every pair that can come within 2h by the corrector stage:
         // in half a step no particle moves more than dt/2 u_max, and dt <= C_t h / c_s.
         const double dt_bound = courant_ * kernel_.h / c_s_;
-        const double skin = 1.05 * dt_bound * max_speed(w.ps) + 1e-9 * kernel_.h;
-        w.sort_and_find_neighbours(skin);
+        w.sort();
+        w.find_neighbours(1.05 * dt_bound * max_speed(w) + 1e-9 * kernel_.h);
         update_fields(w);
     }
 
@@ -41,21 +44,20 @@ public:
         compute_forces(w);
         const double t0 = omp_get_wtime();
         const double dt = time_step(w, dt_cap);
-        const std::size_t n = ps.size();
         // Predictor: phi^(n+1/2) = phi^n + dt/2 (D phi/Dt)^n.
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-            ps.x_n[i] = ps.x[i], ps.z_n[i] = ps.z[i], ps.ux_n[i] = ps.ux[i], ps.uz_n[i] = ps.uz[i];
-            ps.rho_n[i] = ps.rho[i];
-            if (ps.kind[i] == fluid) {
-                ps.x[i] += 0.5 * dt * ps.ux[i];
-                ps.z[i] += 0.5 * dt * ps.uz[i];
-                ps.ux[i] += 0.5 * dt * ps.ax[i];
-                ps.uz[i] += 0.5 * dt * ps.az[i];
+        for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
+            for (std::uint32_t i = begin; i < end; ++i) {
+                if (ps.kind[i] == fluid) {
+                    ps.x_n[i] = ps.x[i], ps.z_n[i] = ps.z[i], ps.ux_n[i] = ps.ux[i], ps.uz_n[i] = ps.uz[i];
+                    ps.x[i] += 0.5 * dt * ps.ux[i];
+                    ps.z[i] += 0.5 * dt * ps.uz[i];
+                    ps.ux[i] += 0.5 * dt * ps.ax[i];
+                    ps.uz[i] += 0.5 * dt * ps.az[i];
+                }
+                if constexpr (density_mode == DensityMode::continuity)
+                    if (ps.kind[i] != dummy) ps.rho_n[i] = ps.rho[i], ps.rho[i] += 0.5 * dt * ps.drho[i];
             }
-            if constexpr (density_mode == DensityMode::continuity)
-                if (ps.kind[i] != dummy) ps.rho[i] += 0.5 * dt * ps.drho[i];
-        }
+        });
         w.times.integration += omp_get_wtime() - t0;
 
         update_fields(w);
@@ -64,17 +66,18 @@ public:
         const double t1 = omp_get_wtime();
         // Corrector: phi^(n+1) = 2 phi^(n+1/2) - phi^n = phi^n + dt (D phi/Dt)^(n+1/2);
         // positions with the averaged velocity (Eq. 11).
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-            if (ps.kind[i] == fluid) {
-                ps.ux[i] = ps.ux_n[i] + dt * ps.ax[i];
-                ps.uz[i] = ps.uz_n[i] + dt * ps.az[i];
-                ps.x[i] = ps.x_n[i] + 0.5 * dt * (ps.ux_n[i] + ps.ux[i]);
-                ps.z[i] = ps.z_n[i] + 0.5 * dt * (ps.uz_n[i] + ps.uz[i]);
+        for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
+            for (std::uint32_t i = begin; i < end; ++i) {
+                if (ps.kind[i] == fluid) {
+                    ps.ux[i] = ps.ux_n[i] + dt * ps.ax[i];
+                    ps.uz[i] = ps.uz_n[i] + dt * ps.az[i];
+                    ps.x[i] = ps.x_n[i] + 0.5 * dt * (ps.ux_n[i] + ps.ux[i]);
+                    ps.z[i] = ps.z_n[i] + 0.5 * dt * (ps.uz_n[i] + ps.uz[i]);
+                }
+                if constexpr (density_mode == DensityMode::continuity)
+                    if (ps.kind[i] != dummy) ps.rho[i] = ps.rho_n[i] + dt * ps.drho[i];
             }
-            if constexpr (density_mode == DensityMode::continuity)
-                if (ps.kind[i] != dummy) ps.rho[i] = ps.rho_n[i] + dt * ps.drho[i];
-        }
+        });
         w.t += dt;
         ++w.step;
         w.last_dt = dt;
@@ -91,17 +94,22 @@ private:
         ParticleStore& ps = w.ps;
         const std::uint32_t* nbr = w.neighbours.data();
         double* rho_sum = density_mode == DensityMode::summation ? ps.rho.data() : ps.rho_sum.data();
+        pair_F_.resize(w.neighbours.pair_count());
+        double* pair_F = pair_F_.data();
         for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
             const double xi = ps.x[i], zi = ps.z[i];
             double sum = 0.0;
             for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
                 const std::uint32_t j = nbr[k];
                 const double dx = xi - ps.x[j], dz = zi - ps.z[j];
-                sum += pair::density(ps.mass[j], kernel_.W(std::sqrt(dx * dx + dz * dz)));
+                double W, F;
+                kernel_.W_and_F(std::sqrt(dx * dx + dz * dz), W, F);
+                sum += pair::density(ps.mass[j], W);
+                pair_F[k] = F;   // kept for the force pass at the same positions
             }
             rho_sum[i] = sum;
             ps.surface[i] = sum < beta_rho0_;
-            ps.p[i] = ps.surface[i] ? 0.0 : tait_b_ * (std::pow(ps.rho[i] / rho0_, gamma_) - 1.0);
+            ps.p[i] = ps.surface[i] ? 0.0 : tait_pressure(ps.rho[i]);
             ps.p_rho2[i] = ps.p[i] / (ps.rho[i] * ps.rho[i]);
         });
         for_each_particle(w.grid, dummy, dummy, [&](std::uint32_t i) {
@@ -120,6 +128,7 @@ private:
         ParticleStore& ps = w.ps;
         const std::uint32_t* nbr = w.neighbours.data();
         const double h2 = kernel_.h * kernel_.h;
+        const double* pair_F = pair_F_.data();
         constexpr Kind last = density_mode == DensityMode::continuity ? wall : fluid;
         for_each_particle(w.grid, fluid, last, [&](std::uint32_t i) {
             const double xi = ps.x[i], zi = ps.z[i], uxi = ps.ux[i], uzi = ps.uz[i];
@@ -129,7 +138,7 @@ private:
                 const std::uint32_t j = nbr[k];
                 const double dx = xi - ps.x[j], dz = zi - ps.z[j];
                 const double r2 = dx * dx + dz * dz;
-                const double F = kernel_.F(std::sqrt(r2));
+                const double F = pair_F[k];
                 const double mj = ps.mass[j];
                 const double dux = uxi - ps.ux[j], duz = uzi - ps.uz[j];
                 const double u_dot_r = dux * dx + duz * dz;
@@ -156,22 +165,29 @@ private:
         w.times.forces += omp_get_wtime() - t0;
     }
 
-    static double max_speed(const ParticleStore& ps) {
-        double u2 = 0.0;
-        const std::size_t n = ps.size();
-#pragma omp parallel for reduction(max : u2) schedule(static)
-        for (std::size_t i = 0; i < n; ++i) u2 = std::max(u2, ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i]);
-        return std::sqrt(u2);
+    // Eq. 4, P = B ((rho / rho0)^gamma - 1); a whole gamma (the usual 7) by multiplication.
+    double tait_pressure(double rho) const {
+        const double ratio = rho / rho0_;
+        double power = 1.0;
+        if (gamma_whole_ > 0)
+            for (int k = 0; k < gamma_whole_; ++k) power *= ratio;
+        else
+            power = std::pow(ratio, gamma_);
+        return tait_b_ * (power - 1.0);
+    }
+
+    static double max_speed(const World& w) {
+        const ParticleStore& ps = w.ps;
+        return std::sqrt(reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); },
+                                          [&](std::uint32_t i) { return ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i]; }));
     }
 
     // Eq. 23: dt = C_t min(h / c_s, sqrt(h / f_a), h^2 / nu_max), capped by dt_max and dt_cap.
     double time_step(const World& w, double dt_cap) const {
         const ParticleStore& ps = w.ps;
-        double a2 = 0.0;
-        const std::size_t n = ps.size();
-#pragma omp parallel for reduction(max : a2) schedule(static)
-        for (std::size_t i = 0; i < n; ++i)
-            if (ps.kind[i] == fluid) a2 = std::max(a2, ps.ax[i] * ps.ax[i] + ps.az[i] * ps.az[i]);
+        const double a2 = reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); }, [&](std::uint32_t i) {
+            return ps.kind[i] == fluid ? ps.ax[i] * ps.ax[i] + ps.az[i] * ps.az[i] : 0.0;
+        });
         const double h = kernel_.h;
         // Artificial viscosity acts like nu = alpha c_s h / 8 in 2D (Monaghan 1992).
         const double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
@@ -190,17 +206,16 @@ private:
     static void check_health(const World& w) {
         const ParticleStore& ps = w.ps;
         const SceneExtent& e = w.extent;
-        std::uint32_t bad = std::numeric_limits<std::uint32_t>::max();
-        const std::size_t n = ps.size();
-#pragma omp parallel for reduction(min : bad) schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-            if (ps.kind[i] != fluid) continue;
+        constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+        const std::uint32_t bad = reduce_particles(w.grid, none, [](std::uint32_t a, std::uint32_t b) { return std::min(a, b); },
+                                                   [&](std::uint32_t i) {
+            if (ps.kind[i] != fluid) return none;
             const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]) && std::isfinite(ps.ux[i]) &&
                                 std::isfinite(ps.uz[i]) && std::isfinite(ps.p[i]);
             const bool inside = ps.x[i] > e.xmin && ps.x[i] < e.xmax && ps.z[i] > e.zmin;
-            if (!finite || !inside) bad = std::min(bad, ps.id[i]);
-        }
-        if (bad == std::numeric_limits<std::uint32_t>::max()) return;
+            return finite && inside ? none : ps.id[i];
+        });
+        if (bad == none) return;
         const std::uint32_t i = ps.index_of_id[bad];
         char msg[320];
         std::snprintf(msg, sizeof msg,
@@ -214,6 +229,8 @@ private:
     }
 
     Kernel kernel_;
+    std::vector<double> pair_F_;   // (1/r) dW/dr per neighbour-list entry, from the last density pass
+    int gamma_whole_ = 0;          // gamma when it is a whole number up to 16, else 0
     double rho0_, gamma_, c_s_, tait_b_, beta_rho0_, nu_, eta2_, alpha_cs_h_, gx_, gz_, courant_, dt_max_;
 };
 

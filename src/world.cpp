@@ -12,10 +12,16 @@ World::World(const Settings& s) : settings(s) {
     grid.configure(extent.xmin, extent.zmin, extent.xmax, extent.zmax, 2.0 * settings.h());
 }
 
-void World::sort_and_find_neighbours(double skin) {
+void World::sort() {
     const double t0 = omp_get_wtime();
     grid.sort(ps, order);
     reorder(ps, order, reorder_buffers);
+    times.sort += omp_get_wtime() - t0;
+    times.neighbours += omp_get_wtime() - t0;
+}
+
+void World::find_neighbours(double skin) {
+    const double t0 = omp_get_wtime();
     neighbours.build(ps, grid, 2.0 * settings.h() + skin);
     times.neighbours += omp_get_wtime() - t0;
 }

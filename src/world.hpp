@@ -15,6 +15,7 @@ namespace wisp {
 // Seconds spent in each phase, summed over the run (DESIGN.md /summary).
 struct PhaseTimes {
     double neighbours = 0;    // cell sort, reorder, neighbour list
+    double sort = 0;          // the cell sort and reorder alone (part of neighbours)
     double density = 0;       // density, equation of state, free surface, dummies
     double forces = 0;        // acceleration and continuity passes
     double integration = 0;   // predictor, corrector, dt, health check
@@ -37,8 +38,10 @@ struct World {
 
     explicit World(const Settings& s);
 
-    // Cell sort, reorder of every state field, and a neighbour list of radius 2h + skin.
-    void sort_and_find_neighbours(double skin);
+    // Cell sort and reorder of every state field; sets the threads' blocks.
+    void sort();
+    // Neighbour list of radius 2h + skin over the sorted particles.
+    void find_neighbours(double skin);
 };
 
 }  // namespace wisp

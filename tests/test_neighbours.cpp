@@ -34,7 +34,8 @@ World random_box() {
 
 TEST_CASE("neighbour-list sums equal an all-pairs loop on 2,000 random particles (relative 1e-12)") {
     World w = random_box();
-    w.sort_and_find_neighbours(0.1 * w.settings.h());
+    w.sort();
+    w.find_neighbours(0.1 * w.settings.h());
     const ParticleStore& ps = w.ps;
     const CubicSpline k(w.settings.h());
     std::size_t checked = 0;
@@ -84,7 +85,7 @@ TEST_CASE("the reorder keeps every state field of every particle, checked by id"
         for (std::size_t i = 0; i < field.size(); ++i) copy[ps.id[i]] = static_cast<double>(field[i]);
         by_id.push_back(copy);
     });
-    w.sort_and_find_neighbours(0.0);
+    w.sort();
     std::size_t k = 0, mismatches = 0;
     ps.for_each_state_field([&](auto& field) {
         for (std::size_t i = 0; i < field.size(); ++i) mismatches += static_cast<double>(field[i]) != by_id[k][ps.id[i]];
