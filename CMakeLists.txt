@@ -31,7 +31,8 @@ add_library(wisp_core STATIC
   io/result_info.cpp)
 target_include_directories(wisp_core PUBLIC src kernels io ${HDF5_INCLUDE_DIRS})
 target_link_libraries(wisp_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus)
-target_compile_options(wisp_core PUBLIC -Wall -Wextra)
+# No errno from sqrt: lets the kernel loops vectorise (wisp never reads errno).
+target_compile_options(wisp_core PUBLIC -Wall -Wextra -fno-math-errno)
 if(WISP_NATIVE)
   target_compile_options(wisp_core PUBLIC -march=native)
 endif()

@@ -12,19 +12,15 @@ namespace {
 template <class Kernel>
 double shepard_pressure(const World& w, const Kernel& kernel, double x, double z) {
     const ParticleStore& ps = w.ps;
-    const int c = w.grid.cell_of(x, z);
-    const int cx = c % w.grid.cells_x(), cz = c / w.grid.cells_x();
     double weighted = 0.0, weights = 0.0;
-    for (int dz = -1; dz <= 1; ++dz) {
-        if (cz + dz < 0 || cz + dz >= w.grid.cells_z()) continue;
-        const IndexRange r = w.grid.row(cx, cz + dz);
-        for (std::uint32_t j = r.begin; j < r.end; ++j) {
+    w.grid.for_each_candidate(x, z, [&](std::uint32_t begin, std::uint32_t end) {
+        for (std::uint32_t j = begin; j < end; ++j) {
             if (ps.kind[j] != fluid) continue;
             const double wv = kernel.W(std::hypot(x - ps.x[j], z - ps.z[j])) * ps.mass[j] / ps.rho[j];
             weighted += ps.p[j] * wv;
             weights += wv;
         }
-    }
+    });
     return weights > 0.0 ? weighted / weights : 0.0;
 }
 }  // namespace

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "kernel_values.hpp"
+
 namespace wisp {
 
 struct CubicSpline {
@@ -20,29 +22,26 @@ struct CubicSpline {
     // W(r). Branch-free so that loops over neighbours vectorise.
     double W(double r) const {
         const double q = r * inv_h;
-        const double t2 = std::max(2.0 - q, 0.0);
-        const double t1 = std::max(1.0 - q, 0.0);
+        const double t2 = positive_part(2.0 - q);
+        const double t1 = positive_part(1.0 - q);
         return sigma * 0.25 * (t2 * t2 * t2 - 4.0 * t1 * t1 * t1);
     }
 
     // F(r) = (1/r) dW/dr, so that grad_i W_ij = F(r) r_ij. Branch-free:
     // dW/dq = sigma (3 t1^2 - 0.75 t2^2) with t1 = max(1 - q, 0), t2 = max(2 - q, 0).
-    // At r = 0 the numerator is exactly 0, so the self pair contributes exactly zero;
+    // At r = 0 the numerator is exactly 0 (and q + 1e-300 > 0), so the self pair contributes zero;
     // for q -> 0 the cancellation costs about 1e-16 / q in relative accuracy of F,
     // which F r_ij (proportional to q) turns into an absolute error below 1e-15 h.
-    double F(double r) const {
-        double W_unused, F_value;
-        W_and_F(r, W_unused, F_value);
-        return F_value;
-    }
+    double F(double r) const { return W_and_F(r).F; }
 
-    // Both at once, sharing q, t1 and t2 (the density pass needs both).
-    void W_and_F(double r, double& W_value, double& F_value) const {
+    // Both at once, sharing q, t1 and t2 (the density pass needs both). Returned by
+    // value so that a loop over neighbours calling it still vectorises.
+    KernelValues W_and_F(double r) const {
         const double q = r * inv_h;
-        const double t2 = std::max(2.0 - q, 0.0);
-        const double t1 = std::max(1.0 - q, 0.0);
-        W_value = sigma * 0.25 * (t2 * t2 * t2 - 4.0 * t1 * t1 * t1);
-        F_value = sigma * inv_h * inv_h * (3.0 * t1 * t1 - 0.75 * t2 * t2) / std::max(q, 1e-300);
+        const double t2 = positive_part(2.0 - q);
+        const double t1 = positive_part(1.0 - q);
+        return {sigma * 0.25 * (t2 * t2 * t2 - 4.0 * t1 * t1 * t1),
+                sigma * inv_h * inv_h * (3.0 * t1 * t1 - 0.75 * t2 * t2) / (q + 1e-300)};
     }
 };
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "kernel_values.hpp"
+
 namespace wisp {
 
 struct WendlandC2 {
@@ -19,7 +21,7 @@ struct WendlandC2 {
 
     double W(double r) const {
         const double q = r * inv_h;
-        const double t = std::max(1.0 - 0.5 * q, 0.0);
+        const double t = positive_part(1.0 - 0.5 * q);
         const double t2 = t * t;
         return sigma * t2 * t2 * (2.0 * q + 1.0);
     }
@@ -27,16 +29,15 @@ struct WendlandC2 {
     // F(r) = (1/r) dW/dr = -5 sigma / h^2 (1 - q/2)^3; finite at r = 0.
     double F(double r) const {
         const double q = r * inv_h;
-        const double t = std::max(1.0 - 0.5 * q, 0.0);
+        const double t = positive_part(1.0 - 0.5 * q);
         return -5.0 * sigma * inv_h * inv_h * t * t * t;
     }
 
-    void W_and_F(double r, double& W_value, double& F_value) const {
+    KernelValues W_and_F(double r) const {
         const double q = r * inv_h;
-        const double t = std::max(1.0 - 0.5 * q, 0.0);
+        const double t = positive_part(1.0 - 0.5 * q);
         const double t3 = t * t * t;
-        W_value = sigma * t3 * t * (2.0 * q + 1.0);
-        F_value = -5.0 * sigma * inv_h * inv_h * t3;
+        return {sigma * t3 * t * (2.0 * q + 1.0), -5.0 * sigma * inv_h * inv_h * t3};
     }
 };
 

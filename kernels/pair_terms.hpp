@@ -3,7 +3,7 @@
 // Every function takes F = (1/r) dW/dr, so that grad_i W_ij = F r_ij, and returns a
 // scalar; the caller multiplies by the vector it belongs to. Pure and inline, so
 // that each can be tested on its own and the neighbour loop stays generic.
-#include <algorithm>
+#include "kernel_values.hpp"
 
 namespace wisp::pair {
 
@@ -33,9 +33,9 @@ inline double laminar_viscosity(double m_j, double mu_i, double mu_j, double rho
 // mu_ij = h u_ij . r_ij / (r^2 + 0.01 h^2). Returns m_j Pi_ij F.
 inline double artificial_viscosity(double m_j, double alpha_cs_h, double rho_i, double rho_j,
                                    double F, double u_dot_r, double r2, double h2) {
-    const double approaching = std::min(u_dot_r, 0.0);
-    const double mu_ij = approaching / (r2 + 0.01 * h2);
-    const double pi_ij = -alpha_cs_h * mu_ij * 2.0 / (rho_i + rho_j);
+    const double approaching = -positive_part(-u_dot_r);   // min(u.r, 0)
+    // mu_ij / rho_bar in one division (divisions bound the force pass).
+    const double pi_ij = -2.0 * alpha_cs_h * approaching / ((r2 + 0.01 * h2) * (rho_i + rho_j));
     return m_j * pi_ij * F;
 }
 

@@ -6,7 +6,8 @@
 
 namespace wisp {
 
-void CellGrid::configure(double xmin, double zmin, double xmax, double zmax, double cell_size) {
+void CellGrid::configure(double xmin, double zmin, double xmax, double zmax, double cell_size, int reach) {
+    reach_ = reach;
     xmin_ = xmin;
     zmin_ = zmin;
     inv_cell_ = 1.0 / cell_size;
@@ -24,8 +25,8 @@ int CellGrid::cell_of(double x, double z) const {
 }
 
 IndexRange CellGrid::row(int cx, int cz) const {
-    const int first = cz * ncx_ + std::max(cx - 1, 0);
-    const int last = cz * ncx_ + std::min(cx + 1, ncx_ - 1);
+    const int first = cz * ncx_ + std::max(cx - reach_, 0);
+    const int last = cz * ncx_ + std::min(cx + reach_, ncx_ - 1);
     return {bin_start_[kind_count * first], bin_start_[kind_count * (last + 1)]};
 }
 

@@ -6,6 +6,7 @@
 // a row are one contiguous index range.
 #include <omp.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -20,7 +21,9 @@ struct IndexRange {
 class CellGrid {
 public:
     // Covers [xmin, xmax] x [zmin, zmax]; particles beyond it are kept in the edge cells.
-    void configure(double xmin, double zmin, double xmax, double zmax, double cell_size);
+    // Every particle within `reach` cells (Chebyshev) of a cell is a neighbour candidate,
+    // so a search radius up to reach * cell_size is complete.
+    void configure(double xmin, double zmin, double xmax, double zmax, double cell_size, int reach);
 
     // Counting sort by (cell, kind): order[new_index] = old_index; fills the cell offsets.
     void sort(const ParticleStore& ps, std::vector<std::uint32_t>& order);
@@ -34,8 +37,21 @@ public:
     IndexRange range(int c, Kind first, Kind last) const {
         return {bin_start_[kind_count * c + first], bin_start_[kind_count * c + last + 1]};
     }
-    // All particles of the cells (cx-1..cx+1, cz), clipped to the grid.
+    // All particles of the cells (cx-reach..cx+reach, cz), clipped to the grid.
     IndexRange row(int cx, int cz) const;
+    int reach() const { return reach_; }
+
+    // Calls visit(j) for every particle j of the (2 reach + 1)^2 cells around (x, z),
+    // row by row, in index order.
+    template <class Visit>
+    void for_each_candidate(double x, double z, Visit&& visit) const {
+        const int c = cell_of(x, z);
+        const int cx = c % ncx_, cz = c / ncx_;
+        for (int row_z = std::max(cz - reach_, 0); row_z <= std::min(cz + reach_, ncz_ - 1); ++row_z) {
+            const IndexRange r = row(cx, row_z);
+            visit(r.begin, r.end);
+        }
+    }
 
     // Each thread owns one contiguous block of cells, and so one contiguous range of
     // particle indices, with about the same number of particles; every pass uses the
@@ -46,7 +62,7 @@ public:
 
 private:
     double xmin_ = 0, zmin_ = 0, inv_cell_ = 1;
-    int ncx_ = 0, ncz_ = 0;
+    int ncx_ = 0, ncz_ = 0, reach_ = 1;
     std::vector<std::uint32_t> bin_of_;     // per particle, scratch of sort()
     std::vector<std::uint32_t> bin_start_;  // kind_count * cells + 1 offsets
     std::vector<std::uint32_t> cursor_;     // next free slot per bin, scratch of sort()

@@ -12,24 +12,20 @@ namespace {
 // candidate is inside is close to a coin toss for the branch predictor.
 void gather_neighbours(const ParticleStore& ps, const CellGrid& grid, std::uint32_t i, double radius2,
                        std::vector<std::uint32_t>& out) {
-    const int c = grid.cell_of(ps.x[i], ps.z[i]);
-    const int cx = c % grid.cells_x(), cz = c / grid.cells_x();
     const double xi = ps.x[i], zi = ps.z[i];
     const double* x = ps.x.data();
     const double* z = ps.z.data();
-    for (int dz = -1; dz <= 1; ++dz) {
-        if (cz + dz < 0 || cz + dz >= grid.cells_z()) continue;
-        const IndexRange r = grid.row(cx, cz + dz);
+    grid.for_each_candidate(xi, zi, [&](std::uint32_t begin, std::uint32_t end) {
         std::size_t k = out.size();
-        out.resize(k + (r.end - r.begin) + 1);
+        out.resize(k + (end - begin) + 1);
         std::uint32_t* slot = out.data();
-        for (std::uint32_t j = r.begin; j < r.end; ++j) {
-            const double dx = xi - x[j], dzz = zi - z[j];
+        for (std::uint32_t j = begin; j < end; ++j) {
+            const double dx = xi - x[j], dz = zi - z[j];
             slot[k] = j;
-            k += dx * dx + dzz * dzz < radius2;
+            k += dx * dx + dz * dz < radius2;
         }
         out.resize(k);
-    }
+    });
 }
 }  // namespace
 

@@ -33,9 +33,14 @@ public:
     void prepare(World& w) override {
         // The list must hold every pair that can come within 2h by the corrector stage:
         // in half a step no particle moves more than dt/2 u_max, and dt <= C_t h / c_s.
+        // A particle faster than about c_s / 2 (a run going wrong) would need more skin than
+        // the grid allows: dt is then shortened so that it cannot close the skin it has.
         const double dt_bound = courant_ * kernel_.h / c_s_;
         w.sort();
-        w.find_neighbours(1.05 * dt_bound * max_speed(w) + 1e-9 * kernel_.h);
+        const double u_max = max_speed(w);
+        const double skin = std::min(1.05 * dt_bound * u_max + 1e-9 * kernel_.h, w.max_skin());
+        dt_skin_ = u_max > 0 ? skin / (1.05 * u_max) : std::numeric_limits<double>::infinity();
+        w.find_neighbours(skin);
         update_fields(w);
     }
 
@@ -99,13 +104,25 @@ private:
         for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
             const double xi = ps.x[i], zi = ps.z[i];
             double sum = 0.0;
-            for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
-                const std::uint32_t j = nbr[k];
-                const double dx = xi - ps.x[j], dz = zi - ps.z[j];
-                double W, F;
-                kernel_.W_and_F(std::sqrt(dx * dx + dz * dz), W, F);
-                sum += pair::density(ps.mass[j], W);
-                pair_F[k] = F;   // kept for the force pass at the same positions
+            // Gather the neighbours' values into small contiguous buffers, then evaluate the
+            // kernel over them in a loop the compiler vectorises (sqrt and division dominate).
+            double r2[chunk], m[chunk];
+            for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += chunk) {
+                const std::uint32_t count = std::min<std::uint32_t>(chunk, e - k0);
+                for (std::uint32_t c = 0; c < count; ++c) {
+                    const std::uint32_t j = nbr[k0 + c];
+                    const double dx = xi - ps.x[j], dz = zi - ps.z[j];
+                    r2[c] = dx * dx + dz * dz;
+                    m[c] = ps.mass[j];
+                }
+                double* F_out = pair_F + k0;   // kept for the force pass at the same positions
+                double term[chunk];
+                for (std::uint32_t c = 0; c < count; ++c) {
+                    const KernelValues k = kernel_.W_and_F(std::sqrt(r2[c]));
+                    term[c] = pair::density(m[c], k.W);
+                    F_out[c] = k.F;
+                }
+                for (std::uint32_t c = 0; c < count; ++c) sum += term[c];   // in order: same sum for any build
             }
             rho_sum[i] = sum;
             ps.surface[i] = sum < beta_rho0_;
@@ -134,27 +151,40 @@ private:
             const double xi = ps.x[i], zi = ps.z[i], uxi = ps.ux[i], uzi = ps.uz[i];
             const double rhoi = ps.rho[i], pr2i = ps.p_rho2[i], mui = rhoi * nu_;
             double ax = 0.0, az = 0.0, drho = 0.0;
-            for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
-                const std::uint32_t j = nbr[k];
-                const double dx = xi - ps.x[j], dz = zi - ps.z[j];
-                const double r2 = dx * dx + dz * dz;
-                const double F = pair_F[k];
-                const double mj = ps.mass[j];
-                const double dux = uxi - ps.ux[j], duz = uzi - ps.uz[j];
-                const double u_dot_r = dux * dx + duz * dz;
-                const double s = pair::pressure_gradient(mj, pr2i, ps.p_rho2[j], F);
-                ax -= s * dx;
-                az -= s * dz;
-                if constexpr (viscosity_model == ViscosityModel::laminar) {
-                    const double c = pair::laminar_viscosity(mj, mui, ps.rho[j] * nu_, rhoi, ps.rho[j], F, r2, eta2_);
-                    ax += c * dux;
-                    az += c * duz;
-                } else {
-                    const double c = pair::artificial_viscosity(mj, alpha_cs_h_, rhoi, ps.rho[j], F, u_dot_r, r2, h2);
-                    ax -= c * dx;
-                    az -= c * dz;
+            // As in the density pass: gather the neighbours into contiguous buffers, compute
+            // every pair's terms in a loop that vectorises, then sum them in order.
+            double dx[chunk], dz[chunk], dux[chunk], duz[chunk], rhoj[chunk], pr2j[chunk], mj[chunk];
+            double tx[chunk], tz[chunk], tr[chunk];
+            for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += chunk) {
+                const std::uint32_t count = std::min<std::uint32_t>(chunk, e - k0);
+                for (std::uint32_t c = 0; c < count; ++c) {
+                    const std::uint32_t j = nbr[k0 + c];
+                    dx[c] = xi - ps.x[j], dz[c] = zi - ps.z[j];
+                    dux[c] = uxi - ps.ux[j], duz[c] = uzi - ps.uz[j];
+                    rhoj[c] = ps.rho[j], pr2j[c] = ps.p_rho2[j], mj[c] = ps.mass[j];
                 }
-                if constexpr (density_mode == DensityMode::continuity) drho += pair::continuity(mj, F, u_dot_r);
+                const double* F = pair_F + k0;
+                for (std::uint32_t c = 0; c < count; ++c) {
+                    const double r2 = dx[c] * dx[c] + dz[c] * dz[c];
+                    const double u_dot_r = dux[c] * dx[c] + duz[c] * dz[c];
+                    const double s = pair::pressure_gradient(mj[c], pr2i, pr2j[c], F[c]);
+                    double fx = -s * dx[c], fz = -s * dz[c];
+                    if constexpr (viscosity_model == ViscosityModel::laminar) {
+                        const double v = pair::laminar_viscosity(mj[c], mui, rhoj[c] * nu_, rhoi, rhoj[c], F[c], r2, eta2_);
+                        fx += v * dux[c];
+                        fz += v * duz[c];
+                    } else {
+                        const double v = pair::artificial_viscosity(mj[c], alpha_cs_h_, rhoi, rhoj[c], F[c], u_dot_r, r2, h2);
+                        fx -= v * dx[c];
+                        fz -= v * dz[c];
+                    }
+                    tx[c] = fx, tz[c] = fz;
+                    if constexpr (density_mode == DensityMode::continuity) tr[c] = pair::continuity(mj[c], F[c], u_dot_r);
+                }
+                for (std::uint32_t c = 0; c < count; ++c) {
+                    ax += tx[c], az += tz[c];
+                    if constexpr (density_mode == DensityMode::continuity) drho += tr[c];
+                }
             }
             if (ps.kind[i] == fluid) {
                 ps.ax[i] = ax + gx_;
@@ -196,6 +226,7 @@ private:
         if (nu_max > 0) dt = std::min(dt, h * h / nu_max);
         dt *= courant_;
         if (dt_max_ > 0) dt = std::min(dt, dt_max_);
+        dt = std::min(dt, dt_skin_);
         // Split what is left before an output time evenly rather than end on a sliver.
         if (dt_cap <= dt) return dt_cap;
         if (dt_cap < 2.0 * dt) return 0.5 * dt_cap;
@@ -228,9 +259,11 @@ private:
         throw RunFailure(msg);
     }
 
+    static constexpr std::uint32_t chunk = 32;   // neighbours per vectorised batch
     Kernel kernel_;
     std::vector<double> pair_F_;   // (1/r) dW/dr per neighbour-list entry, from the last density pass
-    int gamma_whole_ = 0;          // gamma when it is a whole number up to 16, else 0
+    int gamma_whole_ = 0;
+    double dt_skin_ = 0.0;         // the dt that keeps this step inside the list's skin          // gamma when it is a whole number up to 16, else 0
     double rho0_, gamma_, c_s_, tait_b_, beta_rho0_, nu_, eta2_, alpha_cs_h_, gx_, gz_, courant_, dt_max_;
 };
 

@@ -9,7 +9,11 @@ namespace wisp {
 World::World(const Settings& s) : settings(s) {
     extent = build_scene(settings, ps);
     fluid_count = static_cast<std::size_t>(std::count(ps.kind.begin(), ps.kind.end(), fluid));
-    grid.configure(extent.xmin, extent.zmin, extent.xmax, extent.zmax, 2.0 * settings.h());
+    // Cells as wide as the longest list radius, searched one cell around. (Cells of half
+    // that width searched two around have fewer candidates, but measured slower here:
+    // five short rows cost more than three long ones.)
+    constexpr int reach = 1;
+    grid.configure(extent.xmin, extent.zmin, extent.xmax, extent.zmax, (2.0 * settings.h() + max_skin()) / reach, reach);
 }
 
 void World::sort() {

@@ -38,9 +38,13 @@ struct World {
 
     explicit World(const Settings& s);
 
+    // The largest skin the cell grid supports; a scheme that needs more shortens dt.
+    // WCSPH needs about C_t h u_max / c_s, 0.01 h in a dam break.
+    double max_skin() const { return 0.05 * settings.h(); }
+
     // Cell sort and reorder of every state field; sets the threads' blocks.
     void sort();
-    // Neighbour list of radius 2h + skin over the sorted particles.
+    // Neighbour list of radius 2h + skin (skin <= max_skin()) over the sorted particles.
     void find_neighbours(double skin);
 };
 
