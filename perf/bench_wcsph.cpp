@@ -13,12 +13,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "case_file.hpp"
 #include "probes.hpp"
+#include "result_file.hpp"
 #include "simulation.hpp"
 
 #ifndef WISP_SOURCE_DIR
@@ -70,6 +72,7 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
+    const std::string out_path = (std::filesystem::temp_directory_path() / "wisp_bench.h5").string();
     std::printf("# wisp WCSPH benchmark: %s, %d cores visible\n", case_file.c_str(), omp_get_num_procs());
     std::printf("%-8s %3s %7s %7s %5s | %8s %8s %8s %8s %8s %8s %8s | %9s %9s %9s\n", "dr0", "thr", "fluid", "all", "steps",
                 "sort", "list", "density", "forces", "integr", "output", "step", "us/p-step", "us/f-step", "Gpair/s");
@@ -81,8 +84,8 @@ int main(int argc, char** argv) {
             const Settings s = load_case(case_file, {set_dr0.str()});
             Simulation sim(s);
             World& w = sim.world();
-            // Steps scale so that each row runs for a similar time.
-            const long steps = steps_arg ? steps_arg : std::max(20L, static_cast<long>(400 * std::pow(0.005 / dr0, 2.0) / 4));
+            // 200 steps at dr0 = 0.005, fewer at finer resolution (each row about a second).
+            const long steps = steps_arg ? steps_arg : std::max(20L, std::lround(200 * dr0 / 0.005));
             std::vector<double> probe_values;
             sim.scheme().prepare(w);
             sim.scheme().advance(w, 1.0);   // warm: buffers sized, particles sorted
@@ -90,11 +93,15 @@ int main(int argc, char** argv) {
             const std::size_t pairs = force_interactions(w);
             w.times = PhaseTimes{};
             const double start = omp_get_wtime();
+            // Output as a run does it: probes every step, and here one frame at the end.
+            ResultFile out(out_path, w, "wcsph", settings_to_toml(s));
             for (long n = 0; n < steps; ++n) {
                 sim.scheme().advance(w, 1.0);
                 sim.scheme().prepare(w);
                 const double t0 = omp_get_wtime();
-                evaluate_probes(w, probe_values);   // what a run does every step
+                evaluate_probes(w, probe_values);
+                out.add_probes(w.t, probe_values);
+                if (n == steps - 1) out.write_frame(w);
                 w.times.output += omp_get_wtime() - t0;
             }
             const double total = omp_get_wtime() - start;
@@ -110,6 +117,10 @@ int main(int argc, char** argv) {
         }
     }
     std::printf("# phases in ms per step; a step is two force passes (predictor, corrector), two density passes,\n"
-                "# one sort + reorder (sort) and one neighbour-list build (list); Gpair/s = force-pass pair interactions per second\n");
+                "# one sort + reorder (sort) and one neighbour-list build (list); output = probes every step and\n"
+                "# one frame per row; us/p-step per particle of all kinds, us/f-step per fluid particle;\n"
+                "# Gpair/s = force-pass pair interactions (pairs closer than 2h) per second\n");
+    std::filesystem::remove(out_path);
+    std::filesystem::remove(std::filesystem::path(out_path).replace_extension(".xdmf"));
     return 0;
 }
