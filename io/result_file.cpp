@@ -79,10 +79,13 @@ ResultFile::ResultFile(const std::string& path, const World& w, const std::strin
 }
 
 ResultFile::~ResultFile() {
-    if (file_ >= 0) {
+    if (file_ < 0) return;
+    try {
         flush();
-        H5Fclose(file_);
+    } catch (const RunFailure& e) {
+        std::fprintf(stderr, "wisp: %s\n", e.what());   // a destructor must not throw
     }
+    H5Fclose(file_);
 }
 
 void ResultFile::write_frame(const World& w) {

@@ -33,6 +33,13 @@ def read_reference(name):
     return np.array([[float(v) for v in row.split(",")] for row in rows])
 
 
+def save(fig, outdir, name):
+    path = os.path.join(outdir, name)
+    fig.savefig(path, dpi=120, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
 def plot_particles(r, t, outdir, stem):
     f = r.frame_at(t)
     fig, ax = plt.subplots(figsize=(9, 4))
@@ -44,10 +51,7 @@ def plot_particles(r, t, outdir, stem):
     ax.set_xlabel("x (m)")
     ax.set_ylabel("z (m)")
     ax.set_title(f"{stem}: {r.scheme}, t = {f['t']:.3f} s")
-    path = os.path.join(outdir, f"{stem}_p_t{f['t']:.3f}.png")
-    fig.savefig(path, dpi=120, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save(fig, outdir, f"{stem}_p_t{f['t']:.3f}.png")
 
 
 def plot_pressure_probe(r, name, outdir, stem):
@@ -57,10 +61,7 @@ def plot_pressure_probe(r, name, outdir, stem):
     ax.set_xlabel("t (s)")
     ax.set_ylabel("p (Pa)")
     ax.set_title(f"{stem}: pressure probe {name} ({r.scheme})")
-    path = os.path.join(outdir, f"{stem}_probe_{name}.png")
-    fig.savefig(path, dpi=120, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save(fig, outdir, f"{stem}_probe_{name}.png")
 
 
 def plot_front(r, name, a, outdir, stem):
@@ -77,10 +78,7 @@ def plot_front(r, name, a, outdir, stem):
     ax.set_ylabel("Z = x_front / a")
     ax.legend()
     ax.set_title(f"{stem}: surge front, a = {a} m")
-    path = os.path.join(outdir, f"{stem}_front_{name}.png")
-    fig.savefig(path, dpi=120, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save(fig, outdir, f"{stem}_front_{name}.png")
 
 
 def column_width(case_toml):
