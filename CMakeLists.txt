@@ -17,6 +17,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_path(DOCTEST_INCLUDE_DIR doctest/doctest.h REQUIRED)
+# hypre from Debian (libhypre-dev) is built with MPI; one rank is used.
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
+find_library(HYPRE_LIBRARY HYPRE REQUIRED)
 
 add_library(wisp_core STATIC
   src/cell_grid.cpp
@@ -25,12 +29,15 @@ add_library(wisp_core STATIC
   src/world.cpp
   src/scheme_dispatch.cpp
   src/simulation.cpp
+  src/pressure_poisson.cpp
+  src/ppe_solver_hypre.cpp
   io/case_file.cpp
   io/probes.cpp
   io/result_file.cpp
   io/result_info.cpp)
-target_include_directories(wisp_core PUBLIC src kernels io ${HDF5_INCLUDE_DIRS})
-target_link_libraries(wisp_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus)
+target_include_directories(wisp_core PUBLIC src kernels io ${HDF5_INCLUDE_DIRS} ${HYPRE_INCLUDE_DIR})
+target_link_libraries(wisp_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus
+                      ${HYPRE_LIBRARY} MPI::MPI_CXX MPI::MPI_C)
 # No errno from sqrt: lets the kernel loops vectorise (wisp never reads errno).
 target_compile_options(wisp_core PUBLIC -Wall -Wextra -fno-math-errno)
 if(WISP_NATIVE)

@@ -256,8 +256,7 @@ void check_probe_positions(const KeyReader& r, const Settings& s) {
 }
 
 // Keys that belong to features of later issues: present in the design, refused until built.
-void refuse_unbuilt(KeyReader& r, const toml::table& root) {
-    if (root.contains("isph")) r.fail("isph", "ISPH is not implemented yet");
+void refuse_unbuilt(KeyReader& r) {
     if (r.has("viscosity.turbulence") && r.string("viscosity.turbulence", "none") != "none")
         r.fail("viscosity.turbulence", "\"" + r.string("viscosity.turbulence", "") + "\" is not implemented yet; \"none\" is");
     if (r.boolean("viscosity.surface", false)) r.fail("viscosity.surface", "surface viscosity is not implemented yet");
@@ -294,7 +293,7 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     KeyReader r(root, path);
     Settings s;
     s.source_file = path;
-    refuse_unbuilt(r, root);
+    refuse_unbuilt(r);
 
     s.case_info.name = r.string("case.name", std::filesystem::path(path).stem().string());
     s.case_info.description = r.string("case.description", "");
@@ -314,7 +313,7 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
         r.mark("physics.gravity");
     }
 
-    s.method.scheme = r.choice("method.scheme", SchemeKind::wcsph, {{"wcsph", SchemeKind::wcsph}}, {"isph"});
+    s.method.scheme = r.choice("method.scheme", SchemeKind::wcsph, {{"wcsph", SchemeKind::wcsph}, {"isph", SchemeKind::isph}});
     s.method.kernel = r.choice("method.kernel", KernelKind::cubic,
                                {{"cubic", KernelKind::cubic}, {"wendland", KernelKind::wendland}});
     s.method.h_factor = r.number_at_least("method.h_factor", s.method.h_factor, 1.0, false);
@@ -335,6 +334,25 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.wcsph.c_factor = r.number_at_least("wcsph.c_factor", s.wcsph.c_factor, 0.0, true);
     s.wcsph.u_ref = r.number_at_least("wcsph.u_ref", s.wcsph.u_ref, 0.0, false);
     s.wcsph.gamma = r.number_at_least("wcsph.gamma", s.wcsph.gamma, 1.0, false);
+
+    if (s.method.scheme != SchemeKind::isph)
+        for (const char* key : {"isph.variant", "isph.solver", "isph.preconditioner", "isph.tol", "isph.max_iter", "isph.on_no_converge"})
+            if (r.has(key)) r.fail(key, "applies to method.scheme = \"isph\" only");
+    r.choice("isph.variant", 0, {{"dv", 0}}, {"di"});
+    r.choice("isph.solver", 0, {{"hypre-bicgstab", 0}}, {"eigen-bicgstab"});
+    s.isph.preconditioner = r.choice("isph.preconditioner", Preconditioner::jacobi,
+                                     {{"jacobi", Preconditioner::jacobi}, {"boomeramg", Preconditioner::boomeramg}});
+    s.isph.tol = r.number_at_least("isph.tol", s.isph.tol, 0.0, true);
+    s.isph.max_iter = r.integer("isph.max_iter", s.isph.max_iter, 1);
+    s.isph.fail_on_no_converge = r.choice("isph.on_no_converge", false, {{"warn", false}, {"fail", true}});
+    if (s.method.scheme == SchemeKind::isph) {
+        if (s.method.density == DensityMode::continuity)
+            r.fail("method.density", "ISPH keeps the density constant and uses the summation density only to find the "
+                                      "free surface: use \"summation\" with method.scheme = \"isph\"");
+        if (s.viscosity.model == ViscosityModel::artificial)
+            r.fail("viscosity.model", "\"artificial\" with ISPH is not implemented yet; \"laminar\" is");
+        if (s.domain.hydrostatic_start) r.fail("domain.initial_pressure", "\"hydrostatic\" belongs to WCSPH");
+    }
 
     if (!r.has("time.t_end")) r.fail("time.t_end", "required: the simulated time in s");
     s.time.t_end = r.number_at_least("time.t_end", 0.0, 0.0, true);
@@ -421,6 +439,11 @@ std::string settings_to_toml(const Settings& s) {
     os << "[boundary]\ntreatment = \"dummy\"\nlayers = " << s.dummy_layers << "\n\n";
     os << "[wcsph]\nc_s = " << num(s.sound_speed) << "\nc_factor = " << num(s.wcsph.c_factor) << "\nu_ref = "
        << num(s.wcsph.u_ref) << "\ngamma = " << num(s.wcsph.gamma) << "\n\n";
+    if (s.method.scheme == SchemeKind::isph)
+        os << "[isph]\nvariant = \"dv\"\nsolver = \"hypre-bicgstab\"\npreconditioner = \""
+       << (s.isph.preconditioner == Preconditioner::jacobi ? "jacobi" : "boomeramg") << "\"\ntol = " << num(s.isph.tol)
+       << "\nmax_iter = " << s.isph.max_iter << "\non_no_converge = \"" << (s.isph.fail_on_no_converge ? "fail" : "warn")
+       << "\"\n\n";
     os << "[time]\nt_end = " << num(s.time.t_end) << "\ncourant = " << num(s.time.courant) << "\ndt_max = "
        << num(s.time.dt_max) << "\nmax_steps = " << s.time.max_steps << "\n\n";
     os << "[output]\nfile = " << str(s.output.file) << "\nevery = " << num(s.output.every) << "\nfields = [";

@@ -166,8 +166,8 @@ void ResultFile::write_summary(const RunSummary& s) {
     h5::attr(g, "forces", s.times.forces);
     h5::attr(g, "integration", s.times.integration);
     h5::attr(g, "output", s.times.output);
-    h5::attr(g, "ppe_assemble", 0.0);
-    h5::attr(g, "ppe_solve", 0.0);
+    h5::attr(g, "ppe_assemble", s.times.ppe_assemble);
+    h5::attr(g, "ppe_solve", s.times.ppe_solve);
     H5Gclose(g);
     flush();
 }

@@ -88,12 +88,13 @@ int run(const Args& a) {
     wisp::Simulation sim(s);   // refuses what is not built yet before any file is written
     if (std::filesystem::exists(s.output.file) && !a.quiet)
         std::fprintf(stderr, "wisp: replacing %s\n", s.output.file.c_str());
-    wisp::ResultFile out(s.output.file, sim.world(), "wcsph", wisp::settings_to_toml(s));
+    const char* scheme = s.method.scheme == wisp::SchemeKind::isph ? "isph" : "wcsph";
+    wisp::ResultFile out(s.output.file, sim.world(), scheme, wisp::settings_to_toml(s));
     try {
         const wisp::RunSummary r = sim.run(&out, !a.quiet);
-        std::printf("wisp: scheme=wcsph particles=%zu steps=%ld t=%.6g wall_s=%.3f mean_dt=%.4g ppe_iters_mean=%.3g "
+        std::printf("wisp: scheme=%s particles=%zu steps=%ld t=%.6g wall_s=%.3f mean_dt=%.4g ppe_iters_mean=%.3g "
                     "boundary=%zu threads=%d frames=%d status=\"%s\" out=%s\n",
-                    r.particles, r.steps, r.t, r.wall_s, r.mean_dt, r.ppe_iters_mean, r.boundary_particles,
+                    scheme, r.particles, r.steps, r.t, r.wall_s, r.mean_dt, r.ppe_iters_mean, r.boundary_particles,
                     omp_get_max_threads(), out.frames(), r.status.c_str(), out.path().c_str());
         return 0;
     } catch (const wisp::RunFailure& e) {

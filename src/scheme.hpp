@@ -5,6 +5,7 @@
 // at time t; advance() completes the step and moves the clock.
 #include <memory>
 
+#include "csr_matrix.hpp"
 #include "world.hpp"
 
 namespace wisp {
@@ -15,6 +16,8 @@ public:
     virtual void prepare(World& w) = 0;
     // Advances by one dt no longer than dt_cap (so that output times are hit); returns dt.
     virtual double advance(World& w, double dt_cap) = 0;
+    // The pressure solve of the last step (ISPH); zeros for a scheme without one.
+    virtual SolveReport last_solve() const { return {}; }
 };
 
 // The one dispatch point (STYLE.md): case-file names become template parameters here.

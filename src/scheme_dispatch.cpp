@@ -25,9 +25,15 @@ std::unique_ptr<Scheme> with_density(const Settings& s) {
 }  // namespace
 
 std::unique_ptr<Scheme> make_scheme(const Settings& s) {
-    if (s.method.scheme != SchemeKind::wcsph) throw InputError(s.source_file + ": method.scheme: ISPH is not implemented yet");
     if (s.boundary.treatment != BoundaryTreatment::dummy)
         throw InputError(s.source_file + ": boundary.treatment: only \"dummy\" is implemented yet");
+    // ISPH's pressure Poisson assembly and hypre solver are built and tested
+    // (tests/test_isph_ppe.cpp), but its time loop is not yet stable at the free surface:
+    // the surface layer sinks into the one below it until the surface test (Eq. 24) lets
+    // go of it. Until that is solved, runs refuse it.
+    if (s.method.scheme == SchemeKind::isph)
+        throw InputError(s.source_file + ": key 'method.scheme': \"isph\" is not implemented yet "
+                                         "(its pressure solver is built, its time loop is not yet stable)");
     if (s.method.kernel == KernelKind::cubic) return with_density<CubicSpline>(s);
     return with_density<WendlandC2>(s);
 }

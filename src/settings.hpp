@@ -13,6 +13,7 @@ enum class DensityMode { summation, continuity };
 enum class ViscosityModel { laminar, artificial };
 enum class BoundaryTreatment { dummy, repulsive, mirror };
 enum class ProbeKind { pressure, front, height };
+enum class Preconditioner { jacobi, boomeramg };
 
 struct Rect {
     double x0, z0, width, height;
@@ -69,6 +70,13 @@ struct Settings {
         double u_ref = 0.0;      // m/s; 0 = sqrt(2 g H), H the tallest fluid rectangle's top
         double gamma = 7.0;
     } wcsph;
+
+    struct {
+        Preconditioner preconditioner = Preconditioner::jacobi;
+        double tol = 0.01;           // ||r|| / ||b|| at which BiCGSTAB stops (the paper's 0.01)
+        long max_iter = 500;
+        bool fail_on_no_converge = false;   // on_no_converge = "fail" | "warn"
+    } isph;
 
     struct {
         double t_end = 0.0;      // s

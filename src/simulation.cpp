@@ -60,7 +60,9 @@ SeriesRow Simulation::series_row(double step_wall_s) const {
         ke += 0.5 * ps.mass[i] * u2;
         if (!ps.surface[i]) err += (ps.rho[i] - rho0) / rho0, ++interior;
     }
-    return {world_.t, world_.last_dt, interior ? err / interior : 0.0, std::sqrt(u2max), ke, 0, 0.0, step_wall_s};
+    const SolveReport ppe = scheme_->last_solve();
+    return {world_.t, world_.last_dt, interior ? err / interior : 0.0, std::sqrt(u2max), ke, ppe.iterations, ppe.residual,
+            step_wall_s};
 }
 
 RunSummary Simulation::summary(const std::string& status, double wall_s) const {
@@ -73,6 +75,7 @@ RunSummary Simulation::summary(const std::string& status, double wall_s) const {
     s.particles = world_.fluid_count;
     s.boundary_particles = world_.ps.size() - world_.fluid_count;
     s.times = world_.times;
+    s.ppe_iters_mean = world_.step ? static_cast<double>(ppe_iterations_) / world_.step : 0.0;
     return s;
 }
 
@@ -117,6 +120,7 @@ RunSummary Simulation::run(ResultFile* out, bool progress) {
             const double step_start = omp_get_wtime();
             const double target = std::min(next_frame * every, t_end);
             scheme_->advance(w, target - w.t);
+            ppe_iterations_ += scheme_->last_solve().iterations;
             if (w.t >= target - eps) w.t = target;   // output times are hit exactly
             scheme_->prepare(w);
             record(omp_get_wtime() - step_start, false);

@@ -26,6 +26,7 @@ private:
 
     World world_;
     std::unique_ptr<Scheme> scheme_;
+    long ppe_iterations_ = 0;   // summed over the steps, for ppe_iters_mean
 };
 
 }  // namespace wisp

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "errors.hpp"
+#include "density_pass.hpp"
 #include "pair_terms.hpp"
 #include "scheme.hpp"
 
@@ -86,7 +87,7 @@ public:
         w.t += dt;
         ++w.step;
         w.last_dt = dt;
-        check_health(w);
+        w.check_health();
         w.times.integration += omp_get_wtime() - t1;
         return dt;
     }
@@ -97,44 +98,14 @@ private:
     void update_fields(World& w) {
         const double t0 = omp_get_wtime();
         ParticleStore& ps = w.ps;
-        const std::uint32_t* nbr = w.neighbours.data();
         double* rho_sum = density_mode == DensityMode::summation ? ps.rho.data() : ps.rho_sum.data();
-        pair_F_.resize(w.neighbours.pair_count());
-        double* pair_F = pair_F_.data();
-        for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
-            const double xi = ps.x[i], zi = ps.z[i];
-            double sum = 0.0;
-            // Gather the neighbours' values into small contiguous buffers, then evaluate the
-            // kernel over them in a loop the compiler vectorises (sqrt and division dominate).
-            double r2[chunk], m[chunk];
-            for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += chunk) {
-                const std::uint32_t count = std::min<std::uint32_t>(chunk, e - k0);
-                for (std::uint32_t c = 0; c < count; ++c) {
-                    const std::uint32_t j = nbr[k0 + c];
-                    const double dx = xi - ps.x[j], dz = zi - ps.z[j];
-                    r2[c] = dx * dx + dz * dz;
-                    m[c] = ps.mass[j];
-                }
-                double* F_out = pair_F + k0;   // kept for the force pass at the same positions
-                double term[chunk];
-                for (std::uint32_t c = 0; c < count; ++c) {
-                    const KernelValues k = kernel_.W_and_F(std::sqrt(r2[c]));
-                    term[c] = pair::density(m[c], k.W);
-                    F_out[c] = k.F;
-                }
-                for (std::uint32_t c = 0; c < count; ++c) sum += term[c];   // in order: same sum for any build
-            }
+        summation_density(w, kernel_, pair_F_, [&](std::uint32_t i, double sum) {
             rho_sum[i] = sum;
             ps.surface[i] = sum < beta_rho0_;
             ps.p[i] = ps.surface[i] ? 0.0 : tait_pressure(ps.rho[i]);
             ps.p_rho2[i] = ps.p[i] / (ps.rho[i] * ps.rho[i]);
         });
-        for_each_particle(w.grid, dummy, dummy, [&](std::uint32_t i) {
-            const std::uint32_t a = ps.index_of_id[ps.anchor[i]];
-            ps.rho[i] = ps.rho[a];
-            ps.p[i] = ps.p[a];
-            ps.p_rho2[i] = ps.p_rho2[a];
-        });
+        copy_to_dummies(w);
         w.times.density += omp_get_wtime() - t0;
     }
 
@@ -153,6 +124,7 @@ private:
             double ax = 0.0, az = 0.0, drho = 0.0;
             // As in the density pass: gather the neighbours into contiguous buffers, compute
             // every pair's terms in a loop that vectorises, then sum them in order.
+            constexpr std::uint32_t chunk = neighbour_chunk;
             double dx[chunk], dz[chunk], dux[chunk], duz[chunk], rhoj[chunk], pr2j[chunk], mj[chunk];
             double tx[chunk], tz[chunk], tr[chunk];
             for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += chunk) {
@@ -233,33 +205,6 @@ private:
         return dt;
     }
 
-    // A diverging run stops here with the step, time and particle.
-    static void check_health(const World& w) {
-        const ParticleStore& ps = w.ps;
-        const SceneExtent& e = w.extent;
-        constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-        const std::uint32_t bad = reduce_particles(w.grid, none, [](std::uint32_t a, std::uint32_t b) { return std::min(a, b); },
-                                                   [&](std::uint32_t i) {
-            if (ps.kind[i] != fluid) return none;
-            const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]) && std::isfinite(ps.ux[i]) &&
-                                std::isfinite(ps.uz[i]) && std::isfinite(ps.p[i]);
-            const bool inside = ps.x[i] > e.xmin && ps.x[i] < e.xmax && ps.z[i] > e.zmin;
-            return finite && inside ? none : ps.id[i];
-        });
-        if (bad == none) return;
-        const std::uint32_t i = ps.index_of_id[bad];
-        char msg[320];
-        std::snprintf(msg, sizeof msg,
-                      "run diverged at step %ld, t = %.6g s: particle %u %s at x = %.6g m, z = %.6g m, "
-                      "u = (%.4g, %.4g) m/s, p = %.6g Pa",
-                      w.step, w.t, bad,
-                      std::isfinite(ps.x[i] + ps.z[i] + ps.ux[i] + ps.uz[i] + ps.p[i]) ? "left the tank"
-                                                                                      : "has a non-finite value",
-                      ps.x[i], ps.z[i], ps.ux[i], ps.uz[i], ps.p[i]);
-        throw RunFailure(msg);
-    }
-
-    static constexpr std::uint32_t chunk = 32;   // neighbours per vectorised batch
     Kernel kernel_;
     std::vector<double> pair_F_;   // (1/r) dW/dr per neighbour-list entry, from the last density pass
     int gamma_whole_ = 0;

@@ -3,6 +3,11 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "errors.hpp"
 
 namespace wisp {
 
@@ -28,6 +33,30 @@ void World::find_neighbours(double skin) {
     const double t0 = omp_get_wtime();
     neighbours.build(ps, grid, 2.0 * settings.h() + skin);
     times.neighbours += omp_get_wtime() - t0;
+}
+
+void World::check_health() const {
+    const SceneExtent& e = extent;
+    constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+    const std::uint32_t bad = reduce_particles(grid, none, [](std::uint32_t a, std::uint32_t b) { return std::min(a, b); },
+                                               [&](std::uint32_t i) {
+        if (ps.kind[i] != fluid) return none;
+        const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]) && std::isfinite(ps.ux[i]) &&
+                            std::isfinite(ps.uz[i]) && std::isfinite(ps.p[i]);
+        const bool inside = ps.x[i] > e.xmin && ps.x[i] < e.xmax && ps.z[i] > e.zmin;
+        return finite && inside ? none : ps.id[i];
+    });
+    if (bad == none) return;
+    const std::uint32_t i = ps.index_of_id[bad];
+    char msg[320];
+    std::snprintf(msg, sizeof msg,
+                  "run diverged at step %ld, t = %.6g s: particle %u %s at x = %.6g m, z = %.6g m, "
+                  "u = (%.4g, %.4g) m/s, p = %.6g Pa",
+                  step, t, bad,
+                  std::isfinite(ps.x[i] + ps.z[i] + ps.ux[i] + ps.uz[i] + ps.p[i]) ? "left the tank"
+                                                                                  : "has a non-finite value",
+                  ps.x[i], ps.z[i], ps.ux[i], ps.uz[i], ps.p[i]);
+    throw RunFailure(msg);
 }
 
 }  // namespace wisp

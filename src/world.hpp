@@ -20,6 +20,8 @@ struct PhaseTimes {
     double forces = 0;        // acceleration and continuity passes
     double integration = 0;   // predictor, corrector, dt, health check
     double output = 0;        // probes, series, frames
+    double ppe_assemble = 0;  // ISPH: building the pressure Poisson system
+    double ppe_solve = 0;     // ISPH: solving it
 };
 
 struct World {
@@ -44,6 +46,10 @@ struct World {
 
     // Cell sort and reorder of every state field; sets the threads' blocks.
     void sort();
+    // Throws RunFailure naming the step, time and particle if a fluid particle has left
+    // the tank or holds a non-finite value (the lowest such id, for any thread count).
+    void check_health() const;
+
     // Neighbour list of radius 2h + skin (skin <= max_skin()) over the sorted particles.
     void find_neighbours(double skin);
 };

@@ -1,0 +1,182 @@
+#pragma once
+// Truly incompressible SPH by projection (METHOD.md section 5; Shao & Lo 2003, the
+// divergence-free variant): predict u* with gravity and viscosity (Eqs. 6, 8), solve
+// the pressure Poisson equation (Eq. 9 with Eqs. 18 and 16) with hypre BiCGSTAB,
+// correct with the pressure gradient (Eqs. 10, 15), move with the averaged velocity
+// (Eq. 11). The density in the equations is rho0; the summation density (Eq. 13) finds
+// the free surface (Eq. 24) and is what the result files hold as rho.
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+#include "density_pass.hpp"
+#include "errors.hpp"
+#include "pair_terms.hpp"
+#include "ppe_solver_hypre.hpp"
+#include "pressure_poisson.hpp"
+#include "scheme.hpp"
+
+namespace wisp {
+
+template <class Kernel>
+class Isph final : public Scheme {
+public:
+    explicit Isph(const Settings& s)
+        : kernel_(s.h()), rho0_(s.physics.rho0), beta_rho0_(s.method.surface_beta * s.physics.rho0), nu_(s.physics.nu),
+          eta2_(0.01 * s.h() * s.h()), gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant),
+          dt_max_(s.time.dt_max), fail_on_no_converge_(s.isph.fail_on_no_converge),
+          solver_(s.isph.preconditioner, s.isph.tol, s.isph.max_iter) {}
+
+    void prepare(World& w) override {
+        // Positions do not change inside an ISPH step: the list needs no skin.
+        w.sort();
+        w.find_neighbours(1e-9 * kernel_.h);
+        const double t0 = omp_get_wtime();
+        ParticleStore& ps = w.ps;
+        summation_density(w, kernel_, pair_F_, [&](std::uint32_t i, double sum) {
+            ps.rho[i] = sum;
+            ps.surface[i] = sum < beta_rho0_;
+        });
+        copy_to_dummies(w);
+        w.times.density += omp_get_wtime() - t0;
+    }
+
+    double advance(World& w, double dt_cap) override {
+        ParticleStore& ps = w.ps;
+        double t0 = omp_get_wtime();
+        predict_acceleration(w);
+        w.times.forces += omp_get_wtime() - t0;
+
+        t0 = omp_get_wtime();
+        const double dt = time_step(w, dt_cap);
+        // Prediction (Eqs. 6, 8): u* = u^n + dt (g + viscous term); u^n kept for Eq. 11.
+        for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
+            for (std::uint32_t i = begin; i < end; ++i) {
+                if (ps.kind[i] != fluid) continue;
+                ps.ux_n[i] = ps.ux[i], ps.uz_n[i] = ps.uz[i];
+                ps.ux[i] += dt * ps.ax[i];
+                ps.uz[i] += dt * ps.az[i];
+            }
+        });
+        w.times.integration += omp_get_wtime() - t0;
+
+        t0 = omp_get_wtime();
+        ppe_.assemble(w, pair_F_, rho0_, eta2_, dt, system_);
+        w.times.ppe_assemble += omp_get_wtime() - t0;
+        t0 = omp_get_wtime();
+        report_ = solver_.solve(system_);
+        w.times.ppe_solve += omp_get_wtime() - t0;
+        ppe_.scatter(w, system_);
+        if (!report_.converged) on_no_converge(w);
+
+        t0 = omp_get_wtime();
+        correct(w, dt);
+        w.t += dt;
+        ++w.step;
+        w.last_dt = dt;
+        w.check_health();
+        w.times.integration += omp_get_wtime() - t0;
+        return dt;
+    }
+
+    SolveReport last_solve() const override { return report_; }
+
+private:
+    // g plus the laminar viscous term (Eq. 17 with rho = rho0) at u^n, into ax, az.
+    void predict_acceleration(World& w) {
+        ParticleStore& ps = w.ps;
+        const std::uint32_t* nbr = w.neighbours.data();
+        const double mu = rho0_ * nu_;
+        for_each_particle(w.grid, fluid, fluid, [&](std::uint32_t i) {
+            double ax = 0.0, az = 0.0;
+            for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
+                const std::uint32_t j = nbr[k];
+                const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
+                const double v = pair::laminar_viscosity(ps.mass[j], mu, mu, rho0_, rho0_, pair_F_[k], dx * dx + dz * dz, eta2_);
+                ax += v * (ps.ux[i] - ps.ux[j]);
+                az += v * (ps.uz[i] - ps.uz[j]);
+            }
+            ps.ax[i] = ax + gx_;
+            ps.az[i] = az + gz_;
+        });
+    }
+
+    // Correction (Eq. 10 with Eq. 15) and move (Eq. 11).
+    void correct(World& w, double dt) {
+        ParticleStore& ps = w.ps;
+        const std::uint32_t* nbr = w.neighbours.data();
+        const double inv_rho2 = 1.0 / (rho0_ * rho0_);
+        for_each_particle(w.grid, fluid, fluid, [&](std::uint32_t i) {
+            double gx = 0.0, gz = 0.0;
+            for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
+                const std::uint32_t j = nbr[k];
+                const double s = pair::pressure_gradient(ps.mass[j], ps.p[i] * inv_rho2, ps.p[j] * inv_rho2, pair_F_[k]);
+                gx += s * (ps.x[i] - ps.x[j]);
+                gz += s * (ps.z[i] - ps.z[j]);
+            }
+            // ax, az now hold the whole acceleration of the step, for the next dt (Eq. 23).
+            ps.ax[i] -= gx, ps.az[i] -= gz;
+            ps.ux[i] -= dt * gx;
+            ps.uz[i] -= dt * gz;
+        });
+        for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
+            for (std::uint32_t i = begin; i < end; ++i) {
+                if (ps.kind[i] != fluid) continue;
+                ps.x[i] += 0.5 * dt * (ps.ux_n[i] + ps.ux[i]);
+                ps.z[i] += 0.5 * dt * (ps.uz_n[i] + ps.uz[i]);
+            }
+        });
+        last_accel_ = std::sqrt(reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); },
+                                                 [&](std::uint32_t i) {
+            return ps.kind[i] == fluid ? ps.ax[i] * ps.ax[i] + ps.az[i] * ps.az[i] : 0.0;
+        }));
+    }
+
+    // Eq. 23 with U the largest particle speed; f_a the largest of this step's predicted
+    // acceleration and the last step's whole acceleration.
+    double time_step(const World& w, double dt_cap) const {
+        const ParticleStore& ps = w.ps;
+        auto max = [](double a, double b) { return std::max(a, b); };
+        const double u2 = reduce_particles(w.grid, 0.0, max, [&](std::uint32_t i) {
+            return ps.kind[i] == fluid ? ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i] : 0.0;
+        });
+        const double a2 = reduce_particles(w.grid, 0.0, max, [&](std::uint32_t i) {
+            return ps.kind[i] == fluid ? ps.ax[i] * ps.ax[i] + ps.az[i] * ps.az[i] : 0.0;
+        });
+        const double h = kernel_.h;
+        double dt = std::numeric_limits<double>::infinity();
+        if (u2 > 0) dt = std::min(dt, h / std::sqrt(u2));
+        const double fa = std::max(std::sqrt(a2), last_accel_);
+        if (fa > 0) dt = std::min(dt, std::sqrt(h / fa));
+        if (nu_ > 0) dt = std::min(dt, h * h / nu_);
+        dt *= courant_;
+        if (dt_max_ > 0) dt = std::min(dt, dt_max_);
+        if (dt_cap <= dt) return dt_cap;
+        if (dt_cap < 2.0 * dt) return 0.5 * dt_cap;
+        return dt;
+    }
+
+    void on_no_converge(const World& w) {
+        char msg[256];
+        std::snprintf(msg, sizeof msg, "PPE did not converge at step %ld, t = %.6g s: %d iterations, ||r||/||b|| = %.3g",
+                      w.step + 1, w.t, report_.iterations, report_.residual);
+        if (fail_on_no_converge_) throw RunFailure(std::string(msg) + " (isph.on_no_converge = \"fail\")");
+        if (++warnings_ <= 5) std::fprintf(stderr, "\nwisp: warning: %s%s\n", msg, warnings_ == 5 ? " (no more such warnings)" : "");
+    }
+
+    Kernel kernel_;
+    double rho0_, beta_rho0_, nu_, eta2_, gx_, gz_, courant_, dt_max_;
+    bool fail_on_no_converge_;
+    HypreBicgstab solver_;
+    PressurePoisson ppe_;
+    LinearSystem system_;
+    SolveReport report_;
+    std::vector<double> pair_F_;
+    double last_accel_ = 0.0;
+    int warnings_ = 0;
+};
+
+}  // namespace wisp

@@ -1,0 +1,112 @@
+#include "pressure_poisson.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <utility>
+
+namespace wisp {
+
+void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F, double rho0, double eta2,
+                               double dt, LinearSystem& system) {
+    const ParticleStore& ps = w.ps;
+    const std::size_t n = ps.size();
+    row_of_.resize(n);
+    int rows = 0;
+    for (std::size_t i = 0; i < n; ++i) row_of_[i] = ps.kind[i] == dummy ? -1 : rows++;
+    system.row_start.resize(rows + 1);
+    system.rhs.resize(rows);
+    system.solution.resize(rows);
+    system.row_start[0] = 0;
+    const int blocks = w.grid.blocks();
+    block_col_.resize(blocks);
+    block_value_.resize(blocks);
+    const double coefficient = 8.0 / (4.0 * rho0 * rho0);
+    const std::uint32_t* nbr = w.neighbours.data();
+
+    // Each block builds its rows in a buffer of its own, then the blocks are joined in
+    // order (rows are in particle order, blocks are contiguous in it).
+#pragma omp parallel num_threads(blocks)
+    {
+        const int b = omp_get_thread_num();
+        std::vector<int> cols;
+        std::vector<double> values;
+        cols.swap(block_col_[b]);
+        values.swap(block_value_[b]);
+        cols.clear(), values.clear();
+        std::vector<std::pair<int, double>> entries;
+        const std::uint32_t first = w.grid.block_first_particle(b), last = w.grid.block_first_particle(b + 1);
+        for (std::uint32_t i = first; i < last; ++i) {
+            const int row = row_of_[i];
+            if (row < 0) continue;
+            system.solution[row] = ps.p[i];
+            if (ps.surface[i]) {
+                cols.push_back(row), values.push_back(1.0);
+                system.rhs[row] = 0.0;
+                system.row_start[row + 1] = static_cast<int>(cols.size());
+                continue;
+            }
+            entries.clear();
+            double diagonal = 0.0, divergence = 0.0;
+            const bool moving = ps.kind[i] == fluid;
+            const double uxi = moving ? ps.ux[i] : 0.0, uzi = moving ? ps.uz[i] : 0.0;
+            for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
+                std::uint32_t j = nbr[k];
+                if (j == i) continue;
+                const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j], r2 = dx * dx + dz * dz;
+                const double F = pair_F[k];
+                // Eq. 16: V_j (u*_j - u*_i) . grad W, walls and dummies at rest.
+                const double uxj = ps.kind[j] == fluid ? ps.ux[j] : 0.0, uzj = ps.kind[j] == fluid ? ps.uz[j] : 0.0;
+                divergence += ps.mass[j] / rho0 * F * ((uxj - uxi) * dx + (uzj - uzi) * dz);
+                const double a = -coefficient * ps.mass[j] * F * r2 / (r2 + eta2);   // > 0
+                if (ps.kind[j] == dummy) j = ps.index_of_id[ps.anchor[j]];
+                if (j == i) continue;        // own dummies: P_j = P_i
+                diagonal += a;
+                if (!ps.surface[j]) entries.emplace_back(row_of_[j], -a);
+            }
+            entries.emplace_back(row, diagonal);
+            // One entry per column: several dummies can stand for one wall particle.
+            std::sort(entries.begin(), entries.end());
+            for (std::size_t e = 0; e < entries.size(); ++e) {
+                if (e > 0 && entries[e].first == entries[e - 1].first) {
+                    values.back() += entries[e].second;
+                } else {
+                    cols.push_back(entries[e].first);
+                    values.push_back(entries[e].second);
+                }
+            }
+            system.rhs[row] = -divergence / dt;
+            system.row_start[row + 1] = static_cast<int>(cols.size());
+        }
+        cols.swap(block_col_[b]);
+        values.swap(block_value_[b]);
+#pragma omp barrier
+#pragma omp single
+        {
+            std::size_t total = 0;
+            for (const auto& c : block_col_) total += c.size();
+            system.col.resize(total);
+            system.value.resize(total);
+        }
+        int base = 0;
+        for (int k = 0; k < b; ++k) base += static_cast<int>(block_col_[k].size());
+        std::copy(block_col_[b].begin(), block_col_[b].end(), system.col.begin() + base);
+        std::copy(block_value_[b].begin(), block_value_[b].end(), system.value.begin() + base);
+        for (std::uint32_t i = first; i < last; ++i)
+            if (row_of_[i] >= 0) system.row_start[row_of_[i] + 1] += base;
+    }
+}
+
+void PressurePoisson::scatter(World& w, const LinearSystem& system) const {
+    ParticleStore& ps = w.ps;
+    for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
+        for (std::uint32_t i = begin; i < end; ++i)
+            if (row_of_[i] >= 0) ps.p[i] = ps.surface[i] ? 0.0 : system.solution[row_of_[i]];
+    });
+    for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
+        for (std::uint32_t i = begin; i < end; ++i)
+            if (ps.kind[i] == dummy) ps.p[i] = ps.p[ps.index_of_id[ps.anchor[i]]];
+    });
+}
+
+}  // namespace wisp

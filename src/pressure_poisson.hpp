@@ -1,0 +1,40 @@
+#pragma once
+// Pressure Poisson equation of ISPH (METHOD.md section 5, Eq. 9, Shao & Lo 2003):
+// div(grad P / rho0) = div(u*) / dt, the left side by Eq. 18 and the right by Eq. 16,
+// assembled in CSR with one row per fluid and wall particle.
+//
+// Rows, written as A P = b with A = -(Eq. 18) so that A has a positive diagonal:
+// - free-surface particle (Eq. 24): A_ii = 1, b_i = 0 (Dirichlet P = 0);
+// - other fluid and wall particles: A_ii = sum_j a_ij, A_ij = -a_ij, with
+//   a_ij = 8 m_j / (2 rho0)^2 (-r_ij . grad W) / (r^2 + eta^2) > 0, and b_i = -div(u*)_i / dt.
+//   A dummy neighbour j stands for its wall particle (its pressure is copied from it),
+//   so its term goes to that particle's column; a wall particle's own dummies cancel
+//   out of its row (P_j = P_i), which is the homogeneous Neumann condition. A
+//   free-surface neighbour's column is dropped (P_j = 0 is known).
+// Wall particles have u* = 0; their rows carry the divergence the fluid brings them.
+#include <cstdint>
+#include <vector>
+
+#include "csr_matrix.hpp"
+#include "world.hpp"
+
+namespace wisp {
+
+class PressurePoisson {
+public:
+    // Fills `system` (rows, CSR, rhs; solution = the particles' current pressure as the
+    // warm start). pair_F holds (1/r) dW/dr per neighbour-list entry at these positions.
+    void assemble(const World& w, const std::vector<double>& pair_F, double rho0, double eta2, double dt,
+                  LinearSystem& system);
+
+    // Writes the solution back to the particles: rows to their particles, P = 0 on the
+    // free surface, dummies from their wall particle.
+    void scatter(World& w, const LinearSystem& system) const;
+
+private:
+    std::vector<int> row_of_;   // particle index -> row (-1: dummy)
+    std::vector<std::vector<int>> block_col_;
+    std::vector<std::vector<double>> block_value_;
+};
+
+}  // namespace wisp
