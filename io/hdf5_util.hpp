@@ -7,7 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "errors.hpp"
+
 namespace wisp::h5 {
+
+// A failed HDF5 call (disk full, file gone) ends the run; the frames already flushed stay.
+inline void check(herr_t status, const char* what) {
+    if (status < 0) throw RunFailure(std::string("HDF5 error while ") + what + " (disk full or file removed?)");
+}
 
 template <class T> hid_t type_of();
 template <> inline hid_t type_of<double>() { return H5T_NATIVE_DOUBLE; }
@@ -44,7 +51,8 @@ void dataset(hid_t group, const char* name, const std::vector<T>& data) {
     const hsize_t n = data.size();
     const hid_t space = H5Screate_simple(1, &n, nullptr);
     const hid_t d = H5Dcreate2(group, name, type_of<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (n) H5Dwrite(d, type_of<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+    if (d < 0) throw RunFailure(std::string("HDF5 error while creating dataset ") + name);
+    if (n) check(H5Dwrite(d, type_of<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "writing a frame");
     H5Dclose(d);
     H5Sclose(space);
 }
@@ -70,11 +78,11 @@ void append(hid_t group, const char* name, const std::vector<T>& rows) {
     H5Sget_simple_extent_dims(space, &old_size, nullptr);
     H5Sclose(space);
     const hsize_t count = rows.size(), new_size = old_size + count;
-    H5Dset_extent(d, &new_size);
+    check(H5Dset_extent(d, &new_size), "extending a series");
     space = H5Dget_space(d);
     H5Sselect_hyperslab(space, H5S_SELECT_SET, &old_size, nullptr, &count, nullptr);
     const hid_t mem = H5Screate_simple(1, &count, nullptr);
-    H5Dwrite(d, type_of<T>(), mem, space, H5P_DEFAULT, rows.data());
+    check(H5Dwrite(d, type_of<T>(), mem, space, H5P_DEFAULT, rows.data()), "appending to a series");
     H5Sclose(mem);
     H5Sclose(space);
     H5Dclose(d);

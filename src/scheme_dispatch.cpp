@@ -28,9 +28,15 @@ std::unique_ptr<Scheme> make_scheme(const Settings& s) {
     if (s.boundary.treatment != BoundaryTreatment::dummy)
         throw InputError(s.source_file + ": boundary.treatment: only \"dummy\" is implemented yet");
     // ISPH's pressure Poisson assembly and hypre solver are built and tested
-    // (tests/test_isph_ppe.cpp), but its time loop is not yet stable at the free surface:
-    // the surface layer sinks into the one below it until the surface test (Eq. 24) lets
-    // go of it. Until that is solved, runs refuse it.
+    // (tests/test_isph_ppe.cpp), but its time loop is not yet stable at the free surface.
+    // Measured on the still-water tank: the P = 0 surface layer is held up by only about
+    // 80 % of gravity (one-sided gradient), sinks while the layer below rises (truncated
+    // support), and once their summation density passes beta rho0 the surface flags
+    // vanish, the PPE loses its Dirichlet rows and the run blows up: after 11 steps at
+    // dt = 3.5e-3 s, after 0.98 s at dt = 2e-4 s. The same happens with the difference
+    // form of the gradient and with beta = 0.95 or 0.99. Until that is solved (candidates:
+    // the DI source term, particle shifting, a surface test that does not rest on density
+    // alone), runs refuse it.
     if (s.method.scheme == SchemeKind::isph)
         throw InputError(s.source_file + ": key 'method.scheme': \"isph\" is not implemented yet "
                                          "(its pressure solver is built, its time loop is not yet stable)");
