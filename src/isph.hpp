@@ -154,9 +154,7 @@ private:
         if (nu_ > 0) dt = std::min(dt, h * h / nu_);
         dt *= courant_;
         if (dt_max_ > 0) dt = std::min(dt, dt_max_);
-        if (dt_cap <= dt) return dt_cap;
-        if (dt_cap < 2.0 * dt) return 0.5 * dt_cap;
-        return dt;
+        return fit_to_output(dt, dt_cap);
     }
 
     void on_no_converge(const World& w) {

@@ -199,10 +199,7 @@ private:
         dt *= courant_;
         if (dt_max_ > 0) dt = std::min(dt, dt_max_);
         dt = std::min(dt, dt_skin_);
-        // Split what is left before an output time evenly rather than end on a sliver.
-        if (dt_cap <= dt) return dt_cap;
-        if (dt_cap < 2.0 * dt) return 0.5 * dt_cap;
-        return dt;
+        return fit_to_output(dt, dt_cap);
     }
 
     Kernel kernel_;
