@@ -262,7 +262,6 @@ void refuse_unbuilt(KeyReader& r) {
     if (r.boolean("viscosity.surface", false)) r.fail("viscosity.surface", "surface viscosity is not implemented yet");
     for (const char* key : {"viscosity.cs", "viscosity.alpha_s", "boundary.r_b", "boundary.D"})
         if (r.has(key)) r.fail(key, "is not implemented yet (its feature comes in a later version)");
-    if (r.boolean("corrections.kernel_gradient", false)) r.fail("corrections.kernel_gradient", "is not implemented yet");
     if (r.boolean("corrections.tensile", false)) r.fail("corrections.tensile", "is not implemented yet");
 }
 
@@ -322,6 +321,7 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.method.surface_beta = r.number_at_least("method.surface_beta", s.method.surface_beta, 0.0, true);
     if (s.method.surface_beta >= 1.0) r.fail("method.surface_beta", "expected a number in (0, 1)");
 
+    s.corrections.kernel_gradient = r.boolean("corrections.kernel_gradient", false);
     s.viscosity.model = r.choice("viscosity.model", ViscosityModel::laminar,
                                  {{"laminar", ViscosityModel::laminar}, {"artificial", ViscosityModel::artificial}});
     s.viscosity.alpha = r.number_at_least("viscosity.alpha", s.viscosity.alpha, 0.0, false);
@@ -352,6 +352,7 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
         if (s.viscosity.model == ViscosityModel::artificial)
             r.fail("viscosity.model", "\"artificial\" with ISPH is not implemented yet; \"laminar\" is");
         if (s.domain.hydrostatic_start) r.fail("domain.initial_pressure", "\"hydrostatic\" belongs to WCSPH");
+        if (s.corrections.kernel_gradient) r.fail("corrections.kernel_gradient", "with ISPH is not implemented yet");
     }
 
     if (!r.has("time.t_end")) r.fail("time.t_end", "required: the simulated time in s");
@@ -436,6 +437,7 @@ std::string settings_to_toml(const Settings& s) {
     os << "[method]\nscheme = \"" << scheme << "\"\nkernel = \"" << kernel << "\"\nh_factor = " << num(s.method.h_factor)
        << "\ndensity = \"" << density << "\"\nsurface_beta = " << num(s.method.surface_beta) << "\n\n";
     os << "[viscosity]\nmodel = \"" << viscosity << "\"\nalpha = " << num(s.viscosity.alpha) << "\n\n";
+    os << "[corrections]\nkernel_gradient = " << (s.corrections.kernel_gradient ? "true" : "false") << "\n\n";
     os << "[boundary]\ntreatment = \"dummy\"\nlayers = " << s.dummy_layers << "\n\n";
     os << "[wcsph]\nc_s = " << num(s.sound_speed) << "\nc_factor = " << num(s.wcsph.c_factor) << "\nu_ref = "
        << num(s.wcsph.u_ref) << "\ngamma = " << num(s.wcsph.gamma) << "\n\n";

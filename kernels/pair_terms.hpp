@@ -22,10 +22,11 @@ inline double pressure_gradient(double m_j, double p_rho2_i, double p_rho2_j, do
 
 // Eq. 17, laminar viscous term (Shao & Lo 2003), mu = rho nu:
 // acceleration += c u_ij with c = 4 m_j (mu_i + mu_j) (r_ij . grad W) / ((rho_i + rho_j)^2 (r^2 + eta^2)).
+// r_dot_gradW is r_ij . grad_i W_ij (F r^2, or with the kernel gradient correction r_ij . L_i grad W).
 inline double laminar_viscosity(double m_j, double mu_i, double mu_j, double rho_i, double rho_j,
-                                double F, double r2, double eta2) {
+                                double r_dot_gradW, double r2, double eta2) {
     const double rho_sum = rho_i + rho_j;
-    return 4.0 * m_j * (mu_i + mu_j) * F * r2 / (rho_sum * rho_sum * (r2 + eta2));
+    return 4.0 * m_j * (mu_i + mu_j) * r_dot_gradW / (rho_sum * rho_sum * (r2 + eta2));
 }
 
 // Eq. 21, artificial viscosity (Monaghan 1992): acceleration -= m_j Pi_ij grad W = -(m_j Pi_ij F) r_ij,

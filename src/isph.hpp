@@ -95,7 +95,8 @@ private:
             for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
                 const std::uint32_t j = nbr[k];
                 const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
-                const double v = pair::laminar_viscosity(ps.mass[j], mu, mu, rho0_, rho0_, pair_F_[k], dx * dx + dz * dz, eta2_);
+                const double v = pair::laminar_viscosity(ps.mass[j], mu, mu, rho0_, rho0_, pair_F_[k] * (dx * dx + dz * dz),
+                                                         dx * dx + dz * dz, eta2_);
                 ax += v * (ps.ux[i] - ps.ux[j]);
                 az += v * (ps.uz[i] - ps.uz[j]);
             }

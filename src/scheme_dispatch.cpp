@@ -1,4 +1,4 @@
-// The one dispatch point (STYLE.md): the kernel, density mode and viscosity model
+// The one dispatch point (STYLE.md): the kernel, density mode, viscosity model and kernel correction
 // named in the case file become template parameters of the scheme here, once per run.
 #include "errors.hpp"
 #include "kernel_cubic.hpp"
@@ -10,10 +10,16 @@ namespace wisp {
 
 namespace {
 
+template <class Kernel, DensityMode D, ViscosityModel V>
+std::unique_ptr<Scheme> with_correction(const Settings& s) {
+    if (s.corrections.kernel_gradient) return std::make_unique<Wcsph<Kernel, D, V, true>>(s);
+    return std::make_unique<Wcsph<Kernel, D, V, false>>(s);
+}
+
 template <class Kernel, DensityMode D>
 std::unique_ptr<Scheme> with_viscosity(const Settings& s) {
-    if (s.viscosity.model == ViscosityModel::laminar) return std::make_unique<Wcsph<Kernel, D, ViscosityModel::laminar>>(s);
-    return std::make_unique<Wcsph<Kernel, D, ViscosityModel::artificial>>(s);
+    if (s.viscosity.model == ViscosityModel::laminar) return with_correction<Kernel, D, ViscosityModel::laminar>(s);
+    return with_correction<Kernel, D, ViscosityModel::artificial>(s);
 }
 
 template <class Kernel>

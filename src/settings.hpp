@@ -60,6 +60,10 @@ struct Settings {
     } viscosity;
 
     struct {
+        bool kernel_gradient = false;   // Eq. 19 (Bonet & Lok 1999), WCSPH
+    } corrections;
+
+    struct {
         BoundaryTreatment treatment = BoundaryTreatment::dummy;
         int layers = 0;       // dummy lines behind the wall line; 0 = enough to fill 2h
     } boundary;

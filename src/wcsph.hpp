@@ -3,8 +3,9 @@
 // predictor-corrector in time (Monaghan 1989), density by summation (Eq. 13) or
 // continuity (Eq. 14), laminar (Eq. 17) or artificial (Eq. 21) viscosity, P = 0 on
 // the free surface (Eq. 24), fixed dummy-particle walls (section 9).
-// The kernel, density mode and viscosity model are template parameters, chosen once
-// in scheme_dispatch.cpp, so a term that is off costs nothing per pair.
+// The kernel, density mode, viscosity model and kernel gradient correction (Eq. 19)
+// are template parameters, chosen once in scheme_dispatch.cpp, so a term that is off
+// costs nothing per pair.
 #include <omp.h>
 
 #include <algorithm>
@@ -14,12 +15,13 @@
 
 #include "errors.hpp"
 #include "density_pass.hpp"
+#include "kernel_correction.hpp"
 #include "pair_terms.hpp"
 #include "scheme.hpp"
 
 namespace wisp {
 
-template <class Kernel, DensityMode density_mode, ViscosityModel viscosity_model>
+template <class Kernel, DensityMode density_mode, ViscosityModel viscosity_model, bool kernel_corrected>
 class Wcsph final : public Scheme {
 public:
     explicit Wcsph(const Settings& s)
@@ -106,6 +108,7 @@ private:
             ps.p_rho2[i] = ps.p[i] / (ps.rho[i] * ps.rho[i]);
         });
         copy_to_dummies(w);
+        if constexpr (kernel_corrected) compute_kernel_correction(w, pair_F_);
         w.times.density += omp_get_wtime() - t0;
     }
 
@@ -121,6 +124,9 @@ private:
         for_each_particle(w.grid, fluid, last, [&](std::uint32_t i) {
             const double xi = ps.x[i], zi = ps.z[i], uxi = ps.ux[i], uzi = ps.uz[i];
             const double rhoi = ps.rho[i], pr2i = ps.p_rho2[i], mui = rhoi * nu_;
+            // With the correction, grad W = F L_i r_ij: the direction (cx, cz) = L_i r_ij.
+            const double l_xx = kernel_corrected ? ps.L_xx[i] : 1.0, l_xz = kernel_corrected ? ps.L_xz[i] : 0.0;
+            const double l_zx = kernel_corrected ? ps.L_zx[i] : 0.0, l_zz = kernel_corrected ? ps.L_zz[i] : 1.0;
             double ax = 0.0, az = 0.0, drho = 0.0;
             // As in the density pass: gather the neighbours into contiguous buffers, compute
             // every pair's terms in a loop that vectorises, then sum them in order.
@@ -138,20 +144,25 @@ private:
                 const double* F = pair_F + k0;
                 for (std::uint32_t c = 0; c < count; ++c) {
                     const double r2 = dx[c] * dx[c] + dz[c] * dz[c];
-                    const double u_dot_r = dux[c] * dx[c] + duz[c] * dz[c];
+                    double cx = dx[c], cz = dz[c];
+                    if constexpr (kernel_corrected) cx = l_xx * dx[c] + l_xz * dz[c], cz = l_zx * dx[c] + l_zz * dz[c];
+                    const double u_dot_c = dux[c] * cx + duz[c] * cz;   // u_ij . grad W / F
                     const double s = pair::pressure_gradient(mj[c], pr2i, pr2j[c], F[c]);
-                    double fx = -s * dx[c], fz = -s * dz[c];
+                    double fx = -s * cx, fz = -s * cz;
                     if constexpr (viscosity_model == ViscosityModel::laminar) {
-                        const double v = pair::laminar_viscosity(mj[c], mui, rhoj[c] * nu_, rhoi, rhoj[c], F[c], r2, eta2_);
+                        const double r_dot_grad = F[c] * (dx[c] * cx + dz[c] * cz);
+                        const double v = pair::laminar_viscosity(mj[c], mui, rhoj[c] * nu_, rhoi, rhoj[c], r_dot_grad, r2, eta2_);
                         fx += v * dux[c];
                         fz += v * duz[c];
                     } else {
+                        // mu_ij keeps u_ij . r_ij (Eq. 21); only grad W is corrected.
+                        const double u_dot_r = dux[c] * dx[c] + duz[c] * dz[c];
                         const double v = pair::artificial_viscosity(mj[c], alpha_cs_h_, rhoi, rhoj[c], F[c], u_dot_r, r2, h2);
-                        fx -= v * dx[c];
-                        fz -= v * dz[c];
+                        fx -= v * cx;
+                        fz -= v * cz;
                     }
                     tx[c] = fx, tz[c] = fz;
-                    if constexpr (density_mode == DensityMode::continuity) tr[c] = pair::continuity(mj[c], F[c], u_dot_r);
+                    if constexpr (density_mode == DensityMode::continuity) tr[c] = pair::continuity(mj[c], F[c], u_dot_c);
                 }
                 for (std::uint32_t c = 0; c < count; ++c) {
                     ax += tx[c], az += tz[c];

@@ -132,7 +132,7 @@ TEST_CASE("probes: bad kinds, positions and duplicates are refused") {
 
 TEST_CASE("features of later issues are refused as not implemented yet") {
     for (const auto& o : std::vector<std::string>{"method.scheme=isph", "boundary.treatment=repulsive", "boundary.treatment=mirror",
-                                                  "corrections.kernel_gradient=true", "corrections.tensile=true",
+                                                  "corrections.tensile=true",
                                                   "viscosity.surface=true", "viscosity.turbulence=smagorinsky"}) {
         CAPTURE(o);
         CHECK(error_of({o}).find("not implemented yet") != std::string::npos);
@@ -141,4 +141,5 @@ TEST_CASE("features of later issues are refused as not implemented yet") {
     CHECK(error_of({"isph.tol=0.01"}).find("applies to method.scheme = \"isph\" only") != std::string::npos);
     // Their off values are accepted.
     CHECK(error_of({"corrections.kernel_gradient=false", "viscosity.turbulence=none"}).empty());
+    CHECK(error_of({"corrections.kernel_gradient=true"}).empty());
 }

@@ -5,6 +5,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <string>
+#include <type_traits>
 
 #include "simulation.hpp"
 #include "test_support.hpp"
@@ -20,8 +22,10 @@ double fluid_mass(const ParticleStore& ps) {
 }
 }  // namespace
 
-TEST_CASE("hydrostatic tank, WCSPH, 1 s: pressure profile, containment, mass") {
-    Simulation sim(test::load("hydrostatic.toml"));
+TEST_CASE_TEMPLATE("hydrostatic tank, WCSPH, 1 s: pressure profile, containment, mass", Corrected,
+                   std::false_type, std::true_type) {
+    Simulation sim(test::load("hydrostatic.toml", {Corrected::value ? "corrections.kernel_gradient=true"
+                                                                   : "corrections.kernel_gradient=false"}));
     const ParticleStore& ps = sim.world().ps;
     const double mass0 = fluid_mass(ps);
     const RunSummary r = sim.run(nullptr, false);
@@ -40,7 +44,7 @@ TEST_CASE("hydrostatic tank, WCSPH, 1 s: pressure profile, containment, mass") {
         ++count;
     }
     const double rms = std::sqrt(sum2 / count) / (rho0 * g * H);
-    MESSAGE("RMS pressure error / (rho0 g H) = " << rms << " over " << count << " particles");
+    MESSAGE(std::string(Corrected::value ? "with" : "without") << " kernel correction: RMS pressure error / (rho0 g H) = " << rms << " over " << count << " particles");
     CHECK(count > 1000);
     CHECK(rms < 0.05);
     CHECK(outside == 0);

@@ -85,6 +85,6 @@ TEST_CASE("Eq. 21 artificial viscosity acts only on approaching pairs; Eq. 17 is
     CHECK(approaching == doctest::Approx(m * pi_ij * F));
     // Uniform density and viscosity: 4 m (2 mu) r.gradW / (4 rho^2 (r^2 + eta^2)) = 2 m nu F r^2 / (rho (r^2 + eta^2)).
     const double nu = 1e-6, eta2 = 0.01 * h * h;
-    CHECK(pair::laminar_viscosity(m, rho * nu, rho * nu, rho, rho, F, r2, eta2) ==
+    CHECK(pair::laminar_viscosity(m, rho * nu, rho * nu, rho, rho, F * r2, r2, eta2) ==
           doctest::Approx(2.0 * m * nu * F * r2 / (rho * (r2 + eta2))));
 }

@@ -1,0 +1,41 @@
+#pragma once
+// Kernel gradient correction (METHOD.md section 3, Eq. 19; Bonet & Lok 1999, Khayyer
+// et al. 2008): L_i = [sum_j V_j (r_j - r_i) (x) grad_i W_ij]^(-1), V_j = m_j / rho_j,
+// and the corrected gradient L_i grad_i W_ij, with which the gradient of any linear
+// field is exact. Where the matrix is near singular (det < kernel_correction_min_det:
+// a particle with few neighbours on one side only, such as a splash) L_i is the
+// identity. For scale: det = 0.98 inside a lattice at h = 1.2 dr0, about 0.45 on a
+// flat free surface.
+#include <cstdint>
+#include <vector>
+
+#include "cell_grid.hpp"
+#include "world.hpp"
+
+namespace wisp {
+
+inline constexpr double kernel_correction_min_det = 0.1;
+
+// Fills ps.L_* for fluid and wall particles. pair_F is (1/r) dW/dr per list entry, and
+// ps.rho must hold every particle's density (dummies included).
+inline void compute_kernel_correction(World& w, const std::vector<double>& pair_F) {
+    ParticleStore& ps = w.ps;
+    const std::uint32_t* nbr = w.neighbours.data();
+    for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
+        double a_xx = 0, a_xz = 0, a_zx = 0, a_zz = 0;
+        for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
+            const std::uint32_t j = nbr[k];
+            const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
+            const double vf = ps.mass[j] / ps.rho[j] * pair_F[k];   // V_j F; grad W = F r_ij, r_j - r_i = -r_ij
+            a_xx -= vf * dx * dx, a_xz -= vf * dx * dz, a_zx -= vf * dz * dx, a_zz -= vf * dz * dz;
+        }
+        const double det = a_xx * a_zz - a_xz * a_zx;
+        const bool usable = det >= kernel_correction_min_det;
+        ps.L_xx[i] = usable ? a_zz / det : 1.0;
+        ps.L_xz[i] = usable ? -a_xz / det : 0.0;
+        ps.L_zx[i] = usable ? -a_zx / det : 0.0;
+        ps.L_zz[i] = usable ? a_xx / det : 1.0;
+    });
+}
+
+}  // namespace wisp
