@@ -3,7 +3,11 @@
 // counts. Prints ms per step for each phase, particle-steps per second, and pair
 // interactions per second in the force pass.
 //
-//   build/wisp_bench [--case FILE] [--dr0 0.005,0.0025,0.00125] [--threads 1,2] [--steps N]
+//   build/perf/wisp_bench [--case FILE] [--dr0 0.005,0.0025,0.00125] [--threads 1,2] [--steps N] [--options]
+//
+// With --options it measures instead what each case option costs: the step time with
+// each option switched on alone, as a ratio to the case as it is, at the first dr0 and
+// the last thread count of the lists, the baseline measured first and last.
 //
 // Particle-steps count every particle in the arrays (fluid, wall and dummy), since
 // every one of them is sorted and reordered each step; the fluid-only figure is
@@ -54,6 +58,76 @@ std::size_t force_interactions(const World& w) {
     return pairs;
 }
 
+struct Measurement {
+    PhaseTimes times;
+    double seconds = 0;
+    long steps = 0;
+    std::size_t fluid = 0, all = 0, pairs = 0;
+};
+
+// Runs `steps` steps of the case after one warm-up step, with output as a run does it:
+// probes every step, and one frame at the end.
+Measurement measure(const Settings& s, long steps, const std::string& out_path) {
+    Simulation sim(s);
+    World& w = sim.world();
+    std::vector<double> probe_values;
+    sim.scheme().prepare(w);
+    sim.scheme().advance(w, 1.0);   // warm: buffers sized, particles sorted
+    sim.scheme().prepare(w);
+    Measurement m;
+    m.pairs = force_interactions(w);
+    w.times = PhaseTimes{};
+    ResultFile out(out_path, w, "wcsph", settings_to_toml(s));
+    const double start = omp_get_wtime();
+    for (long n = 0; n < steps; ++n) {
+        sim.scheme().advance(w, 1.0);
+        sim.scheme().prepare(w);
+        const double t0 = omp_get_wtime();
+        evaluate_probes(w, probe_values);
+        out.add_probes(w.t, probe_values);
+        if (n == steps - 1) out.write_frame(w);
+        w.times.output += omp_get_wtime() - t0;
+    }
+    m.seconds = omp_get_wtime() - start;
+    m.times = w.times;
+    m.steps = steps;
+    m.fluid = w.fluid_count;
+    m.all = w.ps.size();
+    return m;
+}
+
+std::string set_dr0(double dr0) {
+    std::ostringstream os;
+    os << "domain.dr0=" << dr0;
+    return os.str();
+}
+
+// The cost of each option alone, as a ratio to the case as it is (measured first and last).
+void option_costs(const std::string& case_file, double dr0, int threads, long steps, const std::string& out_path) {
+    omp_set_num_threads(threads);
+    const std::vector<std::pair<std::string, std::string>> variants = {
+        {"case as it is", ""},
+        {"corrections.kernel_gradient", "corrections.kernel_gradient=true"},
+        {"method.density=continuity", "method.density=continuity"},
+        {"viscosity.model=laminar", "viscosity.model=laminar"},
+        {"method.kernel=wendland", "method.kernel=wendland"},
+        {"case as it is (again)", ""},
+    };
+    std::printf("# option costs: %s, dr0 = %g, %d threads, %ld steps each\n", case_file.c_str(), dr0, threads, steps);
+    std::printf("%-30s %9s %9s %9s %7s\n", "variant", "density", "forces", "step ms", "ratio");
+    double base = 0;
+    for (const auto& [name, assignment] : variants) {
+        std::vector<std::string> overrides = {set_dr0(dr0)};
+        if (!assignment.empty()) overrides.push_back(assignment);
+        const Measurement m = measure(load_case(case_file, overrides), steps, out_path);
+        const double ms = 1e3 / m.steps;
+        const double step = m.seconds * ms;
+        if (base == 0) base = step;
+        std::printf("%-30s %9.3f %9.3f %9.3f %7.3f\n", name.c_str(), m.times.density * ms, m.times.forces * ms, step, step / base);
+        std::fflush(stdout);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -61,65 +135,56 @@ int main(int argc, char** argv) {
     std::vector<double> resolutions = {0.005, 0.0025, 0.00125};
     std::vector<double> thread_counts = {1, 2};
     long steps_arg = 0;
-    for (int k = 1; k + 1 < argc; k += 2) {
-        const std::string a = argv[k], v = argv[k + 1];
+    bool options = false;
+    for (int k = 1; k < argc; ++k) {
+        const std::string a = argv[k];
+        if (a == "--options") {
+            options = true;
+            continue;
+        }
+        if (k + 1 >= argc) {
+            std::fprintf(stderr, "usage: wisp_bench [--case FILE] [--dr0 LIST] [--threads LIST] [--steps N] [--options]\n");
+            return 2;
+        }
+        const std::string v = argv[++k];
         if (a == "--case") case_file = v;
         else if (a == "--dr0") resolutions = parse_list(v);
         else if (a == "--threads") thread_counts = parse_list(v);
         else if (a == "--steps") steps_arg = std::atol(v.c_str());
         else {
-            std::fprintf(stderr, "usage: wisp_bench [--case FILE] [--dr0 LIST] [--threads LIST] [--steps N]\n");
+            std::fprintf(stderr, "usage: wisp_bench [--case FILE] [--dr0 LIST] [--threads LIST] [--steps N] [--options]\n");
             return 2;
         }
     }
+    // 200 steps at dr0 = 0.005, fewer at finer resolution (each row about a second).
+    auto steps_for = [&](double dr0) { return steps_arg ? steps_arg : std::max(20L, std::lround(200 * dr0 / 0.005)); };
     const std::string out_path = (std::filesystem::temp_directory_path() / "wisp_bench.h5").string();
-    std::printf("# wisp WCSPH benchmark: %s, %d cores visible\n", case_file.c_str(), omp_get_num_procs());
-    std::printf("%-8s %3s %7s %7s %5s | %8s %8s %8s %8s %8s %8s %8s | %9s %9s %9s\n", "dr0", "thr", "fluid", "all", "steps",
-                "sort", "list", "density", "forces", "integr", "output", "step", "us/p-step", "us/f-step", "Gpair/s");
-    for (double dr0 : resolutions) {
-        for (double threads : thread_counts) {
-            omp_set_num_threads(static_cast<int>(threads));
-            std::ostringstream set_dr0;
-            set_dr0 << "domain.dr0=" << dr0;
-            const Settings s = load_case(case_file, {set_dr0.str()});
-            Simulation sim(s);
-            World& w = sim.world();
-            // 200 steps at dr0 = 0.005, fewer at finer resolution (each row about a second).
-            const long steps = steps_arg ? steps_arg : std::max(20L, std::lround(200 * dr0 / 0.005));
-            std::vector<double> probe_values;
-            sim.scheme().prepare(w);
-            sim.scheme().advance(w, 1.0);   // warm: buffers sized, particles sorted
-            sim.scheme().prepare(w);
-            const std::size_t pairs = force_interactions(w);
-            w.times = PhaseTimes{};
-            const double start = omp_get_wtime();
-            // Output as a run does it: probes every step, and here one frame at the end.
-            ResultFile out(out_path, w, "wcsph", settings_to_toml(s));
-            for (long n = 0; n < steps; ++n) {
-                sim.scheme().advance(w, 1.0);
-                sim.scheme().prepare(w);
-                const double t0 = omp_get_wtime();
-                evaluate_probes(w, probe_values);
-                out.add_probes(w.t, probe_values);
-                if (n == steps - 1) out.write_frame(w);
-                w.times.output += omp_get_wtime() - t0;
+    if (options) {
+        const double dr0 = resolutions.size() == 3 ? 0.0025 : resolutions.front();
+        option_costs(case_file, dr0, static_cast<int>(thread_counts.back()), 2 * steps_for(dr0), out_path);
+    } else {
+        std::printf("# wisp WCSPH benchmark: %s, %d cores visible\n", case_file.c_str(), omp_get_num_procs());
+        std::printf("%-8s %3s %7s %7s %5s | %8s %8s %8s %8s %8s %8s %8s | %9s %9s %9s\n", "dr0", "thr", "fluid", "all",
+                    "steps", "sort", "list", "density", "forces", "integr", "output", "step", "us/p-step", "us/f-step", "Gpair/s");
+        for (double dr0 : resolutions) {
+            for (double threads : thread_counts) {
+                omp_set_num_threads(static_cast<int>(threads));
+                const Measurement m = measure(load_case(case_file, {set_dr0(dr0)}), steps_for(dr0), out_path);
+                const PhaseTimes& t = m.times;
+                const double ms = 1e3 / m.steps;
+                const double per_step = m.seconds / m.steps;
+                std::printf("%-8g %3d %7zu %7zu %5ld | %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f | %9.4f %9.4f %9.3f\n", dr0,
+                            static_cast<int>(threads), m.fluid, m.all, m.steps, t.sort * ms, (t.neighbours - t.sort) * ms,
+                            t.density * ms, t.forces * ms, t.integration * ms, t.output * ms, per_step * 1e3,
+                            per_step / m.all * 1e6, per_step / m.fluid * 1e6, 2.0 * m.pairs * m.steps / t.forces * 1e-9);
+                std::fflush(stdout);
             }
-            const double total = omp_get_wtime() - start;
-            const PhaseTimes& t = w.times;
-            const double ms = 1e3 / steps;
-            const double per_step = total / steps;
-            std::printf("%-8g %3d %7zu %7zu %5ld | %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f | %9.4f %9.4f %9.3f\n", dr0,
-                        static_cast<int>(threads), w.fluid_count, w.ps.size(), steps, t.sort * ms,
-                        (t.neighbours - t.sort) * ms, t.density * ms,
-                        t.forces * ms, t.integration * ms, t.output * ms, per_step * 1e3, per_step / w.ps.size() * 1e6,
-                        per_step / w.fluid_count * 1e6, 2.0 * pairs * steps / t.forces * 1e-9);
-            std::fflush(stdout);
         }
+        std::printf("# phases in ms per step; a step is two force passes (predictor, corrector), two density passes,\n"
+                    "# one sort + reorder (sort) and one neighbour-list build (list); output = probes every step and\n"
+                    "# one frame per row; us/p-step per particle of all kinds, us/f-step per fluid particle;\n"
+                    "# Gpair/s = force-pass pair interactions (pairs closer than 2h) per second\n");
     }
-    std::printf("# phases in ms per step; a step is two force passes (predictor, corrector), two density passes,\n"
-                "# one sort + reorder (sort) and one neighbour-list build (list); output = probes every step and\n"
-                "# one frame per row; us/p-step per particle of all kinds, us/f-step per fluid particle;\n"
-                "# Gpair/s = force-pass pair interactions (pairs closer than 2h) per second\n");
     std::filesystem::remove(out_path);
     std::filesystem::remove(std::filesystem::path(out_path).replace_extension(".xdmf"));
     return 0;
