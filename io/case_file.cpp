@@ -257,10 +257,7 @@ void check_probe_positions(const KeyReader& r, const Settings& s) {
 
 // Keys that belong to features of later issues: present in the design, refused until built.
 void refuse_unbuilt(KeyReader& r) {
-    if (r.has("viscosity.turbulence") && r.string("viscosity.turbulence", "none") != "none")
-        r.fail("viscosity.turbulence", "\"" + r.string("viscosity.turbulence", "") + "\" is not implemented yet; \"none\" is");
-    if (r.boolean("viscosity.surface", false)) r.fail("viscosity.surface", "surface viscosity is not implemented yet");
-    for (const char* key : {"viscosity.cs", "viscosity.alpha_s", "boundary.r_b", "boundary.D"})
+    for (const char* key : {"boundary.r_b", "boundary.D"})
         if (r.has(key)) r.fail(key, "is not implemented yet (its feature comes in a later version)");
     if (r.boolean("corrections.tensile", false)) r.fail("corrections.tensile", "is not implemented yet");
 }
@@ -322,9 +319,16 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     if (s.method.surface_beta >= 1.0) r.fail("method.surface_beta", "expected a number in (0, 1)");
 
     s.corrections.kernel_gradient = r.boolean("corrections.kernel_gradient", false);
+    s.viscosity.smagorinsky = r.choice("viscosity.turbulence", false, {{"none", false}, {"smagorinsky", true}});
+    s.viscosity.cs = r.number_at_least("viscosity.cs", s.viscosity.cs, 0.0, false);
+    s.viscosity.surface = r.boolean("viscosity.surface", false);
+    s.viscosity.alpha_s = r.number_at_least("viscosity.alpha_s", s.viscosity.alpha_s, 0.0, false);
     s.viscosity.model = r.choice("viscosity.model", ViscosityModel::laminar,
                                  {{"laminar", ViscosityModel::laminar}, {"artificial", ViscosityModel::artificial}});
     s.viscosity.alpha = r.number_at_least("viscosity.alpha", s.viscosity.alpha, 0.0, false);
+    if (s.viscosity.variable() && s.viscosity.model == ViscosityModel::artificial)
+        r.fail(s.viscosity.smagorinsky ? "viscosity.turbulence" : "viscosity.surface",
+               "with viscosity.model = \"artificial\" is not implemented yet; it adds to the laminar term (Eq. 17)");
 
     s.boundary.treatment = r.choice("boundary.treatment", BoundaryTreatment::dummy,
                                     {{"dummy", BoundaryTreatment::dummy}}, {"repulsive", "mirror"});
@@ -353,6 +357,7 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
             r.fail("viscosity.model", "\"artificial\" with ISPH is not implemented yet; \"laminar\" is");
         if (s.domain.hydrostatic_start) r.fail("domain.initial_pressure", "\"hydrostatic\" belongs to WCSPH");
         if (s.corrections.kernel_gradient) r.fail("corrections.kernel_gradient", "with ISPH is not implemented yet");
+        if (s.viscosity.variable()) r.fail("viscosity", "turbulence and surface viscosity with ISPH are not implemented yet");
     }
 
     if (!r.has("time.t_end")) r.fail("time.t_end", "required: the simulated time in s");
@@ -436,7 +441,9 @@ std::string settings_to_toml(const Settings& s) {
        << num(s.physics.gx) << ", " << num(s.physics.gz) << "]\n\n";
     os << "[method]\nscheme = \"" << scheme << "\"\nkernel = \"" << kernel << "\"\nh_factor = " << num(s.method.h_factor)
        << "\ndensity = \"" << density << "\"\nsurface_beta = " << num(s.method.surface_beta) << "\n\n";
-    os << "[viscosity]\nmodel = \"" << viscosity << "\"\nalpha = " << num(s.viscosity.alpha) << "\n\n";
+    os << "[viscosity]\nmodel = \"" << viscosity << "\"\nalpha = " << num(s.viscosity.alpha) << "\nturbulence = \""
+       << (s.viscosity.smagorinsky ? "smagorinsky" : "none") << "\"\ncs = " << num(s.viscosity.cs)
+       << "\nsurface = " << (s.viscosity.surface ? "true" : "false") << "\nalpha_s = " << num(s.viscosity.alpha_s) << "\n\n";
     os << "[corrections]\nkernel_gradient = " << (s.corrections.kernel_gradient ? "true" : "false") << "\n\n";
     os << "[boundary]\ntreatment = \"dummy\"\nlayers = " << s.dummy_layers << "\n\n";
     os << "[wcsph]\nc_s = " << num(s.sound_speed) << "\nc_factor = " << num(s.wcsph.c_factor) << "\nu_ref = "

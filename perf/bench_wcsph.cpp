@@ -105,20 +105,22 @@ std::string set_dr0(double dr0) {
 // The cost of each option alone, as a ratio to the case as it is (measured first and last).
 void option_costs(const std::string& case_file, double dr0, int threads, long steps, const std::string& out_path) {
     omp_set_num_threads(threads);
-    const std::vector<std::pair<std::string, std::string>> variants = {
-        {"case as it is", ""},
-        {"corrections.kernel_gradient", "corrections.kernel_gradient=true"},
-        {"method.density=continuity", "method.density=continuity"},
-        {"viscosity.model=laminar", "viscosity.model=laminar"},
-        {"method.kernel=wendland", "method.kernel=wendland"},
-        {"case as it is (again)", ""},
+    const std::vector<std::pair<std::string, std::vector<std::string>>> variants = {
+        {"case as it is", {}},
+        {"corrections.kernel_gradient", {"corrections.kernel_gradient=true"}},
+        {"method.density=continuity", {"method.density=continuity"}},
+        {"viscosity.model=laminar", {"viscosity.model=laminar"}},
+        {"laminar + smagorinsky", {"viscosity.model=laminar", "viscosity.turbulence=smagorinsky"}},
+        {"laminar + surface viscosity", {"viscosity.model=laminar", "viscosity.surface=true"}},
+        {"method.kernel=wendland", {"method.kernel=wendland"}},
+        {"case as it is (again)", {}},
     };
     std::printf("# option costs: %s, dr0 = %g, %d threads, %ld steps each\n", case_file.c_str(), dr0, threads, steps);
     std::printf("%-30s %9s %9s %9s %7s\n", "variant", "density", "forces", "step ms", "ratio");
     double base = 0;
-    for (const auto& [name, assignment] : variants) {
+    for (const auto& [name, assignments] : variants) {
         std::vector<std::string> overrides = {set_dr0(dr0)};
-        if (!assignment.empty()) overrides.push_back(assignment);
+        overrides.insert(overrides.end(), assignments.begin(), assignments.end());
         const Measurement m = measure(load_case(case_file, overrides), steps, out_path);
         const double ms = 1e3 / m.steps;
         const double step = m.seconds * ms;

@@ -1,4 +1,5 @@
-// The one dispatch point (STYLE.md): the kernel, density mode, viscosity model and kernel correction
+// The one dispatch point (STYLE.md): the kernel, density mode, viscosity model (and whether a
+// turbulent or surface viscosity adds to it) and kernel correction
 // named in the case file become template parameters of the scheme here, once per run.
 #include "errors.hpp"
 #include "kernel_cubic.hpp"
@@ -10,16 +11,19 @@ namespace wisp {
 
 namespace {
 
-template <class Kernel, DensityMode D, ViscosityModel V>
+template <class Kernel, DensityMode D, ViscosityModel V, bool variable>
 std::unique_ptr<Scheme> with_correction(const Settings& s) {
-    if (s.corrections.kernel_gradient) return std::make_unique<Wcsph<Kernel, D, V, true>>(s);
-    return std::make_unique<Wcsph<Kernel, D, V, false>>(s);
+    if (s.corrections.kernel_gradient) return std::make_unique<Wcsph<Kernel, D, V, true, variable>>(s);
+    return std::make_unique<Wcsph<Kernel, D, V, false, variable>>(s);
 }
 
+// Turbulent and surface viscosity add to the laminar term only (the case reader refuses
+// them with artificial viscosity).
 template <class Kernel, DensityMode D>
 std::unique_ptr<Scheme> with_viscosity(const Settings& s) {
-    if (s.viscosity.model == ViscosityModel::laminar) return with_correction<Kernel, D, ViscosityModel::laminar>(s);
-    return with_correction<Kernel, D, ViscosityModel::artificial>(s);
+    if (s.viscosity.model == ViscosityModel::artificial) return with_correction<Kernel, D, ViscosityModel::artificial, false>(s);
+    if (s.viscosity.variable()) return with_correction<Kernel, D, ViscosityModel::laminar, true>(s);
+    return with_correction<Kernel, D, ViscosityModel::laminar, false>(s);
 }
 
 template <class Kernel>

@@ -56,7 +56,12 @@ struct Settings {
 
     struct {
         ViscosityModel model = ViscosityModel::laminar;
-        double alpha = 0.1;   // Eq. 21
+        double alpha = 0.1;        // Eq. 21
+        bool smagorinsky = false;  // turbulence = "smagorinsky": nu_T = (cs dr0)^2 |S| (section 1)
+        double cs = 0.12;
+        bool surface = false;      // Eq. 22 (Akbari 2017) on free-surface particles
+        double alpha_s = 1.0;
+        bool variable() const { return smagorinsky || surface; }
     } viscosity;
 
     struct {

@@ -3,8 +3,8 @@
 // predictor-corrector in time (Monaghan 1989), density by summation (Eq. 13) or
 // continuity (Eq. 14), laminar (Eq. 17) or artificial (Eq. 21) viscosity, P = 0 on
 // the free surface (Eq. 24), fixed dummy-particle walls (section 9).
-// The kernel, density mode, viscosity model and kernel gradient correction (Eq. 19)
-// are template parameters, chosen once in scheme_dispatch.cpp, so a term that is off
+// The kernel, density mode, viscosity model, kernel gradient correction (Eq. 19) and
+// the turbulent / surface viscosity (section 1, Eq. 22) are template parameters, chosen once in scheme_dispatch.cpp, so a term that is off
 // costs nothing per pair.
 #include <omp.h>
 
@@ -15,14 +15,18 @@
 
 #include "errors.hpp"
 #include "density_pass.hpp"
+#include "effective_viscosity.hpp"
 #include "kernel_correction.hpp"
 #include "pair_terms.hpp"
 #include "scheme.hpp"
 
 namespace wisp {
 
-template <class Kernel, DensityMode density_mode, ViscosityModel viscosity_model, bool kernel_corrected>
+template <class Kernel, DensityMode density_mode, ViscosityModel viscosity_model, bool kernel_corrected,
+          bool variable_viscosity>
 class Wcsph final : public Scheme {
+    static_assert(!variable_viscosity || viscosity_model == ViscosityModel::laminar,
+                  "turbulent and surface viscosity add to the laminar term");
 public:
     explicit Wcsph(const Settings& s)
         : kernel_(s.h()), rho0_(s.physics.rho0), gamma_(s.wcsph.gamma), c_s_(s.sound_speed),
@@ -109,6 +113,7 @@ private:
         });
         copy_to_dummies(w);
         if constexpr (kernel_corrected) compute_kernel_correction(w, pair_F_);
+        if constexpr (variable_viscosity) compute_extra_viscosity<kernel_corrected>(w, pair_F_);
         w.times.density += omp_get_wtime() - t0;
     }
 
@@ -123,7 +128,8 @@ private:
         constexpr Kind last = density_mode == DensityMode::continuity ? wall : fluid;
         for_each_particle(w.grid, fluid, last, [&](std::uint32_t i) {
             const double xi = ps.x[i], zi = ps.z[i], uxi = ps.ux[i], uzi = ps.uz[i];
-            const double rhoi = ps.rho[i], pr2i = ps.p_rho2[i], mui = rhoi * nu_;
+            const double rhoi = ps.rho[i], pr2i = ps.p_rho2[i];
+            const double mui = rhoi * (variable_viscosity ? nu_ + ps.nu_extra[i] : nu_);
             // With the correction, grad W = F L_i r_ij: the direction (cx, cz) = L_i r_ij.
             const double l_xx = kernel_corrected ? ps.L_xx[i] : 1.0, l_xz = kernel_corrected ? ps.L_xz[i] : 0.0;
             const double l_zx = kernel_corrected ? ps.L_zx[i] : 0.0, l_zz = kernel_corrected ? ps.L_zz[i] : 1.0;
@@ -131,7 +137,7 @@ private:
             // As in the density pass: gather the neighbours into contiguous buffers, compute
             // every pair's terms in a loop that vectorises, then sum them in order.
             constexpr std::uint32_t chunk = neighbour_chunk;
-            double dx[chunk], dz[chunk], dux[chunk], duz[chunk], rhoj[chunk], pr2j[chunk], mj[chunk];
+            double dx[chunk], dz[chunk], dux[chunk], duz[chunk], rhoj[chunk], pr2j[chunk], mj[chunk], nuj[chunk];
             double tx[chunk], tz[chunk], tr[chunk];
             for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += chunk) {
                 const std::uint32_t count = std::min<std::uint32_t>(chunk, e - k0);
@@ -140,6 +146,7 @@ private:
                     dx[c] = xi - ps.x[j], dz[c] = zi - ps.z[j];
                     dux[c] = uxi - ps.ux[j], duz[c] = uzi - ps.uz[j];
                     rhoj[c] = ps.rho[j], pr2j[c] = ps.p_rho2[j], mj[c] = ps.mass[j];
+                    if constexpr (variable_viscosity) nuj[c] = nu_ + ps.nu_extra[j];
                 }
                 const double* F = pair_F + k0;
                 for (std::uint32_t c = 0; c < count; ++c) {
@@ -151,7 +158,8 @@ private:
                     double fx = -s * cx, fz = -s * cz;
                     if constexpr (viscosity_model == ViscosityModel::laminar) {
                         const double r_dot_grad = F[c] * (dx[c] * cx + dz[c] * cz);
-                        const double v = pair::laminar_viscosity(mj[c], mui, rhoj[c] * nu_, rhoi, rhoj[c], r_dot_grad, r2, eta2_);
+                        const double muj = rhoj[c] * (variable_viscosity ? nuj[c] : nu_);
+                        const double v = pair::laminar_viscosity(mj[c], mui, muj, rhoi, rhoj[c], r_dot_grad, r2, eta2_);
                         fx += v * dux[c];
                         fz += v * duz[c];
                     } else {
@@ -203,7 +211,10 @@ private:
         });
         const double h = kernel_.h;
         // Artificial viscosity acts like nu = alpha c_s h / 8 in 2D (Monaghan 1992).
-        const double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
+        double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
+        if constexpr (variable_viscosity)
+            nu_max += reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); },
+                                       [&](std::uint32_t i) { return ps.nu_extra[i]; });
         double dt = h / c_s_;
         if (a2 > 0) dt = std::min(dt, std::sqrt(h / std::sqrt(a2)));
         if (nu_max > 0) dt = std::min(dt, h * h / nu_max);

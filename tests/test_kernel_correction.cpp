@@ -5,11 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <random>
 
-#include "density_pass.hpp"
-#include "kernel_correction.hpp"
-#include "kernel_cubic.hpp"
 #include "test_support.hpp"
 
 using namespace wisp;
@@ -17,21 +13,8 @@ using namespace wisp;
 TEST_CASE("the corrected gradient of a linear field is exact to 1e-10, also at the free surface") {
     World w(test::load("hydrostatic.toml"));
     ParticleStore& ps = w.ps;
-    const double dr0 = w.settings.domain.dr0;
-    std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> jitter(-0.2 * dr0, 0.2 * dr0);
-    for (std::size_t i = 0; i < ps.size(); ++i)
-        if (ps.kind[i] == fluid) ps.x[i] += jitter(rng), ps.z[i] += jitter(rng);
-    w.sort();
-    w.find_neighbours(0.0);
     std::vector<double> pair_F;
-    const CubicSpline kernel(w.settings.h());
-    summation_density(w, kernel, pair_F, [&](std::uint32_t i, double sum) {
-        ps.rho[i] = sum;
-        ps.surface[i] = sum < 0.9 * w.settings.physics.rho0;
-    });
-    copy_to_dummies(w);
-    compute_kernel_correction(w, pair_F);
+    test::perturb_and_prepare(w, pair_F);
 
     auto f = [](double x, double z) { return 3.0 * x - 2.0 * z + 1.0; };
     double worst_corrected = 0.0, worst_plain_surface = 0.0;

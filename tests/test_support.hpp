@@ -3,7 +3,13 @@
 #include <string>
 #include <vector>
 
+#include <random>
+
 #include "case_file.hpp"
+#include "density_pass.hpp"
+#include "kernel_correction.hpp"
+#include "kernel_cubic.hpp"
+#include "world.hpp"
 
 namespace wisp::test {
 
@@ -27,6 +33,27 @@ inline Lattice square_lattice(double dr0, int n) {
         for (int k = -n; k <= n; ++k)
             if (i || k) l.x.push_back(i * dr0), l.z.push_back(k * dr0);
     return l;
+}
+
+// Jitters the fluid of `w` by up to 0.2 dr0 (seeded), then runs the production passes
+// a scheme runs before its forces: sort, neighbour list, summation density (into rho),
+// free-surface flags, dummies, kernel correction. pair_F receives (1/r) dW/dr per entry.
+inline void perturb_and_prepare(World& w, std::vector<double>& pair_F) {
+    ParticleStore& ps = w.ps;
+    const double dr0 = w.settings.domain.dr0;
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> jitter(-0.2 * dr0, 0.2 * dr0);
+    for (std::size_t i = 0; i < ps.size(); ++i)
+        if (ps.kind[i] == fluid) ps.x[i] += jitter(rng), ps.z[i] += jitter(rng);
+    w.sort();
+    w.find_neighbours(0.0);
+    const CubicSpline kernel(w.settings.h());
+    summation_density(w, kernel, pair_F, [&](std::uint32_t i, double sum) {
+        ps.rho[i] = sum;
+        ps.surface[i] = sum < w.settings.method.surface_beta * w.settings.physics.rho0;
+    });
+    copy_to_dummies(w);
+    compute_kernel_correction(w, pair_F);
 }
 
 }  // namespace wisp::test
