@@ -259,7 +259,6 @@ void check_probe_positions(const KeyReader& r, const Settings& s) {
 void refuse_unbuilt(KeyReader& r) {
     for (const char* key : {"boundary.r_b", "boundary.D"})
         if (r.has(key)) r.fail(key, "is not implemented yet (its feature comes in a later version)");
-    if (r.boolean("corrections.tensile", false)) r.fail("corrections.tensile", "is not implemented yet");
 }
 
 void resolve_derived(Settings& s) {
@@ -319,6 +318,7 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     if (s.method.surface_beta >= 1.0) r.fail("method.surface_beta", "expected a number in (0, 1)");
 
     s.corrections.kernel_gradient = r.boolean("corrections.kernel_gradient", false);
+    s.corrections.tensile = r.boolean("corrections.tensile", false);
     s.viscosity.smagorinsky = r.choice("viscosity.turbulence", false, {{"none", false}, {"smagorinsky", true}});
     s.viscosity.cs = r.number_at_least("viscosity.cs", s.viscosity.cs, 0.0, false);
     s.viscosity.surface = r.boolean("viscosity.surface", false);
@@ -357,6 +357,7 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
             r.fail("viscosity.model", "\"artificial\" with ISPH is not implemented yet; \"laminar\" is");
         if (s.domain.hydrostatic_start) r.fail("domain.initial_pressure", "\"hydrostatic\" belongs to WCSPH");
         if (s.corrections.kernel_gradient) r.fail("corrections.kernel_gradient", "with ISPH is not implemented yet");
+        if (s.corrections.tensile) r.fail("corrections.tensile", "with ISPH is not implemented yet");
         if (s.viscosity.variable()) r.fail("viscosity", "turbulence and surface viscosity with ISPH are not implemented yet");
     }
 
@@ -444,7 +445,8 @@ std::string settings_to_toml(const Settings& s) {
     os << "[viscosity]\nmodel = \"" << viscosity << "\"\nalpha = " << num(s.viscosity.alpha) << "\nturbulence = \""
        << (s.viscosity.smagorinsky ? "smagorinsky" : "none") << "\"\ncs = " << num(s.viscosity.cs)
        << "\nsurface = " << (s.viscosity.surface ? "true" : "false") << "\nalpha_s = " << num(s.viscosity.alpha_s) << "\n\n";
-    os << "[corrections]\nkernel_gradient = " << (s.corrections.kernel_gradient ? "true" : "false") << "\n\n";
+    os << "[corrections]\nkernel_gradient = " << (s.corrections.kernel_gradient ? "true" : "false")
+       << "\ntensile = " << (s.corrections.tensile ? "true" : "false") << "\n\n";
     os << "[boundary]\ntreatment = \"dummy\"\nlayers = " << s.dummy_layers << "\n\n";
     os << "[wcsph]\nc_s = " << num(s.sound_speed) << "\nc_factor = " << num(s.wcsph.c_factor) << "\nu_ref = "
        << num(s.wcsph.u_ref) << "\ngamma = " << num(s.wcsph.gamma) << "\n\n";

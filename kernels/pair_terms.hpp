@@ -20,6 +20,18 @@ inline double pressure_gradient(double m_j, double p_rho2_i, double p_rho2_j, do
     return m_j * (p_rho2_i + p_rho2_j) * F;
 }
 
+// Tensile instability correction (Monaghan 2000; METHOD.md section 6): the term added to
+// the (P_i/rho_i^2 + P_j/rho_j^2) factor of Eq. 15, R_ij f^n with f = W(r) / W(dr0), n = 4.
+// R_i = 0.2 |P_i| / rho_i^2 where P_i < 0, else 0; R_ij = R_i + R_j, but 0.01 (P_i/rho_i^2 +
+// P_j/rho_j^2) when both pressures are positive. p_rho2 is P / rho^2.
+inline double tensile_term(double p_rho2_i, double p_rho2_j, double W_over_W_dr0) {
+    const double R_i = 0.2 * positive_part(-p_rho2_i), R_j = 0.2 * positive_part(-p_rho2_j);
+    const bool both_positive = p_rho2_i > 0.0 && p_rho2_j > 0.0;
+    const double R = both_positive ? 0.01 * (p_rho2_i + p_rho2_j) : R_i + R_j;
+    const double f2 = W_over_W_dr0 * W_over_W_dr0;
+    return R * f2 * f2;
+}
+
 // Eq. 17, laminar viscous term (Shao & Lo 2003), mu = rho nu:
 // acceleration += c u_ij with c = 4 m_j (mu_i + mu_j) (r_ij . grad W) / ((rho_i + rho_j)^2 (r^2 + eta^2)).
 // r_dot_gradW is r_ij . grad_i W_ij (F r^2, or with the kernel gradient correction r_ij . L_i grad W).

@@ -108,6 +108,7 @@ void option_costs(const std::string& case_file, double dr0, int threads, long st
     const std::vector<std::pair<std::string, std::vector<std::string>>> variants = {
         {"case as it is", {}},
         {"corrections.kernel_gradient", {"corrections.kernel_gradient=true"}},
+        {"corrections.tensile", {"corrections.tensile=true"}},
         {"method.density=continuity", {"method.density=continuity"}},
         {"viscosity.model=laminar", {"viscosity.model=laminar"}},
         {"laminar + smagorinsky", {"viscosity.model=laminar", "viscosity.turbulence=smagorinsky"}},

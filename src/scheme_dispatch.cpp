@@ -1,5 +1,5 @@
 // The one dispatch point (STYLE.md): the kernel, density mode, viscosity model (and whether a
-// turbulent or surface viscosity adds to it) and kernel correction
+// turbulent or surface viscosity adds to it), kernel correction and tensile correction
 // named in the case file become template parameters of the scheme here, once per run.
 #include "errors.hpp"
 #include "kernel_cubic.hpp"
@@ -11,10 +11,16 @@ namespace wisp {
 
 namespace {
 
+template <class Kernel, DensityMode D, ViscosityModel V, bool variable, bool corrected>
+std::unique_ptr<Scheme> with_tensile(const Settings& s) {
+    if (s.corrections.tensile) return std::make_unique<Wcsph<Kernel, D, V, corrected, variable, true>>(s);
+    return std::make_unique<Wcsph<Kernel, D, V, corrected, variable, false>>(s);
+}
+
 template <class Kernel, DensityMode D, ViscosityModel V, bool variable>
 std::unique_ptr<Scheme> with_correction(const Settings& s) {
-    if (s.corrections.kernel_gradient) return std::make_unique<Wcsph<Kernel, D, V, true, variable>>(s);
-    return std::make_unique<Wcsph<Kernel, D, V, false, variable>>(s);
+    if (s.corrections.kernel_gradient) return with_tensile<Kernel, D, V, variable, true>(s);
+    return with_tensile<Kernel, D, V, variable, false>(s);
 }
 
 // Turbulent and surface viscosity add to the laminar term only (the case reader refuses

@@ -66,6 +66,7 @@ struct Settings {
 
     struct {
         bool kernel_gradient = false;   // Eq. 19 (Bonet & Lok 1999), WCSPH
+        bool tensile = false;           // Monaghan 2000, WCSPH
     } corrections;
 
     struct {

@@ -3,8 +3,9 @@
 // predictor-corrector in time (Monaghan 1989), density by summation (Eq. 13) or
 // continuity (Eq. 14), laminar (Eq. 17) or artificial (Eq. 21) viscosity, P = 0 on
 // the free surface (Eq. 24), fixed dummy-particle walls (section 9).
-// The kernel, density mode, viscosity model, kernel gradient correction (Eq. 19) and
-// the turbulent / surface viscosity (section 1, Eq. 22) are template parameters, chosen once in scheme_dispatch.cpp, so a term that is off
+// The kernel, density mode, viscosity model, kernel gradient correction (Eq. 19),
+// the turbulent / surface viscosity (section 1, Eq. 22) and the tensile correction
+// (Monaghan 2000) are template parameters, chosen once in scheme_dispatch.cpp, so a term that is off
 // costs nothing per pair.
 #include <omp.h>
 
@@ -23,7 +24,7 @@
 namespace wisp {
 
 template <class Kernel, DensityMode density_mode, ViscosityModel viscosity_model, bool kernel_corrected,
-          bool variable_viscosity>
+          bool variable_viscosity, bool tensile>
 class Wcsph final : public Scheme {
     static_assert(!variable_viscosity || viscosity_model == ViscosityModel::laminar,
                   "turbulent and surface viscosity add to the laminar term");
@@ -35,6 +36,7 @@ public:
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
           gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max) {
         if (gamma_ == std::round(gamma_) && gamma_ <= 16) gamma_whole_ = static_cast<int>(gamma_);
+        inv_W_dr0_ = 1.0 / kernel_.W(s.domain.dr0);
     }
 
     void prepare(World& w) override {
@@ -154,7 +156,9 @@ private:
                     double cx = dx[c], cz = dz[c];
                     if constexpr (kernel_corrected) cx = l_xx * dx[c] + l_xz * dz[c], cz = l_zx * dx[c] + l_zz * dz[c];
                     const double u_dot_c = dux[c] * cx + duz[c] * cz;   // u_ij . grad W / F
-                    const double s = pair::pressure_gradient(mj[c], pr2i, pr2j[c], F[c]);
+                    double s = pair::pressure_gradient(mj[c], pr2i, pr2j[c], F[c]);
+                    if constexpr (tensile)
+                        s += mj[c] * F[c] * pair::tensile_term(pr2i, pr2j[c], kernel_.W(std::sqrt(r2)) * inv_W_dr0_);
                     double fx = -s * cx, fz = -s * cz;
                     if constexpr (viscosity_model == ViscosityModel::laminar) {
                         const double r_dot_grad = F[c] * (dx[c] * cx + dz[c] * cz);
@@ -227,7 +231,8 @@ private:
     Kernel kernel_;
     std::vector<double> pair_F_;   // (1/r) dW/dr per neighbour-list entry, from the last density pass
     int gamma_whole_ = 0;
-    double dt_skin_ = 0.0;         // the dt that keeps this step inside the list's skin          // gamma when it is a whole number up to 16, else 0
+    double dt_skin_ = 0.0;         // the dt that keeps this step inside the list's skin
+    double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction          // gamma when it is a whole number up to 16, else 0
     double rho0_, gamma_, c_s_, tait_b_, beta_rho0_, nu_, eta2_, alpha_cs_h_, gx_, gz_, courant_, dt_max_;
 };
 

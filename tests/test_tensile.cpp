@@ -1,0 +1,56 @@
+// Tensile instability correction (Monaghan 2000): water held at negative pressure, no
+// gravity, in a closed-bottom tank. Without the correction the particles pair up and
+// clump (the smallest pair distance collapses); with it the lattice stays regular.
+// Measured after 2000 steps from a 0.02 dr0 jitter: 0.021 dr0 without, 0.62 dr0 with.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "simulation.hpp"
+#include "test_support.hpp"
+
+using namespace wisp;
+
+namespace {
+// Smallest distance between two fluid particles, in units of dr0, after `steps` steps.
+double smallest_gap_after(bool tensile, int steps) {
+    Simulation sim(test::load("hydrostatic.toml", {"domain.tank=[0.2, 0.2]", "domain.fluid=[[0.0, 0.0, 0.2, 0.2]]",
+                                                   "domain.dr0=0.005", "domain.initial_pressure=zero", "physics.gravity=[0.0, 0.0]",
+                                                   "viscosity.model=laminar", "wcsph.c_s=10.0",
+                                                   tensile ? "corrections.tensile=true" : "corrections.tensile=false"}));
+    World& w = sim.world();
+    ParticleStore& ps = w.ps;
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == dummy) continue;
+        ps.rho[i] = 0.99 * w.settings.physics.rho0;   // P = B (0.99^7 - 1) < 0: water under tension
+        if (ps.kind[i] == fluid) ps.x[i] += jitter(rng) * w.settings.domain.dr0, ps.z[i] += jitter(rng) * w.settings.domain.dr0;
+    }
+    for (int s = 0; s < steps; ++s) {
+        sim.scheme().prepare(w);
+        sim.scheme().advance(w, 1.0);
+    }
+    sim.scheme().prepare(w);
+    double gap2 = 1e300;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != fluid) continue;
+        for (std::uint32_t k = w.neighbours.begin(i); k < w.neighbours.end(i); ++k) {
+            const std::uint32_t j = w.neighbours.data()[k];
+            if (j == i || ps.kind[j] != fluid) continue;
+            gap2 = std::min(gap2, (ps.x[i] - ps.x[j]) * (ps.x[i] - ps.x[j]) + (ps.z[i] - ps.z[j]) * (ps.z[i] - ps.z[j]));
+        }
+    }
+    return std::sqrt(gap2) / w.settings.domain.dr0;
+}
+}  // namespace
+
+TEST_CASE("negative pressure: particles clump without the tensile correction, stay regular with it") {
+    const int steps = 2000;
+    const double without = smallest_gap_after(false, steps), with = smallest_gap_after(true, steps);
+    MESSAGE("smallest pair distance after " << steps << " steps: " << without << " dr0 without, " << with << " dr0 with");
+    CHECK(without < 0.2);
+    CHECK(with > 0.5);
+}
