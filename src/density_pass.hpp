@@ -17,12 +17,16 @@ namespace wisp {
 inline constexpr std::uint32_t neighbour_chunk = 32;   // neighbours per vectorised batch
 
 // Calls finish(i, rho_sum_i) for each fluid and wall particle, on its owning thread.
+// With pair_W, also keeps W per list entry (the tensile correction needs it).
 template <class Kernel, class Finish>
-void summation_density(World& w, const Kernel& kernel, std::vector<double>& pair_F, Finish&& finish) {
+void summation_density(World& w, const Kernel& kernel, std::vector<double>& pair_F, Finish&& finish,
+                       std::vector<double>* pair_W = nullptr) {
     const ParticleStore& ps = w.ps;
     const std::uint32_t* nbr = w.neighbours.data();
     pair_F.resize(w.neighbours.pair_count());
     double* F_all = pair_F.data();
+    if (pair_W) pair_W->resize(w.neighbours.pair_count());
+    double* W_all = pair_W ? pair_W->data() : nullptr;
     for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
         const double xi = ps.x[i], zi = ps.z[i];
         double sum = 0.0;
@@ -42,6 +46,7 @@ void summation_density(World& w, const Kernel& kernel, std::vector<double>& pair
                 const KernelValues k = kernel.W_and_F(std::sqrt(r2[c]));
                 term[c] = pair::density(m[c], k.W);
                 F_out[c] = k.F;
+                if (W_all) W_all[k0 + c] = k.W;   // loop-invariant test: the compiler unswitches it
             }
             for (std::uint32_t c = 0; c < count; ++c) sum += term[c];   // in order: the same sum on any build
         }

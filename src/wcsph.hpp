@@ -112,7 +112,7 @@ private:
             ps.surface[i] = sum < beta_rho0_;
             ps.p[i] = ps.surface[i] ? 0.0 : tait_pressure(ps.rho[i]);
             ps.p_rho2[i] = ps.p[i] / (ps.rho[i] * ps.rho[i]);
-        });
+        }, tensile ? &pair_W_ : nullptr);
         copy_to_dummies(w);
         if constexpr (kernel_corrected) compute_kernel_correction(w, pair_F_);
         if constexpr (variable_viscosity) compute_extra_viscosity<kernel_corrected>(w, pair_F_);
@@ -158,7 +158,7 @@ private:
                     const double u_dot_c = dux[c] * cx + duz[c] * cz;   // u_ij . grad W / F
                     double s = pair::pressure_gradient(mj[c], pr2i, pr2j[c], F[c]);
                     if constexpr (tensile)
-                        s += mj[c] * F[c] * pair::tensile_term(pr2i, pr2j[c], kernel_.W(std::sqrt(r2)) * inv_W_dr0_);
+                        s += mj[c] * F[c] * pair::tensile_term(pr2i, pr2j[c], pair_W_[k0 + c] * inv_W_dr0_);
                     double fx = -s * cx, fz = -s * cz;
                     if constexpr (viscosity_model == ViscosityModel::laminar) {
                         const double r_dot_grad = F[c] * (dx[c] * cx + dz[c] * cz);
@@ -230,6 +230,7 @@ private:
 
     Kernel kernel_;
     std::vector<double> pair_F_;   // (1/r) dW/dr per neighbour-list entry, from the last density pass
+    std::vector<double> pair_W_;   // W per entry, kept only for the tensile correction
     int gamma_whole_ = 0;
     double dt_skin_ = 0.0;         // the dt that keeps this step inside the list's skin
     double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction          // gamma when it is a whole number up to 16, else 0
