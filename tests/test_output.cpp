@@ -4,11 +4,14 @@
 
 #include <hdf5.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "errors.hpp"
+#include "kernel_cubic.hpp"
+#include "probes.hpp"
 #include "simulation.hpp"
 #include "test_support.hpp"
 
@@ -126,4 +129,29 @@ TEST_CASE("a diverging run stops with step, time and particle, and keeps the fra
     H5Gclose(g);
     CHECK(H5Lexists(f, "summary", H5P_DEFAULT) > 0);
     H5Fclose(f);
+}
+
+TEST_CASE("probes on still water at a hydrostatic start: height, front, and the Shepard pressure against brute force") {
+    Simulation sim(test::load("hydrostatic.toml"));
+    World& w = sim.world();
+    sim.scheme().prepare(w);
+    const ParticleStore& ps = w.ps;
+    CHECK(probe_height(w, 0.2) == doctest::Approx(0.295).epsilon(1e-12));   // top row, dr0 / 2 below the surface
+    CHECK(probe_front(w) == doctest::Approx(0.395).epsilon(1e-12));          // last column, dr0 / 2 from the wall
+    CHECK(probe_height(w, 0.2) == probe_height(w, 0.2049));                  // within dr0 of x: the same column
+    // Shepard-normalised kernel average of the fluid pressure, summed over every particle.
+    const CubicSpline k(w.settings.h());
+    for (const double x : {0.2, 0.003, 0.397}) {
+        double weighted = 0, weights = 0;
+        for (std::size_t j = 0; j < ps.size(); ++j) {
+            if (ps.kind[j] != fluid) continue;
+            const double wv = k.W(std::hypot(x - ps.x[j], 0.0 - ps.z[j])) * ps.mass[j] / ps.rho[j];
+            weighted += ps.p[j] * wv, weights += wv;
+        }
+        CAPTURE(x);
+        CHECK(probe_pressure(w, x, 0.0) == doctest::Approx(weighted / weights).epsilon(1e-12));
+        // Near the floor, about rho0 g (H - 1.1 dr0).
+        CHECK(probe_pressure(w, x, 0.0) == doctest::Approx(1000.0 * 9.81 * 0.289).epsilon(0.02));
+    }
+    CHECK(probe_pressure(w, 0.2, 0.39) == 0.0);   // no fluid within 2h: 0 Pa by definition
 }
