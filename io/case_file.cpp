@@ -255,12 +255,6 @@ void check_probe_positions(const KeyReader& r, const Settings& s) {
     }
 }
 
-// Keys that belong to features of later issues: present in the design, refused until built.
-void refuse_unbuilt(KeyReader& r) {
-    for (const char* key : {"boundary.r_b", "boundary.D"})
-        if (r.has(key)) r.fail(key, "is not implemented yet (its feature comes in a later version)");
-}
-
 void resolve_derived(Settings& s) {
     double top = 0.0;
     for (const Rect& f : s.domain.fluid) top = std::max(top, f.z0 + f.height);
@@ -268,7 +262,7 @@ void resolve_derived(Settings& s) {
     if (s.wcsph.u_ref <= 0.0) s.wcsph.u_ref = std::sqrt(2.0 * g * top);
     s.sound_speed = s.wcsph.c_s > 0.0 ? s.wcsph.c_s : s.wcsph.c_factor * s.wcsph.u_ref;
     const int needed = static_cast<int>(std::ceil(2.0 * s.h() / s.domain.dr0 - 1e-9));
-    s.dummy_layers = s.boundary.layers > 0 ? s.boundary.layers : needed;
+    s.dummy_layers = s.boundary.treatment == BoundaryTreatment::repulsive ? 0 : s.boundary.layers > 0 ? s.boundary.layers : needed;
 }
 
 }  // namespace
@@ -288,7 +282,6 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     KeyReader r(root, path);
     Settings s;
     s.source_file = path;
-    refuse_unbuilt(r);
 
     s.case_info.name = r.string("case.name", std::filesystem::path(path).stem().string());
     s.case_info.description = r.string("case.description", "");
@@ -331,8 +324,17 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
                "with viscosity.model = \"artificial\" is not implemented yet; it adds to the laminar term (Eq. 17)");
 
     s.boundary.treatment = r.choice("boundary.treatment", BoundaryTreatment::dummy,
-                                    {{"dummy", BoundaryTreatment::dummy}}, {"repulsive", "mirror"});
+                                    {{"dummy", BoundaryTreatment::dummy}, {"repulsive", BoundaryTreatment::repulsive}},
+                                    {"mirror"});
+    const bool repulsive = s.boundary.treatment == BoundaryTreatment::repulsive;
+    if (!repulsive)
+        for (const char* key : {"boundary.r_b", "boundary.D"})
+            if (r.has(key)) r.fail(key, "applies to boundary.treatment = \"repulsive\" only");
+    if (repulsive && r.has("boundary.layers")) r.fail("boundary.layers", "repulsive walls have no dummy layers");
     s.boundary.layers = static_cast<int>(r.integer("boundary.layers", 0, 0));
+    s.boundary.r_b = r.number_at_least("boundary.r_b", 1.2 * s.domain.dr0, 0.0, true);
+    s.boundary.D = r.number_at_least("boundary.D", s.boundary.D, 0.0, false);
+    if (repulsive && s.method.scheme == SchemeKind::isph) r.fail("boundary.treatment", "\"repulsive\" with ISPH is not implemented yet");
 
     s.wcsph.c_s = r.number_at_least("wcsph.c_s", s.wcsph.c_s, 0.0, false);
     s.wcsph.c_factor = r.number_at_least("wcsph.c_factor", s.wcsph.c_factor, 0.0, true);
@@ -447,7 +449,10 @@ std::string settings_to_toml(const Settings& s) {
        << "\nsurface = " << (s.viscosity.surface ? "true" : "false") << "\nalpha_s = " << num(s.viscosity.alpha_s) << "\n\n";
     os << "[corrections]\nkernel_gradient = " << (s.corrections.kernel_gradient ? "true" : "false")
        << "\ntensile = " << (s.corrections.tensile ? "true" : "false") << "\n\n";
-    os << "[boundary]\ntreatment = \"dummy\"\nlayers = " << s.dummy_layers << "\n\n";
+    if (s.boundary.treatment == BoundaryTreatment::repulsive)
+        os << "[boundary]\ntreatment = \"repulsive\"\nr_b = " << num(s.boundary.r_b) << "\nD = " << num(s.boundary.D) << "\n\n";
+    else
+        os << "[boundary]\ntreatment = \"dummy\"\nlayers = " << s.dummy_layers << "\n\n";
     os << "[wcsph]\nc_s = " << num(s.sound_speed) << "\nc_factor = " << num(s.wcsph.c_factor) << "\nu_ref = "
        << num(s.wcsph.u_ref) << "\ngamma = " << num(s.wcsph.gamma) << "\n\n";
     if (s.method.scheme == SchemeKind::isph)

@@ -23,6 +23,7 @@ struct RunSummary {
     double wall_s = 0, t = 0, mean_dt = 0;
     long steps = 0;
     std::size_t particles = 0, boundary_particles = 0;
+    std::size_t fluid_outside = 0;   // fluid particles through the walls at the end (repulsive walls can leak)
     double ppe_iters_mean = 0;
     PhaseTimes times;
 };

@@ -32,6 +32,15 @@ inline double tensile_term(double p_rho2_i, double p_rho2_j, double W_over_W_dr0
     return R * f2 * f2;
 }
 
+// Eq. 25, repulsive wall force (Monaghan 1994) per unit mass, between a fluid particle and
+// a wall particle: acceleration += c r_ij with c = D [(r_b/r)^12 - (r_b/r)^4] / r^2 for
+// r < r_b, else 0 (n1 = 12, n2 = 4).
+inline double repulsive_wall(double D, double r_b2, double r2) {
+    if (!(r2 < r_b2) || r2 == 0.0) return 0.0;
+    const double s2 = r_b2 / r2, s4 = s2 * s2, s12 = s4 * s4 * s4;
+    return D * (s12 - s4) / r2;
+}
+
 // Eq. 17, laminar viscous term (Shao & Lo 2003), mu = rho nu:
 // acceleration += c u_ij with c = 4 m_j (mu_i + mu_j) (r_ij . grad W) / ((rho_i + rho_j)^2 (r^2 + eta^2)).
 // r_dot_gradW is r_ij . grad_i W_ij (F r^2, or with the kernel gradient correction r_ij . L_i grad W).

@@ -18,16 +18,17 @@ inline constexpr std::uint32_t neighbour_chunk = 32;   // neighbours per vectori
 
 // Calls finish(i, rho_sum_i) for each fluid and wall particle, on its owning thread.
 // With pair_W, also keeps W per list entry (the tensile correction needs it).
+// Targets are fluid and wall particles, or fluid alone with last_target = fluid.
 template <class Kernel, class Finish>
 void summation_density(World& w, const Kernel& kernel, std::vector<double>& pair_F, Finish&& finish,
-                       std::vector<double>* pair_W = nullptr) {
+                       std::vector<double>* pair_W = nullptr, Kind last_target = wall) {
     const ParticleStore& ps = w.ps;
     const std::uint32_t* nbr = w.neighbours.data();
     pair_F.resize(w.neighbours.pair_count());
     double* F_all = pair_F.data();
     if (pair_W) pair_W->resize(w.neighbours.pair_count());
     double* W_all = pair_W ? pair_W->data() : nullptr;
-    for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
+    for_each_particle(w.grid, fluid, last_target, [&](std::uint32_t i) {
         const double xi = ps.x[i], zi = ps.z[i];
         double sum = 0.0;
         // Gather the neighbours' values into small contiguous buffers, then evaluate the

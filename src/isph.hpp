@@ -77,7 +77,7 @@ public:
         w.t += dt;
         ++w.step;
         w.last_dt = dt;
-        w.check_health();
+        w.check_health(false);
         w.times.integration += omp_get_wtime() - t0;
         return dt;
     }

@@ -97,7 +97,10 @@ SceneExtent build_scene(const Settings& s, ParticleStore& ps) {
             const long out_z = k < 0 ? -k - 1 : -1;
             const long level = std::max(out_x, out_z);
             if (level < 0) continue;  // inside the tank
-            push(ps, (i + 0.5) * dr0, (k + 0.5) * dr0, level == 0 ? wall : dummy, mass, s.physics.rho0);
+            // Repulsive walls (Eq. 25) act by their force alone: massless, they add nothing
+            // to the density, pressure or viscous sums of the fluid.
+            const bool repulsive = s.boundary.treatment == BoundaryTreatment::repulsive;
+            push(ps, (i + 0.5) * dr0, (k + 0.5) * dr0, level == 0 ? wall : dummy, repulsive ? 0.0 : mass, s.physics.rho0);
         }
     anchor_dummies(ps);
     if (s.domain.hydrostatic_start) set_hydrostatic(s, e.tank_length, ps);

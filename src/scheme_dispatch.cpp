@@ -1,5 +1,6 @@
 // The one dispatch point (STYLE.md): the kernel, density mode, viscosity model (and whether a
-// turbulent or surface viscosity adds to it), kernel correction and tensile correction
+// turbulent or surface viscosity adds to it), kernel correction, tensile correction and
+// wall treatment
 // named in the case file become template parameters of the scheme here, once per run.
 #include "errors.hpp"
 #include "kernel_cubic.hpp"
@@ -11,10 +12,17 @@ namespace wisp {
 
 namespace {
 
+template <class Kernel, DensityMode D, ViscosityModel V, bool variable, bool corrected, bool tensile>
+std::unique_ptr<Scheme> with_walls(const Settings& s) {
+    if (s.boundary.treatment == BoundaryTreatment::repulsive)
+        return std::make_unique<Wcsph<Kernel, D, V, corrected, variable, tensile, true>>(s);
+    return std::make_unique<Wcsph<Kernel, D, V, corrected, variable, tensile, false>>(s);
+}
+
 template <class Kernel, DensityMode D, ViscosityModel V, bool variable, bool corrected>
 std::unique_ptr<Scheme> with_tensile(const Settings& s) {
-    if (s.corrections.tensile) return std::make_unique<Wcsph<Kernel, D, V, corrected, variable, true>>(s);
-    return std::make_unique<Wcsph<Kernel, D, V, corrected, variable, false>>(s);
+    if (s.corrections.tensile) return with_walls<Kernel, D, V, variable, corrected, true>(s);
+    return with_walls<Kernel, D, V, variable, corrected, false>(s);
 }
 
 template <class Kernel, DensityMode D, ViscosityModel V, bool variable>
@@ -41,8 +49,8 @@ std::unique_ptr<Scheme> with_density(const Settings& s) {
 }  // namespace
 
 std::unique_ptr<Scheme> make_scheme(const Settings& s) {
-    if (s.boundary.treatment != BoundaryTreatment::dummy)
-        throw InputError(s.source_file + ": boundary.treatment: only \"dummy\" is implemented yet");
+    if (s.boundary.treatment == BoundaryTreatment::mirror)
+        throw InputError(s.source_file + ": key 'boundary.treatment': \"mirror\" is not implemented yet");
     // ISPH's pressure Poisson assembly and hypre solver are built and tested
     // (tests/test_isph_ppe.cpp), but its time loop is not yet stable at the free surface.
     // Measured on the still-water tank: the P = 0 surface layer is held up by only about

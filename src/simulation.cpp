@@ -74,6 +74,7 @@ RunSummary Simulation::summary(const std::string& status, double wall_s) const {
     s.mean_dt = world_.step ? world_.t / world_.step : 0.0;
     s.particles = world_.fluid_count;
     s.boundary_particles = world_.ps.size() - world_.fluid_count;
+    s.fluid_outside = world_.fluid_outside();
     s.times = world_.times;
     s.ppe_iters_mean = world_.step ? static_cast<double>(ppe_iterations_) / world_.step : 0.0;
     return s;

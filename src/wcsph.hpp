@@ -4,8 +4,8 @@
 // continuity (Eq. 14), laminar (Eq. 17) or artificial (Eq. 21) viscosity, P = 0 on
 // the free surface (Eq. 24), fixed dummy-particle walls (section 9).
 // The kernel, density mode, viscosity model, kernel gradient correction (Eq. 19),
-// the turbulent / surface viscosity (section 1, Eq. 22) and the tensile correction
-// (Monaghan 2000) are template parameters, chosen once in scheme_dispatch.cpp, so a term that is off
+// the turbulent / surface viscosity (section 1, Eq. 22), the tensile correction
+// (Monaghan 2000) and repulsive walls (Eq. 25) are template parameters, chosen once in scheme_dispatch.cpp, so a term that is off
 // costs nothing per pair.
 #include <omp.h>
 
@@ -24,7 +24,7 @@
 namespace wisp {
 
 template <class Kernel, DensityMode density_mode, ViscosityModel viscosity_model, bool kernel_corrected,
-          bool variable_viscosity, bool tensile>
+          bool variable_viscosity, bool tensile, bool repulsive_walls>
 class Wcsph final : public Scheme {
     static_assert(!variable_viscosity || viscosity_model == ViscosityModel::laminar,
                   "turbulent and surface viscosity add to the laminar term");
@@ -37,6 +37,8 @@ public:
           gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max) {
         if (gamma_ == std::round(gamma_) && gamma_ <= 16) gamma_whole_ = static_cast<int>(gamma_);
         inv_W_dr0_ = 1.0 / kernel_.W(s.domain.dr0);
+        repulsive_D_ = s.boundary.D;
+        repulsive_rb2_ = s.boundary.r_b * s.boundary.r_b;
     }
 
     void prepare(World& w) override {
@@ -95,7 +97,7 @@ public:
         w.t += dt;
         ++w.step;
         w.last_dt = dt;
-        w.check_health();
+        w.check_health(repulsive_walls);
         w.times.integration += omp_get_wtime() - t1;
         return dt;
     }
@@ -112,7 +114,9 @@ private:
             ps.surface[i] = sum < beta_rho0_;
             ps.p[i] = ps.surface[i] ? 0.0 : tait_pressure(ps.rho[i]);
             ps.p_rho2[i] = ps.p[i] / (ps.rho[i] * ps.rho[i]);
-        }, tensile ? &pair_W_ : nullptr);
+        }, tensile ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall);
+        if constexpr (repulsive_walls)   // massless walls: no density or pressure of their own
+            for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) { ps.p[i] = 0.0, ps.p_rho2[i] = 0.0; });
         copy_to_dummies(w);
         if constexpr (kernel_corrected) compute_kernel_correction(w, pair_F_);
         if constexpr (variable_viscosity) compute_extra_viscosity<kernel_corrected>(w, pair_F_);
@@ -127,7 +131,7 @@ private:
         const std::uint32_t* nbr = w.neighbours.data();
         const double h2 = kernel_.h * kernel_.h;
         const double* pair_F = pair_F_.data();
-        constexpr Kind last = density_mode == DensityMode::continuity ? wall : fluid;
+        constexpr Kind last = density_mode == DensityMode::continuity && !repulsive_walls ? wall : fluid;
         for_each_particle(w.grid, fluid, last, [&](std::uint32_t i) {
             const double xi = ps.x[i], zi = ps.z[i], uxi = ps.ux[i], uzi = ps.uz[i];
             const double rhoi = ps.rho[i], pr2i = ps.p_rho2[i];
@@ -140,7 +144,7 @@ private:
             // every pair's terms in a loop that vectorises, then sum them in order.
             constexpr std::uint32_t chunk = neighbour_chunk;
             double dx[chunk], dz[chunk], dux[chunk], duz[chunk], rhoj[chunk], pr2j[chunk], mj[chunk], nuj[chunk];
-            double tx[chunk], tz[chunk], tr[chunk];
+            double tx[chunk], tz[chunk], tr[chunk], is_wall[chunk];
             for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += chunk) {
                 const std::uint32_t count = std::min<std::uint32_t>(chunk, e - k0);
                 for (std::uint32_t c = 0; c < count; ++c) {
@@ -149,6 +153,7 @@ private:
                     dux[c] = uxi - ps.ux[j], duz[c] = uzi - ps.uz[j];
                     rhoj[c] = ps.rho[j], pr2j[c] = ps.p_rho2[j], mj[c] = ps.mass[j];
                     if constexpr (variable_viscosity) nuj[c] = nu_ + ps.nu_extra[j];
+                    if constexpr (repulsive_walls) is_wall[c] = ps.kind[j] == wall ? 1.0 : 0.0;
                 }
                 const double* F = pair_F + k0;
                 for (std::uint32_t c = 0; c < count; ++c) {
@@ -172,6 +177,11 @@ private:
                         const double v = pair::artificial_viscosity(mj[c], alpha_cs_h_, rhoi, rhoj[c], F[c], u_dot_r, r2, h2);
                         fx -= v * cx;
                         fz -= v * cz;
+                    }
+                    if constexpr (repulsive_walls) {
+                        const double rep = is_wall[c] * pair::repulsive_wall(repulsive_D_, repulsive_rb2_, r2);
+                        fx += rep * dx[c];
+                        fz += rep * dz[c];
                     }
                     tx[c] = fx, tz[c] = fz;
                     if constexpr (density_mode == DensityMode::continuity) tr[c] = pair::continuity(mj[c], F[c], u_dot_c);
@@ -233,7 +243,8 @@ private:
     std::vector<double> pair_W_;   // W per entry, kept only for the tensile correction
     int gamma_whole_ = 0;
     double dt_skin_ = 0.0;         // the dt that keeps this step inside the list's skin
-    double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction          // gamma when it is a whole number up to 16, else 0
+    double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction
+    double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2          // gamma when it is a whole number up to 16, else 0
     double rho0_, gamma_, c_s_, tait_b_, beta_rho0_, nu_, eta2_, alpha_cs_h_, gx_, gz_, courant_, dt_max_;
 };
 

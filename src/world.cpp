@@ -35,7 +35,15 @@ void World::find_neighbours(double skin) {
     times.neighbours += omp_get_wtime() - t0;
 }
 
-void World::check_health() const {
+std::size_t World::fluid_outside() const {
+    return reduce_particles(grid, std::size_t{0}, [](std::size_t a, std::size_t b) { return a + b; }, [&](std::uint32_t i) {
+        const double line = 0.5 * settings.domain.dr0;   // the wall particles' line
+        return std::size_t{ps.kind[i] == fluid &&
+                           (ps.x[i] < -line || ps.x[i] > extent.tank_length + line || ps.z[i] < -line)};
+    });
+}
+
+void World::check_health(bool walls_may_leak) const {
     const SceneExtent& e = extent;
     constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
     const std::uint32_t bad = reduce_particles(grid, none, [](std::uint32_t a, std::uint32_t b) { return std::min(a, b); },
@@ -43,7 +51,7 @@ void World::check_health() const {
         if (ps.kind[i] != fluid) return none;
         const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]) && std::isfinite(ps.ux[i]) &&
                             std::isfinite(ps.uz[i]) && std::isfinite(ps.p[i]);
-        const bool inside = ps.x[i] > e.xmin && ps.x[i] < e.xmax && ps.z[i] > e.zmin;
+        const bool inside = walls_may_leak || (ps.x[i] > e.xmin && ps.x[i] < e.xmax && ps.z[i] > e.zmin);
         return finite && inside ? none : ps.id[i];
     });
     if (bad == none) return;

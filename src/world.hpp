@@ -46,9 +46,13 @@ struct World {
 
     // Cell sort and reorder of every state field; sets the threads' blocks.
     void sort();
-    // Throws RunFailure naming the step, time and particle if a fluid particle has left
-    // the tank or holds a non-finite value (the lowest such id, for any thread count).
-    void check_health() const;
+    // Throws RunFailure naming the step, time and particle if a fluid particle holds a
+    // non-finite value or, unless walls may leak (repulsive walls), has left the tank
+    // (the lowest such id, for any thread count).
+    void check_health(bool walls_may_leak) const;
+
+    // Fluid particles that have crossed a wall's particle line (dr0 / 2 outside the tank).
+    std::size_t fluid_outside() const;
 
     // Neighbour list of radius 2h + skin (skin <= max_skin()) over the sorted particles.
     void find_neighbours(double skin);

@@ -131,7 +131,7 @@ TEST_CASE("probes: bad kinds, positions and duplicates are refused") {
 }
 
 TEST_CASE("features of later issues are refused as not implemented yet") {
-    for (const auto& o : std::vector<std::string>{"method.scheme=isph", "boundary.treatment=repulsive", "boundary.treatment=mirror",
+    for (const auto& o : std::vector<std::string>{"method.scheme=isph", "boundary.treatment=mirror",
                                                   
                                                   "viscosity.surface=true", "viscosity.turbulence=smagorinsky"}) {
         CAPTURE(o);

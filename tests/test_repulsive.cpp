@@ -1,0 +1,44 @@
+// Repulsive walls (Eq. 25, Monaghan 1994) on the paper's case B (0.3 m box, dry dam
+// break to t = 0.3 s): with r_b = 1.2 dr0 and D = 4e-4 the walls hold; with r_b =
+// 0.001 m or D = 4e-6 particles go through (the paper's Fig. 10), counted as particles
+// beyond the wall particles' line.
+//
+// Measured here, with Eq. 25 as an acceleration (force per unit mass, Monaghan 1994):
+// 1 of 800 particles goes through at r_b = 1.2 dr0, D = 4e-4 (where the surge hits the
+// right wall at about 2.5 m/s), 799 at r_b = 0.001 m, 648 at D = 4e-6. The paper reports
+// none for the first; if its D was a force on particles of mass rho0 dr0^2 the
+// acceleration would be 40 times larger. The test holds the measured behaviour.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include "simulation.hpp"
+#include "test_support.hpp"
+
+using namespace wisp;
+
+namespace {
+std::size_t through_walls(const std::vector<std::string>& extra) {
+    std::vector<std::string> o = {"boundary.treatment=repulsive"};
+    o.insert(o.end(), extra.begin(), extra.end());
+    Simulation sim(test::load("dambreak_box.toml", o));
+    const RunSummary r = sim.run(nullptr, false);
+    REQUIRE(r.t == doctest::Approx(0.3));
+    return r.fluid_outside;
+}
+}  // namespace
+
+TEST_CASE("repulsive walls: the paper's settings hold the water, weak ones let it through") {
+    const std::size_t paper = through_walls({"boundary.D=4e-4"});
+    const std::size_t short_range = through_walls({"boundary.r_b=0.001"});
+    const std::size_t weak = through_walls({"boundary.D=4e-6"});
+    MESSAGE("through the walls at t = 0.3 s: " << paper << " (r_b = 1.2 dr0, D = 4e-4), " << short_range
+                                               << " (r_b = 0.001 m), " << weak << " (D = 4e-6), of 800");
+    CHECK(paper <= 8);          // at most 1 %
+    CHECK(short_range >= 400);  // most of the water
+    CHECK(weak >= 400);
+}
+
+TEST_CASE("dummy walls hold the same dam break completely") {
+    Simulation sim(test::load("dambreak_box.toml"));
+    CHECK(sim.run(nullptr, false).fluid_outside == 0);
+}
