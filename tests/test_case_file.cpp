@@ -32,7 +32,8 @@ std::string write_temp(const std::string& text) {
 }  // namespace
 
 TEST_CASE("every shipped case file loads, and its resolved settings load back to the same") {
-    for (const char* name : {"dambreak_wet.toml", "dambreak_box.toml", "dambreak_dry.toml", "hydrostatic.toml"}) {
+    for (const char* name : {"dambreak_wet.toml", "dambreak_box.toml", "dambreak_dry.toml", "hydrostatic.toml",
+                             "fig09_dummy_walls_density.toml", "fig10_repulsive_walls.toml"}) {
         CAPTURE(name);
         const Settings s = test::load(name);
         const std::string resolved = settings_to_toml(s);

@@ -18,9 +18,7 @@ using namespace wisp;
 
 namespace {
 std::size_t through_walls(const std::vector<std::string>& extra) {
-    std::vector<std::string> o = {"boundary.treatment=repulsive"};
-    o.insert(o.end(), extra.begin(), extra.end());
-    Simulation sim(test::load("dambreak_box.toml", o));
+    Simulation sim(test::load("fig10_repulsive_walls.toml", extra));
     const RunSummary r = sim.run(nullptr, false);
     REQUIRE(r.t == doctest::Approx(0.3));
     return r.fluid_outside;
@@ -39,6 +37,6 @@ TEST_CASE("repulsive walls: the paper's settings hold the water, weak ones let i
 }
 
 TEST_CASE("dummy walls hold the same dam break completely") {
-    Simulation sim(test::load("dambreak_box.toml"));
+    Simulation sim(test::load("fig09_dummy_walls_density.toml"));
     CHECK(sim.run(nullptr, false).fluid_outside == 0);
 }
