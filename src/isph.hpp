@@ -74,10 +74,7 @@ public:
 
         t0 = omp_get_wtime();
         correct(w, dt);
-        w.t += dt;
-        ++w.step;
-        w.last_dt = dt;
-        w.check_health(false);
+        w.end_step(dt, false);
         w.times.integration += omp_get_wtime() - t0;
         return dt;
     }

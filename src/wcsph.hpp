@@ -94,10 +94,7 @@ public:
                     if (ps.kind[i] != dummy) ps.rho[i] = ps.rho_n[i] + dt * ps.drho[i];
             }
         });
-        w.t += dt;
-        ++w.step;
-        w.last_dt = dt;
-        w.check_health(repulsive_walls);
+        w.end_step(dt, repulsive_walls);
         w.times.integration += omp_get_wtime() - t1;
         return dt;
     }

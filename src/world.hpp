@@ -46,6 +46,14 @@ struct World {
 
     // Cell sort and reorder of every state field; sets the threads' blocks.
     void sort();
+    // Moves the clock by one step of dt, then checks the particles (check_health).
+    void end_step(double dt, bool walls_may_leak) {
+        t += dt;
+        ++step;
+        last_dt = dt;
+        check_health(walls_may_leak);
+    }
+
     // Throws RunFailure naming the step, time and particle if a fluid particle holds a
     // non-finite value or, unless walls may leak (repulsive walls), has left the tank
     // (the lowest such id, for any thread count).
