@@ -86,7 +86,7 @@ int run(const Args& a) {
     if (!a.out.empty()) s.output.file = a.out;
     if (a.threads) omp_set_num_threads(a.threads);
     wisp::Simulation sim(s);   // refuses what is not built yet before any file is written
-    if (std::filesystem::exists(s.output.file) && !a.quiet)
+    if (std::filesystem::exists(s.output.file))   // said even with --quiet: it is data being replaced
         std::fprintf(stderr, "wisp: replacing %s\n", s.output.file.c_str());
     const char* scheme = s.method.scheme == wisp::SchemeKind::isph ? "isph" : "wcsph";
     wisp::ResultFile out(s.output.file, sim.world(), scheme, wisp::settings_to_toml(s));
