@@ -31,6 +31,7 @@ add_library(wisp_core STATIC
   src/simulation.cpp
   src/pressure_poisson.cpp
   src/ppe_solver_hypre.cpp
+  src/ppe_solver_eigen.cpp
   io/case_file.cpp
   io/probes.cpp
   io/result_file.cpp

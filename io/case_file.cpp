@@ -345,9 +345,12 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
         for (const char* key : {"isph.variant", "isph.solver", "isph.preconditioner", "isph.tol", "isph.max_iter", "isph.on_no_converge"})
             if (r.has(key)) r.fail(key, "applies to method.scheme = \"isph\" only");
     r.choice("isph.variant", 0, {{"dv", 0}}, {"di"});
-    r.choice("isph.solver", 0, {{"hypre-bicgstab", 0}}, {"eigen-bicgstab"});
+    s.isph.solver = r.choice("isph.solver", PpeBackendKind::hypre_bicgstab,
+                             {{"hypre-bicgstab", PpeBackendKind::hypre_bicgstab}, {"eigen-bicgstab", PpeBackendKind::eigen_bicgstab}});
     s.isph.preconditioner = r.choice("isph.preconditioner", Preconditioner::jacobi,
                                      {{"jacobi", Preconditioner::jacobi}, {"boomeramg", Preconditioner::boomeramg}});
+    if (s.isph.solver == PpeBackendKind::eigen_bicgstab && s.isph.preconditioner == Preconditioner::boomeramg)
+        r.fail("isph.preconditioner", "\"boomeramg\" needs isph.solver = \"hypre-bicgstab\"");
     s.isph.tol = r.number_at_least("isph.tol", s.isph.tol, 0.0, true);
     s.isph.max_iter = r.integer("isph.max_iter", s.isph.max_iter, 1);
     s.isph.fail_on_no_converge = r.choice("isph.on_no_converge", false, {{"warn", false}, {"fail", true}});
@@ -456,7 +459,8 @@ std::string settings_to_toml(const Settings& s) {
     os << "[wcsph]\nc_s = " << num(s.sound_speed) << "\nc_factor = " << num(s.wcsph.c_factor) << "\nu_ref = "
        << num(s.wcsph.u_ref) << "\ngamma = " << num(s.wcsph.gamma) << "\n\n";
     if (s.method.scheme == SchemeKind::isph)
-        os << "[isph]\nvariant = \"dv\"\nsolver = \"hypre-bicgstab\"\npreconditioner = \""
+        os << "[isph]\nvariant = \"dv\"\nsolver = \""
+           << (s.isph.solver == PpeBackendKind::hypre_bicgstab ? "hypre-bicgstab" : "eigen-bicgstab") << "\"\npreconditioner = \""
        << (s.isph.preconditioner == Preconditioner::jacobi ? "jacobi" : "boomeramg") << "\"\ntol = " << num(s.isph.tol)
        << "\nmax_iter = " << s.isph.max_iter << "\non_no_converge = \"" << (s.isph.fail_on_no_converge ? "fail" : "warn")
        << "\"\n\n";

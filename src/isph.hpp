@@ -1,7 +1,7 @@
 #pragma once
 // Truly incompressible SPH by projection (METHOD.md section 5; Shao & Lo 2003, the
 // divergence-free variant): predict u* with gravity and viscosity (Eqs. 6, 8), solve
-// the pressure Poisson equation (Eq. 9 with Eqs. 18 and 16) with hypre BiCGSTAB,
+// the pressure Poisson equation (Eq. 9 with Eqs. 18 and 16) with BiCGSTAB (hypre or Eigen),
 // correct with the pressure gradient (Eqs. 10, 15), move with the averaged velocity
 // (Eq. 11). The density in the equations is rho0; the summation density (Eq. 13) finds
 // the free surface (Eq. 24) and is what the result files hold as rho.
@@ -15,7 +15,7 @@
 #include "density_pass.hpp"
 #include "errors.hpp"
 #include "pair_terms.hpp"
-#include "ppe_solver_hypre.hpp"
+#include "ppe_solver.hpp"
 #include "pressure_poisson.hpp"
 #include "scheme.hpp"
 
@@ -28,7 +28,7 @@ public:
         : kernel_(s.h()), rho0_(s.physics.rho0), beta_rho0_(s.method.surface_beta * s.physics.rho0), nu_(s.physics.nu),
           eta2_(0.01 * s.h() * s.h()), gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant),
           dt_max_(s.time.dt_max), fail_on_no_converge_(s.isph.fail_on_no_converge),
-          solver_(s.isph.preconditioner, s.isph.tol, s.isph.max_iter) {}
+          solver_(make_ppe_solver(s.isph.solver, s.isph.preconditioner, s.isph.tol, s.isph.max_iter)) {}
 
     void prepare(World& w) override {
         // Positions do not change inside an ISPH step: the list needs no skin.
@@ -67,7 +67,7 @@ public:
         ppe_.assemble(w, pair_F_, rho0_, eta2_, dt, system_);
         w.times.ppe_assemble += omp_get_wtime() - t0;
         t0 = omp_get_wtime();
-        report_ = solver_.solve(system_);
+        report_ = solver_->solve(system_);
         w.times.ppe_solve += omp_get_wtime() - t0;
         ppe_.scatter(w, system_);
         if (!report_.converged) on_no_converge(w);
@@ -166,7 +166,7 @@ private:
     Kernel kernel_;
     double rho0_, beta_rho0_, nu_, eta2_, gx_, gz_, courant_, dt_max_;
     bool fail_on_no_converge_;
-    HypreBicgstab solver_;
+    std::unique_ptr<PpeSolver> solver_;
     PressurePoisson ppe_;
     LinearSystem system_;
     SolveReport report_;

@@ -2,16 +2,16 @@
 // The PPE solver: BiCGSTAB of hypre through its IJ interface (ParCSR), on one MPI
 // rank, preconditioned by Jacobi (diagonal scaling, the paper's) or BoomerAMG.
 // Convergence is ||r|| / ||b|| <= tol.
-#include "csr_matrix.hpp"
-#include "settings.hpp"
+#include <vector>
+
+#include "ppe_solver.hpp"
 
 namespace wisp {
 
-class HypreBicgstab {
+class HypreBicgstab final : public PpeSolver {
 public:
     HypreBicgstab(Preconditioner preconditioner, double tol, long max_iter);
-    // Solves system in place (system.solution holds the start and then the result).
-    SolveReport solve(LinearSystem& system);
+    SolveReport solve(LinearSystem& system) override;
 
 private:
     Preconditioner preconditioner_;

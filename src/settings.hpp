@@ -14,6 +14,7 @@ enum class ViscosityModel { laminar, artificial };
 enum class BoundaryTreatment { dummy, repulsive, mirror };
 enum class ProbeKind { pressure, front, height };
 enum class Preconditioner { jacobi, boomeramg };
+enum class PpeBackendKind { hypre_bicgstab, eigen_bicgstab };
 
 struct Rect {
     double x0, z0, width, height;
@@ -84,6 +85,7 @@ struct Settings {
     } wcsph;
 
     struct {
+        PpeBackendKind solver = PpeBackendKind::hypre_bicgstab;
         Preconditioner preconditioner = Preconditioner::jacobi;
         double tol = 0.01;           // ||r|| / ||b|| at which BiCGSTAB stops (the paper's 0.01)
         long max_iter = 500;

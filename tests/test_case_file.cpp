@@ -138,6 +138,9 @@ TEST_CASE("features of later issues are refused as not implemented yet") {
         CAPTURE(o);
         CHECK(error_of({o}).find("not implemented yet") != std::string::npos);
     }
+    // Eigen's backend has no BoomerAMG.
+    CHECK(error_of({"method.scheme=isph", "viscosity.model=laminar", "isph.solver=eigen-bicgstab",
+                    "isph.preconditioner=boomeramg"}).find("needs isph.solver = \"hypre-bicgstab\"") != std::string::npos);
     // ISPH settings belong to ISPH.
     CHECK(error_of({"isph.tol=0.01"}).find("applies to method.scheme = \"isph\" only") != std::string::npos);
     // Their off values are accepted.

@@ -12,6 +12,8 @@
 #include <cmath>
 
 #include "isph.hpp"
+#include "ppe_solver.hpp"
+#include "pressure_poisson.hpp"
 #include "kernel_cubic.hpp"
 #include "test_support.hpp"
 
@@ -70,4 +72,32 @@ TEST_CASE("a PPE solve that cannot converge within isph.max_iter is reported, an
     CHECK_THROWS_AS(isph.advance(w, 1.0), RunFailure);
     CHECK_FALSE(isph.last_solve().converged);
     CHECK(isph.last_solve().iterations == 2);
+}
+
+TEST_CASE("hypre and Eigen BiCGSTAB give the same pressure on the same PPE system") {
+    const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", "method.density=summation",
+                                                       "domain.initial_pressure=zero", "viscosity.model=laminar"});
+    World w(s);
+    std::vector<double> pair_F;
+    test::perturb_and_prepare(w, pair_F);   // irregular positions: a system with some structure
+    const double dt = 1e-3;
+    for (std::size_t i = 0; i < w.ps.size(); ++i)
+        if (w.ps.kind[i] == fluid) w.ps.uz[i] = -9.81 * dt;   // u* after one prediction from rest
+    PressurePoisson ppe;
+    LinearSystem a, b;
+    ppe.assemble(w, pair_F, s.physics.rho0, 0.01 * s.h() * s.h(), dt, a);
+    b = a;
+    const SolveReport ra = make_ppe_solver(PpeBackendKind::hypre_bicgstab, Preconditioner::jacobi, 1e-10, 5000)->solve(a);
+    const SolveReport rb = make_ppe_solver(PpeBackendKind::eigen_bicgstab, Preconditioner::jacobi, 1e-10, 5000)->solve(b);
+    MESSAGE("hypre " << ra.iterations << " iterations (" << ra.residual << "), Eigen " << rb.iterations << " ("
+                     << rb.residual << ")");
+    CHECK(ra.converged);
+    CHECK(rb.converged);
+    double diff2 = 0, norm2 = 0;
+    for (int k = 0; k < a.rows(); ++k) {
+        diff2 += (a.solution[k] - b.solution[k]) * (a.solution[k] - b.solution[k]);
+        norm2 += a.solution[k] * a.solution[k];
+    }
+    CHECK(norm2 > 0);
+    CHECK(std::sqrt(diff2 / norm2) < 1e-6);
 }

@@ -1,0 +1,22 @@
+#pragma once
+// The PPE solvers behind one interface: hypre BiCGSTAB (IJ / ParCSR, one MPI rank, one
+// thread: Debian's hypre has no OpenMP) and Eigen's BiCGSTAB with a diagonal
+// preconditioner (its sparse products run threaded), for cross-checks and speed.
+// Both stop at ||r|| / ||b|| <= tol.
+#include <memory>
+
+#include "csr_matrix.hpp"
+#include "settings.hpp"
+
+namespace wisp {
+
+class PpeSolver {
+public:
+    virtual ~PpeSolver() = default;
+    // Solves system in place (system.solution holds the start and then the result).
+    virtual SolveReport solve(LinearSystem& system) = 0;
+};
+
+std::unique_ptr<PpeSolver> make_ppe_solver(PpeBackendKind backend, Preconditioner preconditioner, double tol, long max_iter);
+
+}  // namespace wisp
