@@ -1,3 +1,7 @@
 add_executable(wisp_bench bench_wcsph.cpp)
 target_compile_definitions(wisp_bench PRIVATE WISP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(wisp_bench PRIVATE wisp_core)
+
+add_executable(wisp_bench_ppe bench_ppe.cpp)
+target_compile_definitions(wisp_bench_ppe PRIVATE WISP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(wisp_bench_ppe PRIVATE wisp_core)
