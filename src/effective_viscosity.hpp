@@ -34,10 +34,7 @@ void compute_extra_viscosity(World& w, const std::vector<double>& pair_F) {
     const double dr0 = s.domain.dr0;
     const double smagorinsky = s.viscosity.smagorinsky ? (s.viscosity.cs * dr0) * (s.viscosity.cs * dr0) : 0.0;
     const double surface = s.viscosity.surface ? s.viscosity.alpha_s * dr0 * dr0 : 0.0;
-    const double u_max = std::sqrt(reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); },
-                                                    [&](std::uint32_t i) {
-        return ps.kind[i] == fluid ? ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i] : 0.0;
-    }));
+    const double u_max = w.max_fluid_norm(ps.ux, ps.uz);
     const std::uint32_t* nbr = w.neighbours.data();
     for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
         VelocityGradient g{0, 0, 0, 0};

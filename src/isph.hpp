@@ -127,27 +127,18 @@ private:
                 ps.z[i] += 0.5 * dt * (ps.uz_n[i] + ps.uz[i]);
             }
         });
-        last_accel_ = std::sqrt(reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); },
-                                                 [&](std::uint32_t i) {
-            return ps.kind[i] == fluid ? ps.ax[i] * ps.ax[i] + ps.az[i] * ps.az[i] : 0.0;
-        }));
+        last_accel_ = w.max_fluid_norm(ps.ax, ps.az);
     }
 
     // Eq. 23 with U the largest particle speed; f_a the largest of this step's predicted
     // acceleration and the last step's whole acceleration.
     double time_step(const World& w, double dt_cap) const {
         const ParticleStore& ps = w.ps;
-        auto max = [](double a, double b) { return std::max(a, b); };
-        const double u2 = reduce_particles(w.grid, 0.0, max, [&](std::uint32_t i) {
-            return ps.kind[i] == fluid ? ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i] : 0.0;
-        });
-        const double a2 = reduce_particles(w.grid, 0.0, max, [&](std::uint32_t i) {
-            return ps.kind[i] == fluid ? ps.ax[i] * ps.ax[i] + ps.az[i] * ps.az[i] : 0.0;
-        });
+        const double u_max = w.max_fluid_norm(ps.ux, ps.uz), a_max = w.max_fluid_norm(ps.ax, ps.az);
         const double h = kernel_.h;
         double dt = std::numeric_limits<double>::infinity();
-        if (u2 > 0) dt = std::min(dt, h / std::sqrt(u2));
-        const double fa = std::max(std::sqrt(a2), last_accel_);
+        if (u_max > 0) dt = std::min(dt, h / u_max);
+        const double fa = std::max(a_max, last_accel_);
         if (fa > 0) dt = std::min(dt, std::sqrt(h / fa));
         if (nu_ > 0) dt = std::min(dt, h * h / nu_);
         dt *= courant_;

@@ -48,7 +48,7 @@ public:
         // the grid allows: dt is then shortened so that it cannot close the skin it has.
         const double dt_bound = courant_ * kernel_.h / c_s_;
         w.sort();
-        const double u_max = max_speed(w);
+        const double u_max = w.max_fluid_norm(w.ps.ux, w.ps.uz);
         const double skin = std::min(1.05 * dt_bound * u_max + 1e-9 * kernel_.h, w.max_skin());
         dt_skin_ = u_max > 0 ? skin / (1.05 * u_max) : std::numeric_limits<double>::infinity();
         w.find_neighbours(skin);
@@ -208,18 +208,10 @@ private:
         return tait_b_ * (power - 1.0);
     }
 
-    static double max_speed(const World& w) {
-        const ParticleStore& ps = w.ps;
-        return std::sqrt(reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); },
-                                          [&](std::uint32_t i) { return ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i]; }));
-    }
-
     // Eq. 23: dt = C_t min(h / c_s, sqrt(h / f_a), h^2 / nu_max), capped by dt_max and dt_cap.
     double time_step(const World& w, double dt_cap) const {
         const ParticleStore& ps = w.ps;
-        const double a2 = reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); }, [&](std::uint32_t i) {
-            return ps.kind[i] == fluid ? ps.ax[i] * ps.ax[i] + ps.az[i] * ps.az[i] : 0.0;
-        });
+        const double a_max = w.max_fluid_norm(ps.ax, ps.az);
         const double h = kernel_.h;
         // Artificial viscosity acts like nu = alpha c_s h / 8 in 2D (Monaghan 1992).
         double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
@@ -227,7 +219,7 @@ private:
             nu_max += reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); },
                                        [&](std::uint32_t i) { return ps.nu_extra[i]; });
         double dt = h / c_s_;
-        if (a2 > 0) dt = std::min(dt, std::sqrt(h / std::sqrt(a2)));
+        if (a_max > 0) dt = std::min(dt, std::sqrt(h / a_max));
         if (nu_max > 0) dt = std::min(dt, h * h / nu_max);
         dt *= courant_;
         if (dt_max_ > 0) dt = std::min(dt, dt_max_);

@@ -35,6 +35,12 @@ void World::find_neighbours(double skin) {
     times.neighbours += omp_get_wtime() - t0;
 }
 
+double World::max_fluid_norm(const std::vector<double>& a, const std::vector<double>& b) const {
+    return std::sqrt(reduce_particles(grid, 0.0, [](double u, double v) { return std::max(u, v); }, [&](std::uint32_t i) {
+        return ps.kind[i] == fluid ? a[i] * a[i] + b[i] * b[i] : 0.0;
+    }));
+}
+
 std::size_t World::fluid_outside() const {
     return reduce_particles(grid, std::size_t{0}, [](std::size_t a, std::size_t b) { return a + b; }, [&](std::uint32_t i) {
         const double line = 0.5 * settings.domain.dr0;   // the wall particles' line

@@ -59,6 +59,10 @@ struct World {
     // (the lowest such id, for any thread count).
     void check_health(bool walls_may_leak) const;
 
+    // The largest |(a_i, b_i)| over fluid particles: max speed with (ux, uz), max
+    // acceleration with (ax, az). An exact reduction: the same for any thread count.
+    double max_fluid_norm(const std::vector<double>& a, const std::vector<double>& b) const;
+
     // Fluid particles that have crossed a wall's particle line (dr0 / 2 outside the tank).
     std::size_t fluid_outside() const;
 
