@@ -342,9 +342,11 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.wcsph.gamma = r.number_at_least("wcsph.gamma", s.wcsph.gamma, 1.0, false);
 
     if (s.method.scheme != SchemeKind::isph)
-        for (const char* key : {"isph.variant", "isph.solver", "isph.preconditioner", "isph.tol", "isph.max_iter", "isph.on_no_converge"})
+        for (const char* key : {"isph.variant", "isph.negative_pressure", "isph.solver", "isph.preconditioner", "isph.tol",
+                                "isph.max_iter", "isph.on_no_converge"})
             if (r.has(key)) r.fail(key, "applies to method.scheme = \"isph\" only");
-    r.choice("isph.variant", 0, {{"dv", 0}}, {"di"});
+    s.isph.variant = r.choice("isph.variant", IsphVariant::dv, {{"dv", IsphVariant::dv}, {"di", IsphVariant::di}});
+    s.isph.zero_negative_pressure = r.choice("isph.negative_pressure", true, {{"zero", true}, {"keep", false}});
     s.isph.solver = r.choice("isph.solver", PpeBackendKind::hypre_bicgstab,
                              {{"hypre-bicgstab", PpeBackendKind::hypre_bicgstab}, {"eigen-bicgstab", PpeBackendKind::eigen_bicgstab}});
     s.isph.preconditioner = r.choice("isph.preconditioner", Preconditioner::jacobi,
@@ -355,12 +357,11 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.isph.max_iter = r.integer("isph.max_iter", s.isph.max_iter, 1);
     s.isph.fail_on_no_converge = r.choice("isph.on_no_converge", false, {{"warn", false}, {"fail", true}});
     if (s.method.scheme == SchemeKind::isph) {
+        // So that every case file runs with --set method.scheme=isph, the WCSPH density
+        // setting is accepted and said to have no effect.
         if (s.method.density == DensityMode::continuity)
-            r.fail("method.density", "ISPH keeps the density constant and uses the summation density only to find the "
-                                      "free surface: use \"summation\" with method.scheme = \"isph\"");
-        if (s.viscosity.model == ViscosityModel::artificial)
-            r.fail("viscosity.model", "\"artificial\" with ISPH is not implemented yet; \"laminar\" is");
-        if (s.domain.hydrostatic_start) r.fail("domain.initial_pressure", "\"hydrostatic\" belongs to WCSPH");
+            s.notes.push_back(s.source_file + ": method.density = \"continuity\" is a WCSPH setting; ISPH solves for the "
+                                              "pressure and uses the summation density (Eq. 13) for its free-surface test");
         if (s.corrections.kernel_gradient) r.fail("corrections.kernel_gradient", "with ISPH is not implemented yet");
         if (s.corrections.tensile) r.fail("corrections.tensile", "with ISPH is not implemented yet");
         if (s.viscosity.variable()) r.fail("viscosity", "turbulence and surface viscosity with ISPH are not implemented yet");
@@ -393,7 +394,7 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
         s.output.fields = all_frame_fields();
     }
 
-    if (s.domain.hydrostatic_start && s.method.density == DensityMode::summation)
+    if (s.domain.hydrostatic_start && s.method.density == DensityMode::summation && s.method.scheme == SchemeKind::wcsph)
         r.fail("domain.initial_pressure", "\"hydrostatic\" needs method.density = \"continuity\": density summation "
                                           "recomputes the density from the positions, so a start pressure would be lost");
     read_probes(r, root, s);
@@ -459,7 +460,8 @@ std::string settings_to_toml(const Settings& s) {
     os << "[wcsph]\nc_s = " << num(s.sound_speed) << "\nc_factor = " << num(s.wcsph.c_factor) << "\nu_ref = "
        << num(s.wcsph.u_ref) << "\ngamma = " << num(s.wcsph.gamma) << "\n\n";
     if (s.method.scheme == SchemeKind::isph)
-        os << "[isph]\nvariant = \"dv\"\nsolver = \""
+        os << "[isph]\nvariant = \"" << (s.isph.variant == IsphVariant::dv ? "dv" : "di") << "\"\nnegative_pressure = \""
+           << (s.isph.zero_negative_pressure ? "zero" : "keep") << "\"\nsolver = \""
            << (s.isph.solver == PpeBackendKind::hypre_bicgstab ? "hypre-bicgstab" : "eigen-bicgstab") << "\"\npreconditioner = \""
        << (s.isph.preconditioner == Preconditioner::jacobi ? "jacobi" : "boomeramg") << "\"\ntol = " << num(s.isph.tol)
        << "\nmax_iter = " << s.isph.max_iter << "\non_no_converge = \"" << (s.isph.fail_on_no_converge ? "fail" : "warn")

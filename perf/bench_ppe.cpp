@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
                                                      "isph.solver=" + solver, "isph.preconditioner=" + precond,
                                                      "isph.tol=" + tol, "isph.max_iter=20000"});
             World w(s);
-            Isph<CubicSpline> isph(s);
+            Isph<CubicSpline, ViscosityModel::artificial> isph(s);
             isph.prepare(w);
             isph.advance(w, 1.0);
             const SolveReport r = isph.last_solve();

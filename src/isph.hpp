@@ -1,15 +1,24 @@
 #pragma once
-// Truly incompressible SPH by projection (METHOD.md section 5; Shao & Lo 2003, the
-// divergence-free variant): predict u* with gravity and viscosity (Eqs. 6, 8), solve
-// the pressure Poisson equation (Eq. 9 with Eqs. 18 and 16) with BiCGSTAB (hypre or Eigen),
-// correct with the pressure gradient (Eqs. 10, 15), move with the averaged velocity
-// (Eq. 11). The density in the equations is rho0; the summation density (Eq. 13) finds
-// the free surface (Eq. 24) and is what the result files hold as rho.
+// Truly incompressible SPH by projection (METHOD.md section 5; Shao & Lo 2003): predict
+// u* with gravity and viscosity (Eqs. 6, 8), solve the pressure Poisson equation (Eq. 9
+// with Eqs. 18 and 16) with BiCGSTAB (hypre or Eigen), correct with the symmetric pressure
+// gradient (Eqs. 10, 15), move with the averaged velocity (Eq. 11). The density in the
+// equations is rho0; the summation density (Eq. 13) finds the free surface (Eq. 24), feeds
+// the DI source term, and is what the result files hold as rho.
+//
+// Two measured departures from the bare scheme, both case-file options (DESIGN.md):
+// - isph.negative_pressure = "zero" (default) sets negative solved pressures to 0 after each
+//   solve, as MPS does (Koshizuka & Oka 1996). Without it the dry dam break diverges at
+//   t = 0.12 s: wall particles at the contact line, which the fluid slides away from,
+//   solve to about -600 Pa and pull fluid into the wall corner until it clumps.
+// - The viscosity of the paper's cases is artificial (Eq. 21, same c_s as WCSPH); with
+//   the laminar term alone the toe of the dry dam break goes through the floor at 0.045 s.
 #include <omp.h>
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "density_pass.hpp"
@@ -21,13 +30,15 @@
 
 namespace wisp {
 
-template <class Kernel>
+template <class Kernel, ViscosityModel viscosity_model>
 class Isph final : public Scheme {
 public:
     explicit Isph(const Settings& s)
         : kernel_(s.h()), rho0_(s.physics.rho0), beta_rho0_(s.method.surface_beta * s.physics.rho0), nu_(s.physics.nu),
-          eta2_(0.01 * s.h() * s.h()), gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant),
-          dt_max_(s.time.dt_max), fail_on_no_converge_(s.isph.fail_on_no_converge),
+          eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()), gx_(s.physics.gx),
+          gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max),
+          density_invariant_(s.isph.variant == IsphVariant::di), clamp_negative_(s.isph.zero_negative_pressure),
+          fail_on_no_converge_(s.isph.fail_on_no_converge),
           solver_(make_ppe_solver(s.isph.solver, s.isph.preconditioner, s.isph.tol, s.isph.max_iter)) {}
 
     void prepare(World& w) override {
@@ -41,6 +52,7 @@ public:
             ps.surface[i] = sum < beta_rho0_;
         });
         copy_to_dummies(w);
+        if (density_invariant_) density_error_source(w);
         w.times.density += omp_get_wtime() - t0;
     }
 
@@ -64,12 +76,12 @@ public:
         w.times.integration += omp_get_wtime() - t0;
 
         t0 = omp_get_wtime();
-        ppe_.assemble(w, pair_F_, rho0_, eta2_, dt, system_);
+        ppe_.assemble(w, pair_F_, rho0_, eta2_, dt, density_invariant_ ? &density_source_ : nullptr, system_);
         w.times.ppe_assemble += omp_get_wtime() - t0;
         t0 = omp_get_wtime();
         report_ = solver_->solve(system_);
         w.times.ppe_solve += omp_get_wtime() - t0;
-        ppe_.scatter(w, system_);
+        ppe_.scatter(w, system_, clamp_negative_);
         if (!report_.converged) on_no_converge(w);
 
         t0 = omp_get_wtime();
@@ -82,23 +94,46 @@ public:
     SolveReport last_solve() const override { return report_; }
 
 private:
-    // g plus the laminar viscous term (Eq. 17 with rho = rho0) at u^n, into ax, az.
+    // g plus the viscous term at u^n into ax, az: laminar (Eq. 17 with rho = rho0) or
+    // artificial (Eq. 21 with the run's c_s).
     void predict_acceleration(World& w) {
         ParticleStore& ps = w.ps;
         const std::uint32_t* nbr = w.neighbours.data();
-        const double mu = rho0_ * nu_;
+        const double mu = rho0_ * nu_, h2 = kernel_.h * kernel_.h;
         for_each_particle(w.grid, fluid, fluid, [&](std::uint32_t i) {
             double ax = 0.0, az = 0.0;
             for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
                 const std::uint32_t j = nbr[k];
-                const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
-                const double v = pair::laminar_viscosity(ps.mass[j], mu, mu, rho0_, rho0_, pair_F_[k] * (dx * dx + dz * dz),
-                                                         dx * dx + dz * dz, eta2_);
-                ax += v * (ps.ux[i] - ps.ux[j]);
-                az += v * (ps.uz[i] - ps.uz[j]);
+                const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j], r2 = dx * dx + dz * dz;
+                const double dux = ps.ux[i] - ps.ux[j], duz = ps.uz[i] - ps.uz[j];
+                if constexpr (viscosity_model == ViscosityModel::laminar) {
+                    const double v = pair::laminar_viscosity(ps.mass[j], mu, mu, rho0_, rho0_, pair_F_[k] * r2, r2, eta2_);
+                    ax += v * dux, az += v * duz;
+                } else {
+                    const double v = pair::artificial_viscosity(ps.mass[j], alpha_cs_h_, rho0_, rho0_, pair_F_[k],
+                                                                dux * dx + duz * dz, r2, h2);
+                    ax -= v * dx, az -= v * dz;
+                }
             }
             ps.ax[i] = ax + gx_;
             ps.az[i] = az + gz_;
+        });
+    }
+
+    // DI variant: the density-error part of (rho0 - rho*) / (rho0 dt^2), with rho* = rho^n -
+    // rho0 dt div(u*) (Eq. 14 over the step), is (rho0 - rho^n) / rho0 per unit dt^2; the
+    // assembly divides by dt^2 and adds div(u*) / dt. Near the free surface (a surface
+    // particle in the support) the summation density is low from kernel truncation, not
+    // expansion, so those rows keep the DV source alone.
+    void density_error_source(World& w) {
+        ParticleStore& ps = w.ps;
+        const std::uint32_t* nbr = w.neighbours.data();
+        density_source_.assign(ps.size(), 0.0);
+        for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
+            bool near_surface = ps.surface[i];
+            for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e && !near_surface; ++k)
+                near_surface = ps.surface[nbr[k]] && ps.kind[nbr[k]] != dummy;
+            density_source_[i] = near_surface ? 0.0 : (rho0_ - ps.rho[i]) / rho0_;
         });
     }
 
@@ -131,7 +166,8 @@ private:
     }
 
     // Eq. 23 with U the largest particle speed; f_a the largest of this step's predicted
-    // acceleration and the last step's whole acceleration.
+    // acceleration and the last step's whole acceleration; nu_max the laminar nu, or for
+    // artificial viscosity its equivalent alpha c_s h / 8.
     double time_step(const World& w, double dt_cap) const {
         const ParticleStore& ps = w.ps;
         const double u_max = w.max_fluid_norm(ps.ux, ps.uz), a_max = w.max_fluid_norm(ps.ax, ps.az);
@@ -140,7 +176,8 @@ private:
         if (u_max > 0) dt = std::min(dt, h / u_max);
         const double fa = std::max(a_max, last_accel_);
         if (fa > 0) dt = std::min(dt, std::sqrt(h / fa));
-        if (nu_ > 0) dt = std::min(dt, h * h / nu_);
+        const double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
+        if (nu_max > 0) dt = std::min(dt, h * h / nu_max);
         dt *= courant_;
         if (dt_max_ > 0) dt = std::min(dt, dt_max_);
         return fit_to_output(dt, dt_cap);
@@ -155,13 +192,13 @@ private:
     }
 
     Kernel kernel_;
-    double rho0_, beta_rho0_, nu_, eta2_, gx_, gz_, courant_, dt_max_;
-    bool fail_on_no_converge_;
+    double rho0_, beta_rho0_, nu_, eta2_, alpha_cs_h_, gx_, gz_, courant_, dt_max_;
+    bool density_invariant_, clamp_negative_, fail_on_no_converge_;
     std::unique_ptr<PpeSolver> solver_;
     PressurePoisson ppe_;
     LinearSystem system_;
     SolveReport report_;
-    std::vector<double> pair_F_;
+    std::vector<double> pair_F_, density_source_;
     double last_accel_ = 0.0;
     int warnings_ = 0;
 };

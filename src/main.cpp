@@ -86,6 +86,7 @@ int run(const Args& a) {
     if (!a.out.empty()) s.output.file = a.out;
     if (a.threads) omp_set_num_threads(a.threads);
     wisp::Simulation sim(s);   // refuses what is not built yet before any file is written
+    for (const std::string& note : s.notes) std::fprintf(stderr, "wisp: note: %s\n", note.c_str());
     if (std::filesystem::exists(s.output.file))   // said even with --quiet: it is data being replaced
         std::fprintf(stderr, "wisp: replacing %s\n", s.output.file.c_str());
     const char* scheme = s.method.scheme == wisp::SchemeKind::isph ? "isph" : "wcsph";
@@ -121,6 +122,7 @@ int main(int argc, char** argv) {
         if (a.command == "check") {
             const wisp::Settings s = wisp::load_case(a.target, a.overrides);
             wisp::make_scheme(s);   // the same refusals as 'run'
+            for (const std::string& note : s.notes) std::fprintf(stderr, "wisp: note: %s\n", note.c_str());
             std::fputs(wisp::settings_to_toml(s).c_str(), stdout);
             return 0;
         }

@@ -3,12 +3,13 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <limits>
 #include <utility>
 
 namespace wisp {
 
 void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F, double rho0, double eta2,
-                               double dt, LinearSystem& system) {
+                               double dt, const std::vector<double>* density_source, LinearSystem& system) {
     const ParticleStore& ps = w.ps;
     const std::size_t n = ps.size();
     row_of_.resize(n);
@@ -75,7 +76,9 @@ void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F
                     values.push_back(entries[e].second);
                 }
             }
-            system.rhs[row] = -divergence / dt;
+            double source = divergence / dt;
+            if (density_source) source += (*density_source)[i] / (dt * dt);
+            system.rhs[row] = -source;
             system.row_start[row + 1] = static_cast<int>(cols.size());
         }
         cols.swap(block_col_[b]);
@@ -97,11 +100,12 @@ void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F
     }
 }
 
-void PressurePoisson::scatter(World& w, const LinearSystem& system) const {
+void PressurePoisson::scatter(World& w, const LinearSystem& system, bool zero_negative) const {
     ParticleStore& ps = w.ps;
+    const double floor = zero_negative ? 0.0 : -std::numeric_limits<double>::infinity();
     for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
         for (std::uint32_t i = begin; i < end; ++i)
-            if (row_of_[i] >= 0) ps.p[i] = ps.surface[i] ? 0.0 : system.solution[row_of_[i]];
+            if (row_of_[i] >= 0) ps.p[i] = ps.surface[i] ? 0.0 : std::max(system.solution[row_of_[i]], floor);
     });
     for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
         for (std::uint32_t i = begin; i < end; ++i)

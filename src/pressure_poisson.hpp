@@ -6,7 +6,8 @@
 // Rows, written as A P = b with A = -(Eq. 18) so that A has a positive diagonal:
 // - free-surface particle (Eq. 24): A_ii = 1, b_i = 0 (Dirichlet P = 0);
 // - other fluid and wall particles: A_ii = sum_j a_ij, A_ij = -a_ij, with
-//   a_ij = 8 m_j / (2 rho0)^2 (-r_ij . grad W) / (r^2 + eta^2) > 0, and b_i = -div(u*)_i / dt.
+//   a_ij = 8 m_j / (2 rho0)^2 (-r_ij . grad W) / (r^2 + eta^2) > 0, and b_i = -div(u*)_i / dt
+//   (DV), minus e_i / dt^2 with the DI variant's density error e_i = (rho0 - rho_i) / rho0.
 //   A dummy neighbour j stands for its wall particle (its pressure is copied from it),
 //   so its term goes to that particle's column; a wall particle's own dummies cancel
 //   out of its row (P_j = P_i), which is the homogeneous Neumann condition. A
@@ -23,13 +24,14 @@ namespace wisp {
 class PressurePoisson {
 public:
     // Fills `system` (rows, CSR, rhs; solution = the particles' current pressure as the
-    // warm start). pair_F holds (1/r) dW/dr per neighbour-list entry at these positions.
+    // warm start). pair_F holds (1/r) dW/dr per neighbour-list entry at these positions;
+    // density_source (DI variant, per particle, or null for DV) holds e_i.
     void assemble(const World& w, const std::vector<double>& pair_F, double rho0, double eta2, double dt,
-                  LinearSystem& system);
+                  const std::vector<double>* density_source, LinearSystem& system);
 
-    // Writes the solution back to the particles: rows to their particles, P = 0 on the
-    // free surface, dummies from their wall particle.
-    void scatter(World& w, const LinearSystem& system) const;
+    // Writes the solution back to the particles: rows to their particles (negative values
+    // as 0 if zero_negative), P = 0 on the free surface, dummies from their wall particle.
+    void scatter(World& w, const LinearSystem& system, bool zero_negative) const;
 
 private:
     std::vector<int> row_of_;   // particle index -> row (-1: dummy)

@@ -1,12 +1,13 @@
 // The one dispatch point (STYLE.md): the kernel, density mode, viscosity model (and whether a
 // turbulent or surface viscosity adds to it), kernel correction, tensile correction and
-// wall treatment
-// named in the case file become template parameters of the scheme here, once per run.
+// wall treatment (WCSPH), the kernel and viscosity model (ISPH) named in the case file
+// become template parameters of the scheme here, once per run.
 #include "errors.hpp"
 #include "kernel_cubic.hpp"
 #include "kernel_wendland.hpp"
 #include "scheme.hpp"
 #include "wcsph.hpp"
+#include "isph.hpp"
 
 namespace wisp {
 
@@ -46,24 +47,21 @@ std::unique_ptr<Scheme> with_density(const Settings& s) {
     return with_viscosity<Kernel, DensityMode::continuity>(s);
 }
 
+template <class Kernel>
+std::unique_ptr<Scheme> isph_with_viscosity(const Settings& s) {
+    if (s.viscosity.model == ViscosityModel::artificial) return std::make_unique<Isph<Kernel, ViscosityModel::artificial>>(s);
+    return std::make_unique<Isph<Kernel, ViscosityModel::laminar>>(s);
+}
+
 }  // namespace
 
 std::unique_ptr<Scheme> make_scheme(const Settings& s) {
     if (s.boundary.treatment == BoundaryTreatment::mirror)
         throw InputError(s.source_file + ": key 'boundary.treatment': \"mirror\" is not implemented yet");
-    // ISPH's pressure Poisson assembly and hypre solver are built and tested
-    // (tests/test_isph_ppe.cpp), but its time loop is not yet stable at the free surface.
-    // Measured on the still-water tank: the P = 0 surface layer is held up by only about
-    // 80 % of gravity (one-sided gradient), sinks while the layer below rises (truncated
-    // support), and once their summation density passes beta rho0 the surface flags
-    // vanish, the PPE loses its Dirichlet rows and the run blows up: after 11 steps at
-    // dt = 3.5e-3 s, after 0.98 s at dt = 2e-4 s. The same happens with the difference
-    // form of the gradient and with beta = 0.95 or 0.99. Until that is solved (candidates:
-    // the DI source term, particle shifting, a surface test that does not rest on density
-    // alone), runs refuse it.
-    if (s.method.scheme == SchemeKind::isph)
-        throw InputError(s.source_file + ": key 'method.scheme': \"isph\" is not implemented yet "
-                                         "(its pressure solver is built, its time loop is not yet stable)");
+    if (s.method.scheme == SchemeKind::isph) {
+        if (s.method.kernel == KernelKind::cubic) return isph_with_viscosity<CubicSpline>(s);
+        return isph_with_viscosity<WendlandC2>(s);
+    }
     if (s.method.kernel == KernelKind::cubic) return with_density<CubicSpline>(s);
     return with_density<WendlandC2>(s);
 }

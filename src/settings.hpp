@@ -15,6 +15,7 @@ enum class BoundaryTreatment { dummy, repulsive, mirror };
 enum class ProbeKind { pressure, front, height };
 enum class Preconditioner { jacobi, boomeramg };
 enum class PpeBackendKind { hypre_bicgstab, eigen_bicgstab };
+enum class IsphVariant { dv, di };   // source term: div(u*) / dt, or (rho0 - rho*) / (rho0 dt^2)
 
 struct Rect {
     double x0, z0, width, height;
@@ -85,6 +86,8 @@ struct Settings {
     } wcsph;
 
     struct {
+        IsphVariant variant = IsphVariant::dv;
+        bool zero_negative_pressure = true;   // negative_pressure = "zero" | "keep"
         PpeBackendKind solver = PpeBackendKind::hypre_bicgstab;
         Preconditioner preconditioner = Preconditioner::jacobi;
         double tol = 0.01;           // ||r|| / ||b|| at which BiCGSTAB stops (the paper's 0.01)
@@ -110,6 +113,7 @@ struct Settings {
     // Derived values, filled by resolve_derived() once the keys are read.
     double h() const { return method.h_factor * domain.dr0; }
     double sound_speed = 0.0;    // m/s, the c_s of the run
+    std::vector<std::string> notes;   // what the reader tells the user (settings without effect)
     int dummy_layers = 0;        // the number actually used
 };
 

@@ -14,6 +14,8 @@ namespace wisp {
 World::World(const Settings& s) : settings(s) {
     extent = build_scene(settings, ps);
     fluid_count = static_cast<std::size_t>(std::count(ps.kind.begin(), ps.kind.end(), fluid));
+    const double g = std::hypot(s.physics.gx, s.physics.gz);
+    speed_limit = g > 0 ? 10.0 * std::sqrt(2.0 * g * s.domain.tank_height) : std::numeric_limits<double>::infinity();
     // Cells as wide as the longest list radius, searched one cell around. (Cells of half
     // that width searched two around have fewer candidates, but measured slower here:
     // five short rows cost more than three long ones.)
@@ -58,18 +60,22 @@ void World::check_health(bool walls_may_leak) const {
         const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]) && std::isfinite(ps.ux[i]) &&
                             std::isfinite(ps.uz[i]) && std::isfinite(ps.p[i]);
         const bool inside = walls_may_leak || (ps.x[i] > e.xmin && ps.x[i] < e.xmax && ps.z[i] > e.zmin);
-        return finite && inside ? none : ps.id[i];
+        const bool plausible = ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i] <= speed_limit * speed_limit;
+        return finite && inside && plausible ? none : ps.id[i];
     });
     if (bad == none) return;
     const std::uint32_t i = ps.index_of_id[bad];
-    char msg[320];
+    const bool finite = std::isfinite(ps.x[i] + ps.z[i] + ps.ux[i] + ps.uz[i] + ps.p[i]);
+    const bool inside = walls_may_leak || (ps.x[i] > e.xmin && ps.x[i] < e.xmax && ps.z[i] > e.zmin);
+    char what[96];
+    if (!finite) std::snprintf(what, sizeof what, "has a non-finite value");
+    else if (!inside) std::snprintf(what, sizeof what, "left the tank");
+    else std::snprintf(what, sizeof what, "is faster than %.3g m/s (10 x free fall from the tank top)", speed_limit);
+    char msg[400];
     std::snprintf(msg, sizeof msg,
                   "run diverged at step %ld, t = %.6g s: particle %u %s at x = %.6g m, z = %.6g m, "
                   "u = (%.4g, %.4g) m/s, p = %.6g Pa",
-                  step, t, bad,
-                  std::isfinite(ps.x[i] + ps.z[i] + ps.ux[i] + ps.uz[i] + ps.p[i]) ? "left the tank"
-                                                                                  : "has a non-finite value",
-                  ps.x[i], ps.z[i], ps.ux[i], ps.uz[i], ps.p[i]);
+                  step, t, bad, what, ps.x[i], ps.z[i], ps.ux[i], ps.uz[i], ps.p[i]);
     throw RunFailure(msg);
 }
 

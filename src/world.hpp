@@ -37,6 +37,9 @@ struct World {
     long step = 0;
     double last_dt = 0.0;
     std::size_t fluid_count = 0;
+    // No particle of a gravity-driven flow in this tank can be this fast: ten times the
+    // speed of a free fall from the tank's top (infinite without gravity).
+    double speed_limit = 0.0;
 
     explicit World(const Settings& s);
 
@@ -55,8 +58,8 @@ struct World {
     }
 
     // Throws RunFailure naming the step, time and particle if a fluid particle holds a
-    // non-finite value or, unless walls may leak (repulsive walls), has left the tank
-    // (the lowest such id, for any thread count).
+    // non-finite value, is faster than speed_limit or, unless walls may leak (repulsive
+    // walls), has left the tank (the lowest such id, for any thread count).
     void check_health(bool walls_may_leak) const;
 
     // The largest |(a_i, b_i)| over fluid particles: max speed with (ux, uz), max

@@ -28,7 +28,6 @@ expect 2 "key 'domain.dr0'" -- run "$src/cases/dambreak_wet.toml" --set domain.d
 expect 2 "key 'method.h_factor'" -- run "$src/cases/dambreak_wet.toml" --set method.h_factor=0.5 --out bad.h5
 expect 2 "outside the tank" -- run "$src/cases/dambreak_wet.toml" --set "domain.fluid=[[0.0, 0.0, 2.0, 0.2]]" --out bad.h5
 expect 2 "expected one of" -- run "$src/cases/dambreak_wet.toml" --set method.scheme=pcisph --out bad.h5
-expect 2 "not implemented yet" -- run "$src/cases/dambreak_wet.toml" --set method.scheme=isph --out bad.h5
 expect 2 "not implemented yet" -- run "$src/cases/dambreak_wet.toml" --set boundary.treatment=mirror --out bad.h5
 expect 2 "threads" -- run "$src/cases/dambreak_wet.toml" --threads zero --out bad.h5
 expect 2 "unknown option" -- run "$src/cases/dambreak_wet.toml" --fast
@@ -49,6 +48,13 @@ expect 1 "run diverged at step" -- run "$src/cases/hydrostatic.toml" --set wcsph
     --set method.density=summation --set domain.initial_pressure=zero --out failed.h5 --quiet
 grep -q "frames written before it are kept" err.txt || fail "failed run does not say that its frames are kept"
 expect 0 "summary:     failed: run diverged" -- info failed.h5
+
+# An ISPH run whose pressure solve cannot converge in isph.max_iter, with
+# on_no_converge = "fail": exit 1, the step named, the frame written before it kept.
+expect 1 "PPE did not converge at step 1," -- run "$src/cases/hydrostatic.toml" --set method.scheme=isph \
+    --set isph.tol=1e-12 --set isph.max_iter=2 --set isph.on_no_converge=fail --out ppe_failed.h5 --quiet
+grep -q "1 frames written before it are kept" err.txt || fail "failed ISPH run does not keep its first frame"
+expect 0 "summary:     failed: PPE did not converge" -- info ppe_failed.h5
 
 [ "$failures" -eq 0 ] && echo "cli: all checks passed"
 exit "$failures"

@@ -132,12 +132,19 @@ TEST_CASE("probes: bad kinds, positions and duplicates are refused") {
 }
 
 TEST_CASE("features of later issues are refused as not implemented yet") {
-    for (const auto& o : std::vector<std::string>{"method.scheme=isph", "boundary.treatment=mirror",
-                                                  
-                                                  "viscosity.surface=true", "viscosity.turbulence=smagorinsky"}) {
+    for (const auto& o : std::vector<std::string>{"boundary.treatment=mirror", "viscosity.surface=true",
+                                                  "viscosity.turbulence=smagorinsky"}) {
         CAPTURE(o);
         CHECK(error_of({o}).find("not implemented yet") != std::string::npos);
     }
+    // Corrections not yet carried into ISPH.
+    for (const char* o : {"corrections.tensile=true", "corrections.kernel_gradient=true", "boundary.treatment=repulsive"}) {
+        CAPTURE(o);
+        CHECK(error_of({"method.scheme=isph", o}).find("not implemented yet") != std::string::npos);
+    }
+    // A WCSPH-only density setting is accepted with ISPH, and the user is told it has no effect.
+    CHECK(error_of({"method.scheme=isph", "method.density=continuity"}).empty());
+    CHECK(test::load("dambreak_dry.toml", {"method.scheme=isph"}).notes.size() == 1);
     // Eigen's backend has no BoomerAMG.
     CHECK(error_of({"method.scheme=isph", "viscosity.model=laminar", "isph.solver=eigen-bicgstab",
                     "isph.preconditioner=boomeramg"}).find("needs isph.solver = \"hypre-bicgstab\"") != std::string::npos);

@@ -40,7 +40,7 @@ TEST_CASE_TEMPLATE("ISPH projections of still water give the hydrostatic pressur
                                                        "domain.initial_pressure=zero", "viscosity.model=laminar",
                                                        "isph.tol=1e-8", amg ? "isph.preconditioner=boomeramg" : "isph.preconditioner=jacobi"});
     World w(s);
-    Isph<CubicSpline> isph(s);
+    Isph<CubicSpline, ViscosityModel::laminar> isph(s);
     for (int step = 0; step < 3; ++step) {
         isph.prepare(w);
         CHECK(isph.advance(w, 1.0) > 0.0);
@@ -67,7 +67,7 @@ TEST_CASE("a PPE solve that cannot converge within isph.max_iter is reported, an
                                                        "domain.initial_pressure=zero", "viscosity.model=laminar",
                                                        "isph.tol=1e-12", "isph.max_iter=2", "isph.on_no_converge=fail"});
     World w(s);
-    Isph<CubicSpline> isph(s);
+    Isph<CubicSpline, ViscosityModel::laminar> isph(s);
     isph.prepare(w);
     CHECK_THROWS_AS(isph.advance(w, 1.0), RunFailure);
     CHECK_FALSE(isph.last_solve().converged);
@@ -85,7 +85,7 @@ TEST_CASE("hypre and Eigen BiCGSTAB give the same pressure on the same PPE syste
         if (w.ps.kind[i] == fluid) w.ps.uz[i] = -9.81 * dt;   // u* after one prediction from rest
     PressurePoisson ppe;
     LinearSystem a, b;
-    ppe.assemble(w, pair_F, s.physics.rho0, 0.01 * s.h() * s.h(), dt, a);
+    ppe.assemble(w, pair_F, s.physics.rho0, 0.01 * s.h() * s.h(), dt, nullptr, a);
     b = a;
     const SolveReport ra = make_ppe_solver(PpeBackendKind::hypre_bicgstab, Preconditioner::jacobi, 1e-10, 5000)->solve(a);
     const SolveReport rb = make_ppe_solver(PpeBackendKind::eigen_bicgstab, Preconditioner::jacobi, 1e-10, 5000)->solve(b);
