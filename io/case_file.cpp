@@ -342,10 +342,15 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.wcsph.gamma = r.number_at_least("wcsph.gamma", s.wcsph.gamma, 1.0, false);
 
     if (s.method.scheme != SchemeKind::isph)
-        for (const char* key : {"isph.variant", "isph.negative_pressure", "isph.solver", "isph.preconditioner", "isph.tol",
+        for (const char* key : {"isph.variant", "isph.di_relaxation", "isph.negative_pressure", "isph.surface_correction", "isph.solver", "isph.preconditioner", "isph.tol",
                                 "isph.max_iter", "isph.on_no_converge"})
             if (r.has(key)) r.fail(key, "applies to method.scheme = \"isph\" only");
     s.isph.variant = r.choice("isph.variant", IsphVariant::dv, {{"dv", IsphVariant::dv}, {"di", IsphVariant::di}});
+    s.isph.di_relaxation = r.number_at_least("isph.di_relaxation", s.isph.di_relaxation, 0.0, true);
+    if (s.isph.di_relaxation > 1.0) r.fail("isph.di_relaxation", "expected a number in (0, 1]");
+    if (r.has("isph.di_relaxation") && s.isph.variant != IsphVariant::di)
+        r.fail("isph.di_relaxation", "applies to isph.variant = \"di\" only");
+    s.isph.surface_correction = r.boolean("isph.surface_correction", true);
     s.isph.zero_negative_pressure = r.choice("isph.negative_pressure", true, {{"zero", true}, {"keep", false}});
     s.isph.solver = r.choice("isph.solver", PpeBackendKind::hypre_bicgstab,
                              {{"hypre-bicgstab", PpeBackendKind::hypre_bicgstab}, {"eigen-bicgstab", PpeBackendKind::eigen_bicgstab}});
@@ -460,7 +465,9 @@ std::string settings_to_toml(const Settings& s) {
     os << "[wcsph]\nc_s = " << num(s.sound_speed) << "\nc_factor = " << num(s.wcsph.c_factor) << "\nu_ref = "
        << num(s.wcsph.u_ref) << "\ngamma = " << num(s.wcsph.gamma) << "\n\n";
     if (s.method.scheme == SchemeKind::isph)
-        os << "[isph]\nvariant = \"" << (s.isph.variant == IsphVariant::dv ? "dv" : "di") << "\"\nnegative_pressure = \""
+        os << "[isph]\nvariant = \"" << (s.isph.variant == IsphVariant::dv ? "dv" : "di") << "\"\n"
+           << (s.isph.variant == IsphVariant::di ? "di_relaxation = " + num(s.isph.di_relaxation) + "\n" : std::string())
+           << "surface_correction = " << (s.isph.surface_correction ? "true" : "false") << "\nnegative_pressure = \""
            << (s.isph.zero_negative_pressure ? "zero" : "keep") << "\"\nsolver = \""
            << (s.isph.solver == PpeBackendKind::hypre_bicgstab ? "hypre-bicgstab" : "eigen-bicgstab") << "\"\npreconditioner = \""
        << (s.isph.preconditioner == Preconditioner::jacobi ? "jacobi" : "boomeramg") << "\"\ntol = " << num(s.isph.tol)

@@ -6,7 +6,13 @@
 // equations is rho0; the summation density (Eq. 13) finds the free surface (Eq. 24), feeds
 // the DI source term, and is what the result files hold as rho.
 //
-// Two measured departures from the bare scheme, both case-file options (DESIGN.md):
+// Three measured departures from the bare scheme, all case-file options (DESIGN.md):
+// - isph.surface_correction = true (default) applies the kernel gradient correction (Eq. 19)
+//   to the pressure gradient of free-surface particles (P_i = 0 there, so it is exact for a
+//   linear pressure). Without it their one-sided support holds them up with too little of
+//   the gradient: on the still tank (dr0 = 0.005) the top row sinks onto the next, its
+//   summation density climbs from 786 to 899 kg/m^3 in 0.1 s, the surface flags vanish,
+//   and at 0.12 s 62 particles are thrown off the top. With it the flags hold for 1 s.
 // - isph.negative_pressure = "zero" (default) sets negative solved pressures to 0 after each
 //   solve, as MPS does (Koshizuka & Oka 1996). Without it the dry dam break diverges at
 //   t = 0.12 s: wall particles at the contact line, which the fluid slides away from,
@@ -23,6 +29,7 @@
 
 #include "density_pass.hpp"
 #include "errors.hpp"
+#include "kernel_correction.hpp"
 #include "pair_terms.hpp"
 #include "ppe_solver.hpp"
 #include "pressure_poisson.hpp"
@@ -37,7 +44,8 @@ public:
         : kernel_(s.h()), rho0_(s.physics.rho0), beta_rho0_(s.method.surface_beta * s.physics.rho0), nu_(s.physics.nu),
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()), gx_(s.physics.gx),
           gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max),
-          density_invariant_(s.isph.variant == IsphVariant::di), clamp_negative_(s.isph.zero_negative_pressure),
+          di_relaxation_(s.isph.di_relaxation), density_invariant_(s.isph.variant == IsphVariant::di), clamp_negative_(s.isph.zero_negative_pressure),
+          surface_correction_(s.isph.surface_correction),
           fail_on_no_converge_(s.isph.fail_on_no_converge),
           solver_(make_ppe_solver(s.isph.solver, s.isph.preconditioner, s.isph.tol, s.isph.max_iter)) {}
 
@@ -124,7 +132,10 @@ private:
     // rho0 dt div(u*) (Eq. 14 over the step), is (rho0 - rho^n) / rho0 per unit dt^2; the
     // assembly divides by dt^2 and adds div(u*) / dt. Near the free surface (a surface
     // particle in the support) the summation density is low from kernel truncation, not
-    // expansion, so those rows keep the DV source alone.
+    // expansion, so those rows keep the DV source alone. The error is scaled by
+    // isph.di_relaxation: at 1 (the bare formula, which undoes the whole error in one
+    // step) the dry dam break diverges at t = 0.08 s, at 0.5 at 0.21 s, at 0.3 at 0.28 s;
+    // at 0.1 (the default) it runs.
     void density_error_source(World& w) {
         ParticleStore& ps = w.ps;
         const std::uint32_t* nbr = w.neighbours.data();
@@ -133,7 +144,7 @@ private:
             bool near_surface = ps.surface[i];
             for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e && !near_surface; ++k)
                 near_surface = ps.surface[nbr[k]] && ps.kind[nbr[k]] != dummy;
-            density_source_[i] = near_surface ? 0.0 : (rho0_ - ps.rho[i]) / rho0_;
+            density_source_[i] = near_surface ? 0.0 : di_relaxation_ * (rho0_ - ps.rho[i]) / rho0_;
         });
     }
 
@@ -149,6 +160,16 @@ private:
                 const double s = pair::pressure_gradient(ps.mass[j], ps.p[i] * inv_rho2, ps.p[j] * inv_rho2, pair_F_[k]);
                 gx += s * (ps.x[i] - ps.x[j]);
                 gz += s * (ps.z[i] - ps.z[j]);
+            }
+            if (surface_correction_ && ps.surface[i]) {
+                // Eq. 19 on the free surface only: there P_i = 0 and the one-sided support
+                // would hold the particle up with too little of the gradient.
+                const Moments a = moment_matrix(w, i, pair_F_, [&](std::uint32_t j) { return ps.mass[j] / rho0_; });
+                const double det = a.det();
+                if (det >= kernel_correction_min_det) {
+                    const double cx = (a.zz * gx - a.xz * gz) / det, cz = (a.xx * gz - a.zx * gx) / det;
+                    gx = cx, gz = cz;
+                }
             }
             // ax, az now hold the whole acceleration of the step, for the next dt (Eq. 23).
             ps.ax[i] -= gx, ps.az[i] -= gz;
@@ -192,8 +213,8 @@ private:
     }
 
     Kernel kernel_;
-    double rho0_, beta_rho0_, nu_, eta2_, alpha_cs_h_, gx_, gz_, courant_, dt_max_;
-    bool density_invariant_, clamp_negative_, fail_on_no_converge_;
+    double rho0_, beta_rho0_, nu_, eta2_, alpha_cs_h_, gx_, gz_, courant_, dt_max_, di_relaxation_;
+    bool density_invariant_, clamp_negative_, surface_correction_, fail_on_no_converge_;
     std::unique_ptr<PpeSolver> solver_;
     PressurePoisson ppe_;
     LinearSystem system_;

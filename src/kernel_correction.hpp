@@ -16,25 +16,39 @@ namespace wisp {
 
 inline constexpr double kernel_correction_min_det = 0.1;
 
+// The moment matrix sum_j V_j (r_j - r_i) (x) grad_i W_ij of particle i, the inverse of
+// L_i; volume(j) gives V_j.
+struct Moments {
+    double xx = 0, xz = 0, zx = 0, zz = 0;
+    double det() const { return xx * zz - xz * zx; }
+};
+
+template <class Volume>
+Moments moment_matrix(const World& w, std::uint32_t i, const std::vector<double>& pair_F, Volume&& volume) {
+    const ParticleStore& ps = w.ps;
+    const std::uint32_t* nbr = w.neighbours.data();
+    Moments a;
+    for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
+        const std::uint32_t j = nbr[k];
+        const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
+        const double vf = volume(j) * pair_F[k];   // V_j F; grad W = F r_ij, r_j - r_i = -r_ij
+        a.xx -= vf * dx * dx, a.xz -= vf * dx * dz, a.zx -= vf * dz * dx, a.zz -= vf * dz * dz;
+    }
+    return a;
+}
+
 // Fills ps.L_* for fluid and wall particles. pair_F is (1/r) dW/dr per list entry, and
 // ps.rho must hold every particle's density (dummies included).
 inline void compute_kernel_correction(World& w, const std::vector<double>& pair_F) {
     ParticleStore& ps = w.ps;
-    const std::uint32_t* nbr = w.neighbours.data();
     for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
-        double a_xx = 0, a_xz = 0, a_zx = 0, a_zz = 0;
-        for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
-            const std::uint32_t j = nbr[k];
-            const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
-            const double vf = ps.mass[j] / ps.rho[j] * pair_F[k];   // V_j F; grad W = F r_ij, r_j - r_i = -r_ij
-            a_xx -= vf * dx * dx, a_xz -= vf * dx * dz, a_zx -= vf * dz * dx, a_zz -= vf * dz * dz;
-        }
-        const double det = a_xx * a_zz - a_xz * a_zx;
+        const Moments a = moment_matrix(w, i, pair_F, [&](std::uint32_t j) { return ps.mass[j] / ps.rho[j]; });
+        const double det = a.det();
         const bool usable = det >= kernel_correction_min_det;
-        ps.L_xx[i] = usable ? a_zz / det : 1.0;
-        ps.L_xz[i] = usable ? -a_xz / det : 0.0;
-        ps.L_zx[i] = usable ? -a_zx / det : 0.0;
-        ps.L_zz[i] = usable ? a_xx / det : 1.0;
+        ps.L_xx[i] = usable ? a.zz / det : 1.0;
+        ps.L_xz[i] = usable ? -a.xz / det : 0.0;
+        ps.L_zx[i] = usable ? -a.zx / det : 0.0;
+        ps.L_zz[i] = usable ? a.xx / det : 1.0;
     });
 }
 

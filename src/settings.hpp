@@ -87,7 +87,9 @@ struct Settings {
 
     struct {
         IsphVariant variant = IsphVariant::dv;
+        double di_relaxation = 0.1;           // share of the density error the DI source undoes per step
         bool zero_negative_pressure = true;   // negative_pressure = "zero" | "keep"
+        bool surface_correction = true;       // Eq. 19 on the free surface's pressure gradient
         PpeBackendKind solver = PpeBackendKind::hypre_bicgstab;
         Preconditioner preconditioner = Preconditioner::jacobi;
         double tol = 0.01;           // ||r|| / ||b|| at which BiCGSTAB stops (the paper's 0.01)
