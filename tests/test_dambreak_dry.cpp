@@ -1,5 +1,5 @@
-// Dry-bed dam break with WCSPH against Martin & Moyce (1952) Table 2: the surge front
-// Z = x_front / a within 15 % for 0.8 <= T <= 2.5, T = t sqrt(2 g / a), in the
+// Dry-bed dam break with WCSPH and with ISPH against Martin & Moyce (1952) Table 2: the
+// surge front Z = x_front / a within 15 % for 0.8 <= T <= 2.5, T = t sqrt(2 g / a), in the
 // Koshizuka & Oka geometry (a = 0.146 m, n^2 = 2) at a / 24 resolution.
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
@@ -40,12 +40,15 @@ double interpolate(const Curve& c, double T) {
         if (c.T[k] >= T) return c.Z[k - 1] + (c.Z[k] - c.Z[k - 1]) * (T - c.T[k - 1]) / (c.T[k] - c.T[k - 1]);
     return c.Z.back();
 }
-}  // namespace
 
-TEST_CASE("dry dam break, WCSPH: surge front within 15 % of Martin & Moyce Table 2 for 0.8 <= T <= 2.5") {
+
+// Runs the case at a / 24 and compares the front with Table 2 at its 8 times in [0.8, 2.5].
+void check_front(const std::vector<std::string>& overrides) {
     const double a = 0.146, g = 9.81;
     const double T_scale = std::sqrt(2.0 * g / a);
-    Simulation sim(test::load("dambreak_dry.toml", {"domain.dr0=0.0060833333", "time.t_end=0.22"}));
+    std::vector<std::string> all = {"domain.dr0=0.0060833333", "time.t_end=0.22"};
+    all.insert(all.end(), overrides.begin(), overrides.end());
+    Simulation sim(test::load("dambreak_dry.toml", all));
     World& w = sim.world();
     Curve run;
     sim.scheme().prepare(w);
@@ -66,4 +69,16 @@ TEST_CASE("dry dam break, WCSPH: surge front within 15 % of Martin & Moyce Table
         ++compared;
     }
     CHECK(compared == 8);
+}
+}  // namespace
+
+TEST_CASE("dry dam break, WCSPH: surge front within 15 % of Martin & Moyce Table 2 for 0.8 <= T <= 2.5") {
+    check_front({});
+}
+
+TEST_CASE("dry dam break, ISPH (DV and DI): surge front within 15 % of Martin & Moyce Table 2 for 0.8 <= T <= 2.5") {
+    for (const char* variant : {"isph.variant=dv", "isph.variant=di"}) {
+        CAPTURE(variant);
+        check_front({"method.scheme=isph", variant});
+    }
 }

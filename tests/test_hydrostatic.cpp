@@ -1,6 +1,8 @@
-// Hydrostatic tank with WCSPH after 1 s (METHOD.md "How to know it is right"):
-// P(z) = rho0 g (H - z) within 5 % of rho0 g H (RMS) more than 3 dr0 below the
-// surface; no particle leaves the tank; the fluid mass stays constant.
+// Hydrostatic tank after 1 s (METHOD.md "How to know it is right"): P(z) = rho0 g (H - z)
+// (RMS) more than 3 dr0 below the surface within 5 % of rho0 g H with WCSPH, within 2 %
+// with ISPH (both variants, at dr0 = 0.005 m: the P = 0 surface row sits dr0 / 2 below the
+// water line, which alone is 1.7 % at the case's 0.01 m); no particle leaves the tank; the
+// fluid mass stays constant.
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
@@ -20,6 +22,28 @@ double fluid_mass(const ParticleStore& ps) {
         if (ps.kind[i] == fluid) m += ps.mass[i];
     return m;
 }
+
+
+struct Profile {
+    double rms = 0;               // RMS of P - rho0 g (H - z) below H - 3 dr0, over rho0 g H
+    std::size_t count = 0, outside = 0;
+};
+
+Profile hydrostatic_profile(const ParticleStore& ps, const Settings& s) {
+    const double H = 0.3, dr0 = s.domain.dr0, g = 9.81, rho0 = s.physics.rho0;
+    Profile r;
+    double sum2 = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != fluid) continue;
+        r.outside += !(ps.x[i] > 0.0 && ps.x[i] < 0.4 && ps.z[i] > 0.0);
+        if (ps.z[i] > H - 3.0 * dr0) continue;
+        const double err = ps.p[i] - rho0 * g * (H - ps.z[i]);
+        sum2 += err * err;
+        ++r.count;
+    }
+    r.rms = std::sqrt(sum2 / r.count) / (rho0 * g * H);
+    return r;
+}
 }  // namespace
 
 TEST_CASE_TEMPLATE("hydrostatic tank, WCSPH, 1 s: pressure profile, containment, mass", Corrected,
@@ -31,22 +55,27 @@ TEST_CASE_TEMPLATE("hydrostatic tank, WCSPH, 1 s: pressure profile, containment,
     const RunSummary r = sim.run(nullptr, false);
     CHECK(r.t == 1.0);
 
-    const Settings& s = sim.world().settings;
-    const double H = 0.3, dr0 = s.domain.dr0, g = 9.81, rho0 = s.physics.rho0;
-    double sum2 = 0;
-    std::size_t count = 0, outside = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-        if (ps.kind[i] != fluid) continue;
-        outside += !(ps.x[i] > 0.0 && ps.x[i] < 0.4 && ps.z[i] > 0.0);
-        if (ps.z[i] > H - 3.0 * dr0) continue;
-        const double err = ps.p[i] - rho0 * g * (H - ps.z[i]);
-        sum2 += err * err;
-        ++count;
-    }
-    const double rms = std::sqrt(sum2 / count) / (rho0 * g * H);
-    MESSAGE(std::string(Corrected::value ? "with" : "without") << " kernel correction: RMS pressure error / (rho0 g H) = " << rms << " over " << count << " particles");
-    CHECK(count > 1000);
-    CHECK(rms < 0.05);
-    CHECK(outside == 0);
+    const Profile p = hydrostatic_profile(ps, sim.world().settings);
+    MESSAGE(std::string(Corrected::value ? "with" : "without") << " kernel correction: RMS pressure error / (rho0 g H) = " << p.rms << " over " << p.count << " particles");
+    CHECK(p.count > 1000);
+    CHECK(p.rms < 0.05);
+    CHECK(p.outside == 0);
+    CHECK(std::fabs(fluid_mass(ps) - mass0) <= 1e-12 * mass0);
+}
+
+TEST_CASE_TEMPLATE("hydrostatic tank, ISPH, 1 s: pressure profile, containment, mass", DensityInvariant, std::false_type,
+                   std::true_type) {
+    Simulation sim(test::load("hydrostatic.toml", {"method.scheme=isph", "domain.dr0=0.005",
+                                                   DensityInvariant::value ? "isph.variant=di" : "isph.variant=dv"}));
+    const ParticleStore& ps = sim.world().ps;
+    const double mass0 = fluid_mass(ps);
+    const RunSummary r = sim.run(nullptr, false);
+    CHECK(r.t == 1.0);
+    const Profile p = hydrostatic_profile(ps, sim.world().settings);
+    MESSAGE((DensityInvariant::value ? "DI" : "DV") << ": RMS pressure error / (rho0 g H) = " << p.rms << " over " << p.count
+                                                    << " particles, " << r.steps << " steps, " << r.ppe_iters_mean << " PPE iterations a step");
+    CHECK(p.count > 3000);
+    CHECK(p.rms <= 0.02);
+    CHECK(p.outside == 0);
     CHECK(std::fabs(fluid_mass(ps) - mass0) <= 1e-12 * mass0);
 }

@@ -1,11 +1,14 @@
 // ISPH's pressure Poisson equation (METHOD.md section 5) through the production
-// assembly (CSR, one row per fluid and wall particle) and hypre BiCGSTAB, on still
-// water from rest: the projection must give the hydrostatic pressure, since
-// div(u*) / dt with u* = g dt is what the walls hold back. The first projection is
-// 4.4 % low (the velocity field it starts from is not yet discretely consistent);
-// from the second on the pressure is within 0.6 % (measured: 0.61, 0.44, 0.46 %).
-// The ISPH time loop itself is not yet stable beyond about 10 steps here (see
-// src/scheme_dispatch.cpp), so this checks three steps.
+// assembly (CSR, one row per fluid and wall particle) and hypre BiCGSTAB:
+// - the assembled Eq. 18 Laplacian of x^2 + z^2 is 4 inside a lattice;
+// - a manufactured Poisson problem, P = sin(pi x') sin(pi z') with Dirichlet walls, is
+//   solved with an error that falls with resolution;
+// - on still water from rest the projection gives the hydrostatic pressure, since
+//   div(u*) / dt with u* = g dt is what the walls hold back. The first projection is
+//   4.4 % low (the velocity field it starts from is not yet discretely consistent);
+//   from the second on the pressure is within 0.6 % (measured: 0.61, 0.44, 0.46 %).
+//   (The whole ISPH run over 1 s is in test_hydrostatic.cpp.)
+// - hypre and Eigen agree; a solve that cannot converge is reported or fails the run.
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
@@ -32,6 +35,110 @@ double hydrostatic_rms(const ParticleStore& ps, double H, double dr0, std::size_
     return std::sqrt(sum2 / count) / (1000.0 * 9.81 * H);
 }
 }  // namespace
+
+// The Dirichlet problem on a lattice of spacing 1 / n: fluid rows at ((i + 1/2) dr0, (k +
+// 1/2) dr0), i, k < n, inside walls at x = -dr0 / 2, x = 1 + dr0 / 2 and z = -dr0 / 2. The
+// rectangle [-dr0/2, 1 + dr0/2] x [-dr0/2, 1 - dr0/2] has the walls and the top fluid row
+// on its edge; they are the Dirichlet rows (P = 0, where the exact solution is 0).
+struct PoissonLattice {
+    World world;
+    std::vector<double> pair_F;
+    std::vector<int> row_of;   // particle -> row, as the assembly numbers them (-1: dummy)
+    double dr0, Sx, Sz;
+
+    explicit PoissonLattice(int n)
+        : world(test::load("hydrostatic.toml", {"method.scheme=isph", "domain.dr0=" + std::to_string(1.0 / n),
+                                                "domain.tank=[1.0, 1.2]", "domain.fluid=[[0.0, 0.0, 1.0, 1.0]]"})),
+          dr0(1.0 / n), Sx(1.0 + dr0), Sz(1.0) {
+        ParticleStore& ps = world.ps;
+        world.sort();
+        world.find_neighbours(0.0);
+        summation_density(world, CubicSpline(world.settings.h()), pair_F, [&](std::uint32_t i, double sum) { ps.rho[i] = sum; });
+        int rows = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            ps.surface[i] = ps.kind[i] != fluid || ps.z[i] > 1.0 - dr0;
+            ps.ux[i] = ps.uz[i] = 0.0;
+            row_of.push_back(ps.kind[i] == dummy ? -1 : rows++);
+        }
+    }
+    double exact(std::size_t i) const {
+        const double pi = 3.14159265358979323846;
+        return std::sin(pi * (world.ps.x[i] + 0.5 * dr0) / Sx) * std::sin(pi * (world.ps.z[i] + 0.5 * dr0) / Sz);
+    }
+    LinearSystem assemble() const {
+        LinearSystem system;
+        PressurePoisson ppe;
+        const double h = world.settings.h();
+        ppe.assemble(world, pair_F, world.settings.physics.rho0, 0.01 * h * h, 1.0, nullptr, system);
+        return system;
+    }
+};
+
+TEST_CASE("the assembled Eq. 18 Laplacian of x^2 + z^2 is 4 inside a lattice") {
+    const PoissonLattice lattice(40);
+    const ParticleStore& ps = lattice.world.ps;
+    const LinearSystem system = lattice.assemble();
+    std::vector<double> q(system.rows());
+    for (std::size_t i = 0; i < ps.size(); ++i)
+        if (lattice.row_of[i] >= 0) q[lattice.row_of[i]] = ps.x[i] * ps.x[i] + ps.z[i] * ps.z[i];
+    const double rho0 = lattice.world.settings.physics.rho0, margin = 3.0 * lattice.dr0;
+    int checked = 0;
+    double worst = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != fluid || ps.x[i] < margin || ps.x[i] > 1.0 - margin || ps.z[i] < margin || ps.z[i] > 1.0 - margin)
+            continue;
+        const int row = lattice.row_of[i];
+        double Aq = 0;   // A = -(Eq. 18), so the Laplacian is -rho0 (A q)
+        for (int k = system.row_start[row]; k < system.row_start[row + 1]; ++k) Aq += system.value[k] * q[system.col[k]];
+        worst = std::max(worst, std::fabs(-rho0 * Aq - 4.0));
+        ++checked;
+    }
+    MESSAGE("largest |Laplacian - 4| over " << checked << " rows: " << worst);
+    CHECK(checked > 1000);
+    CHECK(worst < 0.12);   // 3 %
+}
+
+TEST_CASE("a manufactured Poisson problem is solved through the PPE assembly and hypre, with the error falling with resolution") {
+    // Laplacian of the exact solution: -pi^2 (1/Sx^2 + 1/Sz^2) P; the row reads A P = -Laplacian / rho0.
+    // The total error falls towards a floor of about 1 %: at a fixed h / dr0 the lattice
+    // sums of Eq. 18 miss the Laplacian by a constant factor (the 2 % of the test above),
+    // which scales the whole solution. The shape error, what is left after the best scale,
+    // falls at first order or better.
+    std::vector<double> errors, shape;
+    for (int n : {20, 40, 80}) {
+        const PoissonLattice lattice(n);
+        const ParticleStore& ps = lattice.world.ps;
+        LinearSystem system = lattice.assemble();
+        const double pi = 3.14159265358979323846, rho0 = lattice.world.settings.physics.rho0;
+        const double k2 = pi * pi * (1.0 / (lattice.Sx * lattice.Sx) + 1.0 / (lattice.Sz * lattice.Sz));
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            const int row = lattice.row_of[i];
+            if (row < 0) continue;
+            system.rhs[row] = ps.surface[i] ? 0.0 : k2 * lattice.exact(i) / rho0;
+            system.solution[row] = 0.0;
+        }
+        const SolveReport r = make_ppe_solver(PpeBackendKind::hypre_bicgstab, Preconditioner::boomeramg, 1e-10, 500)->solve(system);
+        CHECK(r.converged);
+        double sum2 = 0, pe = 0, ee = 0;
+        int count = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            if (ps.kind[i] != fluid || ps.surface[i]) continue;
+            const double P = system.solution[lattice.row_of[i]], E = lattice.exact(i);
+            sum2 += (P - E) * (P - E), pe += P * E, ee += E * E, ++count;
+        }
+        // The shape error: what is left after the best scale c P_exact, c = (P . E) / (E . E).
+        const double c = pe / ee, shape2 = sum2 - (1.0 - c) * (1.0 - c) * ee;
+        errors.push_back(std::sqrt(sum2 / count));   // max |P| is 1
+        shape.push_back(std::sqrt(std::max(0.0, shape2) / count));
+        MESSAGE("dr0 = 1/" << n << ": RMS error " << errors.back() << ", best scale " << c << ", shape error " << shape.back()
+                           << " (" << r.iterations << " BoomerAMG iterations)");
+    }
+    CHECK(errors[0] < 0.02);
+    CHECK(errors[1] < errors[0]);
+    CHECK(errors[2] < errors[1]);
+    CHECK(shape[1] < 0.6 * shape[0]);
+    CHECK(shape[2] < 0.6 * shape[1]);
+}
 
 TEST_CASE_TEMPLATE("ISPH projections of still water give the hydrostatic pressure (Jacobi and BoomerAMG)", P, std::integral_constant<int, 0>,
                    std::integral_constant<int, 1>) {
