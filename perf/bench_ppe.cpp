@@ -1,8 +1,8 @@
-// PPE solver benchmark (ISPH issue, item 8, the part that runs today): the first
+// PPE solver benchmark (ISPH issue, item 8): the first
 // projection of the wet-bed dam break (case A) from rest, assembled by the production
 // code, solved by each backend and preconditioner to a tolerance, at several
-// resolutions. Prints iterations, assembly and solve time. (The ISPH time loop is not
-// yet stable, so whole ISPH steps are not measured here.)
+// resolutions. Prints iterations, assembly and solve time. (Whole ISPH steps against
+// WCSPH: wisp_bench_isph.)
 //
 //   build/perf/wisp_bench_ppe [--dr0 0.005,0.0025,0.00125] [--tol 1e-6] [--threads 2]
 #include <omp.h>
@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
         {"hypre-bicgstab", "jacobi"}, {"hypre-bicgstab", "boomeramg"}, {"eigen-bicgstab", "jacobi"}};
     for (const std::string& dr0 : resolutions) {
         for (const auto& [solver, precond] : solvers) {
-            const Settings s = load_case(case_file, {"domain.dr0=" + dr0, "method.scheme=isph", "viscosity.model=laminar",
+            const Settings s = load_case(case_file, {"domain.dr0=" + dr0, "method.scheme=isph",
                                                      "isph.solver=" + solver, "isph.preconditioner=" + precond,
                                                      "isph.tol=" + tol, "isph.max_iter=20000"});
             World w(s);
