@@ -367,9 +367,6 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
         if (s.method.density == DensityMode::continuity)
             s.notes.push_back(s.source_file + ": method.density = \"continuity\" is a WCSPH setting; ISPH solves for the "
                                               "pressure and uses the summation density (Eq. 13) for its free-surface test");
-        if (s.corrections.kernel_gradient) r.fail("corrections.kernel_gradient", "with ISPH is not implemented yet");
-        if (s.corrections.tensile) r.fail("corrections.tensile", "with ISPH is not implemented yet");
-        if (s.viscosity.variable()) r.fail("viscosity", "turbulence and surface viscosity with ISPH are not implemented yet");
     }
 
     if (!r.has("time.t_end")) r.fail("time.t_end", "required: the simulated time in s");

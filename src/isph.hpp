@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "density_pass.hpp"
+#include "effective_viscosity.hpp"
 #include "errors.hpp"
 #include "kernel_correction.hpp"
 #include "pair_terms.hpp"
@@ -37,8 +38,16 @@
 
 namespace wisp {
 
-template <class Kernel, ViscosityModel viscosity_model>
+// Template axes, chosen once per run in scheme_dispatch.cpp: the kernel; the viscosity
+// model; variable_viscosity (Smagorinsky and / or surface viscosity added to the laminar
+// nu); kernel_corrected (Eq. 19 in the pressure gradient, the divergence of the PPE and
+// the viscous term); tensile (Monaghan 2000 in the pressure gradient).
+template <class Kernel, ViscosityModel viscosity_model, bool variable_viscosity = false, bool kernel_corrected = false,
+          bool tensile = false>
 class Isph final : public Scheme {
+    static_assert(!variable_viscosity || viscosity_model == ViscosityModel::laminar,
+                  "turbulent and surface viscosity add to the laminar term");
+
 public:
     explicit Isph(const Settings& s)
         : kernel_(s.h()), rho0_(s.physics.rho0), beta_rho0_(s.method.surface_beta * s.physics.rho0), nu_(s.physics.nu),
@@ -47,7 +56,8 @@ public:
           di_relaxation_(s.isph.di_relaxation), density_invariant_(s.isph.variant == IsphVariant::di), clamp_negative_(s.isph.zero_negative_pressure),
           surface_correction_(s.isph.surface_correction),
           fail_on_no_converge_(s.isph.fail_on_no_converge),
-          solver_(make_ppe_solver(s.isph.solver, s.isph.preconditioner, s.isph.tol, s.isph.max_iter)) {}
+          solver_(make_ppe_solver(s.isph.solver, s.isph.preconditioner, s.isph.tol, s.isph.max_iter)),
+          inv_W_dr0_(1.0 / kernel_.W(s.domain.dr0)) {}
 
     void prepare(World& w) override {
         // Positions do not change inside an ISPH step: the list needs no skin.
@@ -58,8 +68,9 @@ public:
         summation_density(w, kernel_, pair_F_, [&](std::uint32_t i, double sum) {
             ps.rho[i] = sum;
             ps.surface[i] = sum < beta_rho0_;
-        });
+        }, tensile ? &pair_W_ : nullptr);
         copy_to_dummies(w);
+        if constexpr (kernel_corrected) correction_matrices(w);
         if (density_invariant_) density_error_source(w);
         w.times.density += omp_get_wtime() - t0;
     }
@@ -67,6 +78,7 @@ public:
     double advance(World& w, double dt_cap) override {
         ParticleStore& ps = w.ps;
         double t0 = omp_get_wtime();
+        if constexpr (variable_viscosity) compute_extra_viscosity<kernel_corrected>(w, pair_F_);
         predict_acceleration(w);
         w.times.forces += omp_get_wtime() - t0;
 
@@ -84,7 +96,7 @@ public:
         w.times.integration += omp_get_wtime() - t0;
 
         t0 = omp_get_wtime();
-        ppe_.assemble(w, pair_F_, rho0_, eta2_, dt, density_invariant_ ? &density_source_ : nullptr, system_);
+        ppe_.assemble<kernel_corrected>(w, pair_F_, rho0_, eta2_, dt, density_invariant_ ? &density_source_ : nullptr, system_);
         w.times.ppe_assemble += omp_get_wtime() - t0;
         t0 = omp_get_wtime();
         report_ = solver_->solve(system_);
@@ -102,20 +114,23 @@ public:
     SolveReport last_solve() const override { return report_; }
 
 private:
-    // g plus the viscous term at u^n into ax, az: laminar (Eq. 17 with rho = rho0) or
-    // artificial (Eq. 21 with the run's c_s).
+    // g plus the viscous term at u^n into ax, az: laminar (Eq. 17 with rho = rho0, nu plus
+    // the turbulent and surface viscosity where on) or artificial (Eq. 21 with the run's c_s).
     void predict_acceleration(World& w) {
         ParticleStore& ps = w.ps;
         const std::uint32_t* nbr = w.neighbours.data();
-        const double mu = rho0_ * nu_, h2 = kernel_.h * kernel_.h;
+        const double h2 = kernel_.h * kernel_.h;
         for_each_particle(w.grid, fluid, fluid, [&](std::uint32_t i) {
             double ax = 0.0, az = 0.0;
+            const double mu_i = rho0_ * (variable_viscosity ? nu_ + ps.nu_extra[i] : nu_);
             for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
                 const std::uint32_t j = nbr[k];
                 const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j], r2 = dx * dx + dz * dz;
                 const double dux = ps.ux[i] - ps.ux[j], duz = ps.uz[i] - ps.uz[j];
                 if constexpr (viscosity_model == ViscosityModel::laminar) {
-                    const double v = pair::laminar_viscosity(ps.mass[j], mu, mu, rho0_, rho0_, pair_F_[k] * r2, r2, eta2_);
+                    const double mu_j = rho0_ * (variable_viscosity ? nu_ + ps.nu_extra[j] : nu_);
+                    const double r_dot_gradW = kernel_corrected ? pair_F_[k] * corrected_dot(ps, i, dx, dz) : pair_F_[k] * r2;
+                    const double v = pair::laminar_viscosity(ps.mass[j], mu_i, mu_j, rho0_, rho0_, r_dot_gradW, r2, eta2_);
                     ax += v * dux, az += v * duz;
                 } else {
                     const double v = pair::artificial_viscosity(ps.mass[j], alpha_cs_h_, rho0_, rho0_, pair_F_[k],
@@ -125,6 +140,26 @@ private:
             }
             ps.ax[i] = ax + gx_;
             ps.az[i] = az + gz_;
+        });
+    }
+
+    // r_ij . L_i r_ij: with grad W = F r_ij, r_ij . L_i grad W is F times this.
+    static double corrected_dot(const ParticleStore& ps, std::uint32_t i, double dx, double dz) {
+        return dx * (ps.L_xx[i] * dx + ps.L_xz[i] * dz) + dz * (ps.L_zx[i] * dx + ps.L_zz[i] * dz);
+    }
+
+    // L_i (Eq. 19) of fluid and wall particles with the volumes m_j / rho0 of ISPH's
+    // equations, so that the corrected gradient of a linear pressure is exact.
+    void correction_matrices(World& w) {
+        ParticleStore& ps = w.ps;
+        for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
+            const Moments a = moment_matrix(w, i, pair_F_, [&](std::uint32_t j) { return ps.mass[j] / rho0_; });
+            const double det = a.det();
+            const bool usable = det >= kernel_correction_min_det;
+            ps.L_xx[i] = usable ? a.zz / det : 1.0;
+            ps.L_xz[i] = usable ? -a.xz / det : 0.0;
+            ps.L_zx[i] = usable ? -a.zx / det : 0.0;
+            ps.L_zz[i] = usable ? a.xx / det : 1.0;
         });
     }
 
@@ -155,13 +190,19 @@ private:
         const double inv_rho2 = 1.0 / (rho0_ * rho0_);
         for_each_particle(w.grid, fluid, fluid, [&](std::uint32_t i) {
             double gx = 0.0, gz = 0.0;
+            const double pr2_i = ps.p[i] * inv_rho2;
             for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
                 const std::uint32_t j = nbr[k];
-                const double s = pair::pressure_gradient(ps.mass[j], ps.p[i] * inv_rho2, ps.p[j] * inv_rho2, pair_F_[k]);
+                const double pr2_j = ps.p[j] * inv_rho2;
+                double s = pair::pressure_gradient(ps.mass[j], pr2_i, pr2_j, pair_F_[k]);
+                if constexpr (tensile) s += ps.mass[j] * pair_F_[k] * pair::tensile_term(pr2_i, pr2_j, pair_W_[k] * inv_W_dr0_);
                 gx += s * (ps.x[i] - ps.x[j]);
                 gz += s * (ps.z[i] - ps.z[j]);
             }
-            if (surface_correction_ && ps.surface[i]) {
+            if constexpr (kernel_corrected) {
+                const double cx = ps.L_xx[i] * gx + ps.L_xz[i] * gz, cz = ps.L_zx[i] * gx + ps.L_zz[i] * gz;
+                gx = cx, gz = cz;
+            } else if (surface_correction_ && ps.surface[i]) {
                 // Eq. 19 on the free surface only: there P_i = 0 and the one-sided support
                 // would hold the particle up with too little of the gradient.
                 const Moments a = moment_matrix(w, i, pair_F_, [&](std::uint32_t j) { return ps.mass[j] / rho0_; });
@@ -187,8 +228,9 @@ private:
     }
 
     // Eq. 23 with U the largest particle speed; f_a the largest of this step's predicted
-    // acceleration and the last step's whole acceleration; nu_max the laminar nu, or for
-    // artificial viscosity its equivalent alpha c_s h / 8.
+    // acceleration and the last step's whole acceleration; nu_max the laminar nu (plus the
+    // largest turbulent and surface viscosity), or for artificial viscosity its equivalent
+    // alpha c_s h / 8.
     double time_step(const World& w, double dt_cap) const {
         const ParticleStore& ps = w.ps;
         const double u_max = w.max_fluid_norm(ps.ux, ps.uz), a_max = w.max_fluid_norm(ps.ax, ps.az);
@@ -197,7 +239,10 @@ private:
         if (u_max > 0) dt = std::min(dt, h / u_max);
         const double fa = std::max(a_max, last_accel_);
         if (fa > 0) dt = std::min(dt, std::sqrt(h / fa));
-        const double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
+        double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
+        if constexpr (variable_viscosity)
+            nu_max += reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); },
+                                       [&](std::uint32_t i) { return ps.nu_extra[i]; });
         if (nu_max > 0) dt = std::min(dt, h * h / nu_max);
         dt *= courant_;
         if (dt_max_ > 0) dt = std::min(dt, dt_max_);
@@ -220,6 +265,8 @@ private:
     LinearSystem system_;
     SolveReport report_;
     std::vector<double> pair_F_, density_source_;
+    std::vector<double> pair_W_;   // W per entry, kept only for the tensile correction
+    double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction
     double last_accel_ = 0.0;
     int warnings_ = 0;
 };

@@ -8,6 +8,7 @@
 
 namespace wisp {
 
+template <bool kernel_corrected>
 void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F, double rho0, double eta2,
                                double dt, const std::vector<double>* density_source, LinearSystem& system) {
     const ParticleStore& ps = w.ps;
@@ -22,6 +23,7 @@ void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F
     const int blocks = w.grid.blocks();
     block_col_.resize(blocks);
     block_value_.resize(blocks);
+    block_entries_.resize(blocks);
     const double coefficient = 8.0 / (4.0 * rho0 * rho0);
     const std::uint32_t* nbr = w.neighbours.data();
 
@@ -35,7 +37,7 @@ void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F
         cols.swap(block_col_[b]);
         values.swap(block_value_[b]);
         cols.clear(), values.clear();
-        std::vector<std::pair<int, double>> entries;
+        std::vector<std::pair<int, double>>& entries = block_entries_[b];
         const std::uint32_t first = w.grid.block_first_particle(b), last = w.grid.block_first_particle(b + 1);
         for (std::uint32_t i = first; i < last; ++i) {
             const int row = row_of_[i];
@@ -58,7 +60,12 @@ void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F
                 const double F = pair_F[k];
                 // Eq. 16: V_j (u*_j - u*_i) . grad W, walls and dummies at rest.
                 const double uxj = ps.kind[j] == fluid ? ps.ux[j] : 0.0, uzj = ps.kind[j] == fluid ? ps.uz[j] : 0.0;
-                divergence += ps.mass[j] / rho0 * F * ((uxj - uxi) * dx + (uzj - uzi) * dz);
+                if constexpr (kernel_corrected) {   // grad W = F L_i r_ij
+                    const double gx = ps.L_xx[i] * dx + ps.L_xz[i] * dz, gz = ps.L_zx[i] * dx + ps.L_zz[i] * dz;
+                    divergence += ps.mass[j] / rho0 * F * ((uxj - uxi) * gx + (uzj - uzi) * gz);
+                } else {
+                    divergence += ps.mass[j] / rho0 * F * ((uxj - uxi) * dx + (uzj - uzi) * dz);
+                }
                 const double a = -coefficient * ps.mass[j] * F * r2 / (r2 + eta2);   // > 0
                 if (ps.kind[j] == dummy) j = ps.index_of_id[ps.anchor[j]];
                 if (j == i) continue;        // own dummies: P_j = P_i
@@ -99,6 +106,11 @@ void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F
             if (row_of_[i] >= 0) system.row_start[row_of_[i] + 1] += base;
     }
 }
+
+template void PressurePoisson::assemble<false>(const World&, const std::vector<double>&, double, double, double,
+                                              const std::vector<double>*, LinearSystem&);
+template void PressurePoisson::assemble<true>(const World&, const std::vector<double>&, double, double, double,
+                                             const std::vector<double>*, LinearSystem&);
 
 void PressurePoisson::scatter(World& w, const LinearSystem& system, bool zero_negative) const {
     ParticleStore& ps = w.ps;

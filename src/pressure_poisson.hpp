@@ -14,6 +14,7 @@
 //   free-surface neighbour's column is dropped (P_j = 0 is known).
 // Wall particles have u* = 0; their rows carry the divergence the fluid brings them.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "csr_matrix.hpp"
@@ -25,7 +26,9 @@ class PressurePoisson {
 public:
     // Fills `system` (rows, CSR, rhs; solution = the particles' current pressure as the
     // warm start). pair_F holds (1/r) dW/dr per neighbour-list entry at these positions;
-    // density_source (DI variant, per particle, or null for DV) holds e_i.
+    // density_source (DI variant, per particle, or null for DV) holds e_i. With
+    // kernel_corrected the divergence (Eq. 16) takes L_i grad W (ps.L_* up to date).
+    template <bool kernel_corrected = false>
     void assemble(const World& w, const std::vector<double>& pair_F, double rho0, double eta2, double dt,
                   const std::vector<double>* density_source, LinearSystem& system);
 
@@ -37,6 +40,7 @@ private:
     std::vector<int> row_of_;   // particle index -> row (-1: dummy)
     std::vector<std::vector<int>> block_col_;
     std::vector<std::vector<double>> block_value_;
+    std::vector<std::vector<std::pair<int, double>>> block_entries_;   // one row's entries, per block
 };
 
 }  // namespace wisp

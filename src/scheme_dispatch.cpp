@@ -1,7 +1,7 @@
 // The one dispatch point (STYLE.md): the kernel, density mode, viscosity model (and whether a
 // turbulent or surface viscosity adds to it), kernel correction, tensile correction and
-// wall treatment (WCSPH), the kernel and viscosity model (ISPH) named in the case file
-// become template parameters of the scheme here, once per run.
+// wall treatment (WCSPH) named in the case file become template parameters of the scheme
+// here, once per run; ISPH has the same axes but density mode and wall treatment.
 #include "errors.hpp"
 #include "kernel_cubic.hpp"
 #include "kernel_wendland.hpp"
@@ -47,10 +47,23 @@ std::unique_ptr<Scheme> with_density(const Settings& s) {
     return with_viscosity<Kernel, DensityMode::continuity>(s);
 }
 
+template <class Kernel, ViscosityModel V, bool variable, bool corrected>
+std::unique_ptr<Scheme> isph_with_tensile(const Settings& s) {
+    if (s.corrections.tensile) return std::make_unique<Isph<Kernel, V, variable, corrected, true>>(s);
+    return std::make_unique<Isph<Kernel, V, variable, corrected, false>>(s);
+}
+
+template <class Kernel, ViscosityModel V, bool variable>
+std::unique_ptr<Scheme> isph_with_correction(const Settings& s) {
+    if (s.corrections.kernel_gradient) return isph_with_tensile<Kernel, V, variable, true>(s);
+    return isph_with_tensile<Kernel, V, variable, false>(s);
+}
+
 template <class Kernel>
 std::unique_ptr<Scheme> isph_with_viscosity(const Settings& s) {
-    if (s.viscosity.model == ViscosityModel::artificial) return std::make_unique<Isph<Kernel, ViscosityModel::artificial>>(s);
-    return std::make_unique<Isph<Kernel, ViscosityModel::laminar>>(s);
+    if (s.viscosity.model == ViscosityModel::artificial) return isph_with_correction<Kernel, ViscosityModel::artificial, false>(s);
+    if (s.viscosity.variable()) return isph_with_correction<Kernel, ViscosityModel::laminar, true>(s);
+    return isph_with_correction<Kernel, ViscosityModel::laminar, false>(s);
 }
 
 }  // namespace

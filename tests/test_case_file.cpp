@@ -137,10 +137,11 @@ TEST_CASE("features of later issues are refused as not implemented yet") {
         CAPTURE(o);
         CHECK(error_of({o}).find("not implemented yet") != std::string::npos);
     }
-    // Corrections not yet carried into ISPH.
-    for (const char* o : {"corrections.tensile=true", "corrections.kernel_gradient=true", "boundary.treatment=repulsive"}) {
+    // Repulsive walls are not yet carried into ISPH; the corrections and viscosities are.
+    CHECK(error_of({"method.scheme=isph", "boundary.treatment=repulsive"}).find("not implemented yet") != std::string::npos);
+    for (const char* o : {"corrections.tensile=true", "corrections.kernel_gradient=true", "viscosity.turbulence=smagorinsky"}) {
         CAPTURE(o);
-        CHECK(error_of({"method.scheme=isph", o}).find("not implemented yet") != std::string::npos);
+        CHECK(error_of({"method.scheme=isph", "viscosity.model=laminar", o}).empty());
     }
     // A WCSPH-only density setting is accepted with ISPH, and the user is told it has no effect.
     CHECK(error_of({"method.scheme=isph", "method.density=continuity"}).empty());
