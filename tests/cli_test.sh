@@ -56,5 +56,15 @@ expect 1 "PPE did not converge at step 1," -- run "$src/cases/hydrostatic.toml" 
 grep -q "1 frames written before it are kept" err.txt || fail "failed ISPH run does not keep its first frame"
 expect 0 "summary:     failed: PPE did not converge" -- info ppe_failed.h5
 
+# Every case file is valid, with either scheme (repulsive walls are WCSPH only).
+for case in "$src"/cases/*.toml; do
+    "$wisp" check "$case" >/dev/null 2>err.txt || fail "wisp check $case: $(cat err.txt)"
+    grep -q 'treatment = "repulsive"' "$case" && continue
+    for scheme in wcsph isph; do
+        "$wisp" check "$case" --set method.scheme=$scheme >/dev/null 2>err.txt ||
+            fail "wisp check $case --set method.scheme=$scheme: $(cat err.txt)"
+    done
+done
+
 [ "$failures" -eq 0 ] && echo "cli: all checks passed"
 exit "$failures"
