@@ -3,11 +3,14 @@
 // counts. Prints ms per step for each phase, particle-steps per second, and pair
 // interactions per second in the force pass.
 //
-//   build/perf/wisp_bench [--case FILE] [--dr0 0.005,0.0025,0.00125] [--threads 1,2] [--steps N] [--options]
+//   build/perf/wisp_bench [--case FILE] [--dr0 0.005,0.0025,0.00125] [--threads 1,2] [--steps N]
+//                         [--options | --isph-options]
 //
 // With --options it measures instead what each case option costs: the step time with
 // each option switched on alone, as a ratio to the case as it is, at the first dr0 and
-// the last thread count of the lists, the baseline measured first and last.
+// the last thread count of the lists, the baseline measured first and last. With
+// --isph-options the same for ISPH (every variant with method.scheme = "isph", the
+// solver at the case's settings; its mean BiCGSTAB iterations are printed beside).
 //
 // Particle-steps count every particle in the arrays (fluid, wall and dummy), since
 // every one of them is sorted and reordered each step; the fluid-only figure is
@@ -63,6 +66,7 @@ struct Measurement {
     double seconds = 0;
     long steps = 0;
     std::size_t fluid = 0, all = 0, pairs = 0;
+    double ppe_iterations = 0;   // mean per step (ISPH)
 };
 
 // Runs `steps` steps of the case after one warm-up step, with output as a run does it:
@@ -77,10 +81,11 @@ Measurement measure(const Settings& s, long steps, const std::string& out_path) 
     Measurement m;
     m.pairs = force_interactions(w);
     w.times = PhaseTimes{};
-    ResultFile out(out_path, w, "wcsph", settings_to_toml(s));
+    ResultFile out(out_path, w, s.method.scheme == SchemeKind::isph ? "isph" : "wcsph", settings_to_toml(s));
     const double start = omp_get_wtime();
     for (long n = 0; n < steps; ++n) {
         sim.scheme().advance(w, 1.0);
+        m.ppe_iterations += sim.scheme().last_solve().iterations / static_cast<double>(steps);
         sim.scheme().prepare(w);
         const double t0 = omp_get_wtime();
         evaluate_probes(w, probe_values);
@@ -103,30 +108,39 @@ std::string set_dr0(double dr0) {
 }
 
 // The cost of each option alone, as a ratio to the case as it is (measured first and last).
-void option_costs(const std::string& case_file, double dr0, int threads, long steps, const std::string& out_path) {
+void option_costs(const std::string& case_file, double dr0, int threads, long steps, const std::string& out_path, bool isph) {
     omp_set_num_threads(threads);
-    const std::vector<std::pair<std::string, std::vector<std::string>>> variants = {
+    std::vector<std::pair<std::string, std::vector<std::string>>> variants = {
         {"case as it is", {}},
         {"corrections.kernel_gradient", {"corrections.kernel_gradient=true"}},
         {"corrections.tensile", {"corrections.tensile=true"}},
-        {"method.density=continuity", {"method.density=continuity"}},
         {"viscosity.model=laminar", {"viscosity.model=laminar"}},
         {"laminar + smagorinsky", {"viscosity.model=laminar", "viscosity.turbulence=smagorinsky"}},
         {"laminar + surface viscosity", {"viscosity.model=laminar", "viscosity.surface=true"}},
         {"method.kernel=wendland", {"method.kernel=wendland"}},
-        {"case as it is (again)", {}},
     };
-    std::printf("# option costs: %s, dr0 = %g, %d threads, %ld steps each\n", case_file.c_str(), dr0, threads, steps);
-    std::printf("%-30s %9s %9s %9s %7s\n", "variant", "density", "forces", "step ms", "ratio");
+    if (isph) {
+        variants.push_back({"isph.variant=di", {"isph.variant=di"}});
+        variants.push_back({"isph.surface_correction=false", {"isph.surface_correction=false"}});
+        variants.push_back({"isph.negative_pressure=keep", {"isph.negative_pressure=keep"}});
+    } else {
+        variants.insert(variants.begin() + 3, {"method.density=continuity", {"method.density=continuity"}});
+    }
+    variants.push_back({"case as it is (again)", {}});
+    std::printf("# option costs (%s): %s, dr0 = %g, %d threads, %ld steps each\n", isph ? "ISPH" : "WCSPH", case_file.c_str(),
+                dr0, threads, steps);
+    std::printf("%-30s %9s %9s %9s %9s %7s %7s\n", "variant", "density", "forces", "ppe ms", "step ms", "ratio", "iters");
     double base = 0;
     for (const auto& [name, assignments] : variants) {
         std::vector<std::string> overrides = {set_dr0(dr0)};
+        if (isph) overrides.push_back("method.scheme=isph");
         overrides.insert(overrides.end(), assignments.begin(), assignments.end());
         const Measurement m = measure(load_case(case_file, overrides), steps, out_path);
         const double ms = 1e3 / m.steps;
         const double step = m.seconds * ms;
         if (base == 0) base = step;
-        std::printf("%-30s %9.3f %9.3f %9.3f %7.3f\n", name.c_str(), m.times.density * ms, m.times.forces * ms, step, step / base);
+        std::printf("%-30s %9.3f %9.3f %9.3f %9.3f %7.3f %7.1f\n", name.c_str(), m.times.density * ms, m.times.forces * ms,
+                    (m.times.ppe_assemble + m.times.ppe_solve) * ms, step, step / base, m.ppe_iterations);
         std::fflush(stdout);
     }
 }
@@ -138,15 +152,16 @@ int main(int argc, char** argv) {
     std::vector<double> resolutions = {0.005, 0.0025, 0.00125};
     std::vector<double> thread_counts = {1, 2};
     long steps_arg = 0;
-    bool options = false;
+    bool options = false, isph_options = false;
     for (int k = 1; k < argc; ++k) {
         const std::string a = argv[k];
-        if (a == "--options") {
+        if (a == "--options" || a == "--isph-options") {
             options = true;
+            isph_options = a == "--isph-options";
             continue;
         }
         if (k + 1 >= argc) {
-            std::fprintf(stderr, "usage: wisp_bench [--case FILE] [--dr0 LIST] [--threads LIST] [--steps N] [--options]\n");
+            std::fprintf(stderr, "usage: wisp_bench [--case FILE] [--dr0 LIST] [--threads LIST] [--steps N] [--options | --isph-options]\n");
             return 2;
         }
         const std::string v = argv[++k];
@@ -155,7 +170,7 @@ int main(int argc, char** argv) {
         else if (a == "--threads") thread_counts = parse_list(v);
         else if (a == "--steps") steps_arg = std::atol(v.c_str());
         else {
-            std::fprintf(stderr, "usage: wisp_bench [--case FILE] [--dr0 LIST] [--threads LIST] [--steps N] [--options]\n");
+            std::fprintf(stderr, "usage: wisp_bench [--case FILE] [--dr0 LIST] [--threads LIST] [--steps N] [--options | --isph-options]\n");
             return 2;
         }
     }
@@ -164,7 +179,7 @@ int main(int argc, char** argv) {
     const std::string out_path = (std::filesystem::temp_directory_path() / "wisp_bench.h5").string();
     if (options) {
         const double dr0 = resolutions.size() == 3 ? 0.0025 : resolutions.front();
-        option_costs(case_file, dr0, static_cast<int>(thread_counts.back()), 2 * steps_for(dr0), out_path);
+        option_costs(case_file, dr0, static_cast<int>(thread_counts.back()), 2 * steps_for(dr0), out_path, isph_options);
     } else {
         std::printf("# wisp WCSPH benchmark: %s, %d cores visible\n", case_file.c_str(), omp_get_num_procs());
         std::printf("%-8s %3s %7s %7s %5s | %8s %8s %8s %8s %8s %8s %8s | %9s %9s %9s\n", "dr0", "thr", "fluid", "all",
