@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "density_pass.hpp"
@@ -113,6 +114,34 @@ public:
 
     SolveReport last_solve() const override { return report_; }
 
+    // (grad P / rho)_i of fluid particle i at the current pressures (Eq. 15, with the
+    // tensile term and kernel correction where on, and Eq. 19 on the free surface).
+    std::pair<double, double> pressure_gradient(const World& w, std::uint32_t i) const {
+        const ParticleStore& ps = w.ps;
+        const std::uint32_t* nbr = w.neighbours.data();
+        const double inv_rho2 = 1.0 / (rho0_ * rho0_);
+        double gx = 0.0, gz = 0.0;
+        const double pr2_i = ps.p[i] * inv_rho2;
+        for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
+            const std::uint32_t j = nbr[k];
+            const double pr2_j = ps.p[j] * inv_rho2;
+            double s = pair::pressure_gradient(ps.mass[j], pr2_i, pr2_j, pair_F_[k]);
+            if constexpr (tensile) s += ps.mass[j] * pair_F_[k] * pair::tensile_term(pr2_i, pr2_j, pair_W_[k] * inv_W_dr0_);
+            gx += s * (ps.x[i] - ps.x[j]);
+            gz += s * (ps.z[i] - ps.z[j]);
+        }
+        if constexpr (kernel_corrected) {
+            return {ps.L_xx[i] * gx + ps.L_xz[i] * gz, ps.L_zx[i] * gx + ps.L_zz[i] * gz};
+        } else if (surface_correction_ && ps.surface[i]) {
+            // Eq. 19 on the free surface only: there P_i = 0 and the one-sided support
+            // would hold the particle up with too little of the gradient.
+            const Moments a = moment_matrix(w, i, pair_F_, [&](std::uint32_t j) { return ps.mass[j] / rho0_; });
+            const double det = a.det();
+            if (det >= kernel_correction_min_det) return {(a.zz * gx - a.xz * gz) / det, (a.xx * gz - a.zx * gx) / det};
+        }
+        return {gx, gz};
+    }
+
 private:
     // g plus the viscous term at u^n into ax, az: laminar (Eq. 17 with rho = rho0, nu plus
     // the turbulent and surface viscosity where on) or artificial (Eq. 21 with the run's c_s).
@@ -151,16 +180,8 @@ private:
     // L_i (Eq. 19) of fluid and wall particles with the volumes m_j / rho0 of ISPH's
     // equations, so that the corrected gradient of a linear pressure is exact.
     void correction_matrices(World& w) {
-        ParticleStore& ps = w.ps;
-        for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
-            const Moments a = moment_matrix(w, i, pair_F_, [&](std::uint32_t j) { return ps.mass[j] / rho0_; });
-            const double det = a.det();
-            const bool usable = det >= kernel_correction_min_det;
-            ps.L_xx[i] = usable ? a.zz / det : 1.0;
-            ps.L_xz[i] = usable ? -a.xz / det : 0.0;
-            ps.L_zx[i] = usable ? -a.zx / det : 0.0;
-            ps.L_zz[i] = usable ? a.xx / det : 1.0;
-        });
+        const ParticleStore& ps = w.ps;
+        compute_kernel_correction(w, pair_F_, [&](std::uint32_t j) { return ps.mass[j] / rho0_; });
     }
 
     // DI variant: the density-error part of (rho0 - rho*) / (rho0 dt^2), with rho* = rho^n -
@@ -186,32 +207,8 @@ private:
     // Correction (Eq. 10 with Eq. 15) and move (Eq. 11).
     void correct(World& w, double dt) {
         ParticleStore& ps = w.ps;
-        const std::uint32_t* nbr = w.neighbours.data();
-        const double inv_rho2 = 1.0 / (rho0_ * rho0_);
         for_each_particle(w.grid, fluid, fluid, [&](std::uint32_t i) {
-            double gx = 0.0, gz = 0.0;
-            const double pr2_i = ps.p[i] * inv_rho2;
-            for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
-                const std::uint32_t j = nbr[k];
-                const double pr2_j = ps.p[j] * inv_rho2;
-                double s = pair::pressure_gradient(ps.mass[j], pr2_i, pr2_j, pair_F_[k]);
-                if constexpr (tensile) s += ps.mass[j] * pair_F_[k] * pair::tensile_term(pr2_i, pr2_j, pair_W_[k] * inv_W_dr0_);
-                gx += s * (ps.x[i] - ps.x[j]);
-                gz += s * (ps.z[i] - ps.z[j]);
-            }
-            if constexpr (kernel_corrected) {
-                const double cx = ps.L_xx[i] * gx + ps.L_xz[i] * gz, cz = ps.L_zx[i] * gx + ps.L_zz[i] * gz;
-                gx = cx, gz = cz;
-            } else if (surface_correction_ && ps.surface[i]) {
-                // Eq. 19 on the free surface only: there P_i = 0 and the one-sided support
-                // would hold the particle up with too little of the gradient.
-                const Moments a = moment_matrix(w, i, pair_F_, [&](std::uint32_t j) { return ps.mass[j] / rho0_; });
-                const double det = a.det();
-                if (det >= kernel_correction_min_det) {
-                    const double cx = (a.zz * gx - a.xz * gz) / det, cz = (a.xx * gz - a.zx * gx) / det;
-                    gx = cx, gz = cz;
-                }
-            }
+            const auto [gx, gz] = pressure_gradient(w, i);
             // ax, az now hold the whole acceleration of the step, for the next dt (Eq. 23).
             ps.ax[i] -= gx, ps.az[i] -= gz;
             ps.ux[i] -= dt * gx;

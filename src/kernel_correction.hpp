@@ -37,12 +37,13 @@ Moments moment_matrix(const World& w, std::uint32_t i, const std::vector<double>
     return a;
 }
 
-// Fills ps.L_* for fluid and wall particles. pair_F is (1/r) dW/dr per list entry, and
-// ps.rho must hold every particle's density (dummies included).
-inline void compute_kernel_correction(World& w, const std::vector<double>& pair_F) {
+// Fills ps.L_* for fluid and wall particles with the volumes volume(j). pair_F is
+// (1/r) dW/dr per list entry.
+template <class Volume>
+void compute_kernel_correction(World& w, const std::vector<double>& pair_F, Volume&& volume) {
     ParticleStore& ps = w.ps;
     for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
-        const Moments a = moment_matrix(w, i, pair_F, [&](std::uint32_t j) { return ps.mass[j] / ps.rho[j]; });
+        const Moments a = moment_matrix(w, i, pair_F, volume);
         const double det = a.det();
         const bool usable = det >= kernel_correction_min_det;
         ps.L_xx[i] = usable ? a.zz / det : 1.0;
@@ -50,6 +51,12 @@ inline void compute_kernel_correction(World& w, const std::vector<double>& pair_
         ps.L_zx[i] = usable ? -a.zx / det : 0.0;
         ps.L_zz[i] = usable ? a.xx / det : 1.0;
     });
+}
+
+// The same with V_j = m_j / rho_j: ps.rho must hold every particle's density (dummies included).
+inline void compute_kernel_correction(World& w, const std::vector<double>& pair_F) {
+    const ParticleStore& ps = w.ps;
+    compute_kernel_correction(w, pair_F, [&](std::uint32_t j) { return ps.mass[j] / ps.rho[j]; });
 }
 
 }  // namespace wisp

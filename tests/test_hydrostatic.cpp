@@ -72,7 +72,7 @@ TEST_CASE_TEMPLATE("hydrostatic tank, ISPH, 1 s: pressure profile, containment, 
     const RunSummary r = sim.run(nullptr, false);
     CHECK(r.t == 1.0);
     const Profile p = hydrostatic_profile(ps, sim.world().settings);
-    MESSAGE((DensityInvariant::value ? "DI" : "DV") << ": RMS pressure error / (rho0 g H) = " << p.rms << " over " << p.count
+    MESSAGE(std::string(DensityInvariant::value ? "DI" : "DV") << ": RMS pressure error / (rho0 g H) = " << p.rms << " over " << p.count
                                                     << " particles, " << r.steps << " steps, " << r.ppe_iters_mean << " PPE iterations a step");
     CHECK(p.count > 3000);
     CHECK(p.rms <= 0.02);

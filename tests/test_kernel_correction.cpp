@@ -1,11 +1,16 @@
 // Kernel gradient correction (Eq. 19): with L_i from the production pass, the gradient
 // of any linear field is exact to rounding on a randomly perturbed lattice, next to the
-// free surface as well as inside; without it, it is not.
+// free surface as well as inside; without it, it is not. In ISPH the same holds for the
+// divergence of the PPE's right-hand side, and for the pressure gradient on the free
+// surface (isph.surface_correction).
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <cmath>
 
+#include "isph.hpp"
+#include "kernel_cubic.hpp"
+#include "pressure_poisson.hpp"
 #include "test_support.hpp"
 
 using namespace wisp;
@@ -50,4 +55,69 @@ TEST_CASE("the corrected gradient of a linear field is exact to 1e-10, also at t
     CHECK(fallbacks == 0);
     CHECK(worst_corrected < 1e-10);
     CHECK(worst_plain_surface > 0.1);
+}
+
+// ISPH: the divergence of the PPE's right-hand side (Eq. 16) with L_i from ISPH's volumes
+// m_j / rho0 is exact for a linear velocity field, next to the free surface too.
+TEST_CASE("ISPH: the corrected divergence in the PPE assembly is exact for a linear velocity field") {
+    World w(test::load("hydrostatic.toml", {"method.scheme=isph"}));
+    ParticleStore& ps = w.ps;
+    std::vector<double> pair_F;
+    test::perturb_and_prepare(w, pair_F);
+    const double rho0 = w.settings.physics.rho0, dt = 1e-3, dr0 = w.settings.domain.dr0, reach = 2.0 * w.settings.h();
+    compute_kernel_correction(w, pair_F, [&](std::uint32_t j) { return ps.mass[j] / rho0; });
+    for (std::size_t i = 0; i < ps.size(); ++i) ps.ux[i] = ps.x[i], ps.uz[i] = ps.z[i];   // div u = 2
+    // Walls are at rest in the assembly, so only rows whose support holds fluid alone are exact.
+    auto clear_of_walls = [&](std::size_t i) { return ps.x[i] > reach + dr0 && ps.x[i] < 0.4 - reach - dr0 && ps.z[i] > reach + dr0; };
+    for (const bool corrected : {true, false}) {
+        PressurePoisson ppe;
+        LinearSystem system;
+        if (corrected) ppe.assemble<true>(w, pair_F, rho0, 1e-6, dt, nullptr, system);
+        else ppe.assemble<false>(w, pair_F, rho0, 1e-6, dt, nullptr, system);
+        double worst = 0, worst_near_surface = 0;
+        int row = -1, near_surface = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            if (ps.kind[i] == dummy) continue;
+            ++row;
+            if (ps.kind[i] != fluid || ps.surface[i] || !clear_of_walls(i)) continue;
+            const double err = std::fabs(-system.rhs[row] * dt - 2.0) / 2.0;   // rhs = -div(u*) / dt
+            worst = std::max(worst, err);
+            if (ps.z[i] > 0.3 - reach) worst_near_surface = std::max(worst_near_surface, err), ++near_surface;
+        }
+        MESSAGE(std::string(corrected ? "corrected" : "plain") << ": largest relative divergence error " << worst << ", within 2h of the surface "
+                                                     << worst_near_surface << " (" << near_surface << " rows)");
+        CHECK(near_surface > 20);
+        if (corrected) CHECK(worst < 1e-10);
+        else CHECK(worst_near_surface > 0.05);
+    }
+}
+
+// ISPH: on a free-surface particle (P_i = 0) the kernel-corrected pressure gradient is
+// exact for a linear pressure; without isph.surface_correction it is not.
+TEST_CASE("ISPH: the free-surface pressure gradient is exact for a linear pressure with isph.surface_correction") {
+    for (const bool on : {true, false}) {
+        const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", on ? "isph.surface_correction=true"
+                                                                                      : "isph.surface_correction=false"});
+        World w(s);
+        std::vector<double> unused;
+        test::perturb_and_prepare(w, unused);
+        Isph<CubicSpline, ViscosityModel::artificial> isph(s);
+        isph.prepare(w);
+        ParticleStore& ps = w.ps;
+        const double ax = 3000.0, az = -9810.0, rho0 = s.physics.rho0;
+        double worst = 0;
+        int checked = 0;
+        for (std::size_t i = 0; i < ps.size() && checked < 40; ++i) {
+            if (ps.kind[i] != fluid || !ps.surface[i] || ps.x[i] < 0.05 || ps.x[i] > 0.35) continue;
+            for (std::size_t j = 0; j < ps.size(); ++j) ps.p[j] = ax * (ps.x[j] - ps.x[i]) + az * (ps.z[j] - ps.z[i]);
+            const auto [gx, gz] = isph.pressure_gradient(w, static_cast<std::uint32_t>(i));
+            worst = std::max(worst, std::hypot(gx - ax / rho0, gz - az / rho0) / std::hypot(ax / rho0, az / rho0));
+            ++checked;
+        }
+        MESSAGE("surface correction " << std::string(on ? "on" : "off") << ": largest relative error " << worst << " over " << checked
+                                      << " surface particles");
+        CHECK(checked == 40);
+        if (on) CHECK(worst < 1e-10);
+        else CHECK(worst > 0.05);
+    }
 }
