@@ -27,6 +27,7 @@ add_library(wisp_core STATIC
   src/neighbour_list.cpp
   src/scene_setup.cpp
   src/world.cpp
+  src/mirror_walls.cpp
   src/scheme_dispatch.cpp
   src/simulation.cpp
   src/pressure_poisson.cpp

@@ -324,9 +324,13 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
                "with viscosity.model = \"artificial\" is not implemented yet; it adds to the laminar term (Eq. 17)");
 
     s.boundary.treatment = r.choice("boundary.treatment", BoundaryTreatment::dummy,
-                                    {{"dummy", BoundaryTreatment::dummy}, {"repulsive", BoundaryTreatment::repulsive}},
-                                    {"mirror"});
+                                    {{"dummy", BoundaryTreatment::dummy}, {"repulsive", BoundaryTreatment::repulsive},
+                                     {"mirror", BoundaryTreatment::mirror}});
     const bool repulsive = s.boundary.treatment == BoundaryTreatment::repulsive;
+    const bool mirror = s.boundary.treatment == BoundaryTreatment::mirror;
+    if (!mirror && r.has("boundary.slip")) r.fail("boundary.slip", "applies to boundary.treatment = \"mirror\" only");
+    if (mirror && r.has("boundary.layers")) r.fail("boundary.layers", "mirror walls have no dummy layers");
+    s.boundary.no_slip = r.choice("boundary.slip", false, {{"free", false}, {"no-slip", true}});
     if (!repulsive)
         for (const char* key : {"boundary.r_b", "boundary.D"})
             if (r.has(key)) r.fail(key, "applies to boundary.treatment = \"repulsive\" only");
@@ -457,6 +461,8 @@ std::string settings_to_toml(const Settings& s) {
        << "\ntensile = " << (s.corrections.tensile ? "true" : "false") << "\n\n";
     if (s.boundary.treatment == BoundaryTreatment::repulsive)
         os << "[boundary]\ntreatment = \"repulsive\"\nr_b = " << num(s.boundary.r_b) << "\nD = " << num(s.boundary.D) << "\n\n";
+    else if (s.boundary.treatment == BoundaryTreatment::mirror)
+        os << "[boundary]\ntreatment = \"mirror\"\nslip = \"" << (s.boundary.no_slip ? "no-slip" : "free") << "\"\n\n";
     else
         os << "[boundary]\ntreatment = \"dummy\"\nlayers = " << s.dummy_layers << "\n\n";
     os << "[wcsph]\nc_s = " << num(s.sound_speed) << "\nc_factor = " << num(s.wcsph.c_factor) << "\nu_ref = "

@@ -27,10 +27,13 @@ std::string frame_name(int index) {
 }
 
 // Fields in particle-id order, so that frames line up without a lookup.
+// Only the particles that live through the run (ids below `count`): mirror walls'
+// images are made anew each step.
 template <class T>
-std::vector<T> by_id(const std::vector<T>& field, const ParticleStore& ps) {
-    std::vector<T> out(field.size());
-    for (std::size_t i = 0; i < field.size(); ++i) out[ps.id[i]] = field[i];
+std::vector<T> by_id(const std::vector<T>& field, const ParticleStore& ps, std::size_t count) {
+    std::vector<T> out(count);
+    for (std::size_t i = 0; i < field.size(); ++i)
+        if (ps.id[i] < count) out[ps.id[i]] = field[i];
     return out;
 }
 
@@ -40,7 +43,7 @@ const char* series_names[] = {"t", "dt", "mean_density_error", "max_speed", "kin
 }  // namespace
 
 ResultFile::ResultFile(const std::string& path, const World& w, const std::string& scheme, const std::string& case_toml)
-    : path_(path), fields_(w.settings.output.fields), particles_(w.ps.size()) {
+    : path_(path), fields_(w.settings.output.fields), particles_(w.persistent_count) {
     const std::filesystem::path p(path);
     xdmf_path_ = std::filesystem::path(p).replace_extension(".xdmf").string();
     if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
@@ -96,15 +99,15 @@ void ResultFile::write_frame(const World& w) {
     h5::attr(g, "t", w.t);
     h5::attr(g, "step", static_cast<std::int64_t>(w.step));
     for (const std::string& f : fields_) {
-        if (f == "x") h5::dataset(g, "x", by_id(ps.x, ps));
-        else if (f == "z") h5::dataset(g, "z", by_id(ps.z, ps));
-        else if (f == "ux") h5::dataset(g, "ux", by_id(ps.ux, ps));
-        else if (f == "uz") h5::dataset(g, "uz", by_id(ps.uz, ps));
-        else if (f == "rho") h5::dataset(g, "rho", by_id(ps.rho, ps));
-        else if (f == "p") h5::dataset(g, "p", by_id(ps.p, ps));
-        else if (f == "kind") h5::dataset(g, "kind", by_id(ps.kind, ps));
-        else if (f == "id") h5::dataset(g, "id", by_id(ps.id, ps));
-        else if (f == "surface") h5::dataset(g, "surface", by_id(ps.surface, ps));
+        if (f == "x") h5::dataset(g, "x", by_id(ps.x, ps, particles_));
+        else if (f == "z") h5::dataset(g, "z", by_id(ps.z, ps, particles_));
+        else if (f == "ux") h5::dataset(g, "ux", by_id(ps.ux, ps, particles_));
+        else if (f == "uz") h5::dataset(g, "uz", by_id(ps.uz, ps, particles_));
+        else if (f == "rho") h5::dataset(g, "rho", by_id(ps.rho, ps, particles_));
+        else if (f == "p") h5::dataset(g, "p", by_id(ps.p, ps, particles_));
+        else if (f == "kind") h5::dataset(g, "kind", by_id(ps.kind, ps, particles_));
+        else if (f == "id") h5::dataset(g, "id", by_id(ps.id, ps, particles_));
+        else if (f == "surface") h5::dataset(g, "surface", by_id(ps.surface, ps, particles_));
     }
     H5Gclose(g);
     frame_times_.push_back(w.t);
@@ -160,6 +163,7 @@ void ResultFile::write_summary(const RunSummary& s) {
     h5::attr(g, "particles", static_cast<std::int64_t>(s.particles));
     h5::attr(g, "boundary_particles", static_cast<std::int64_t>(s.boundary_particles));
     h5::attr(g, "fluid_outside", static_cast<std::int64_t>(s.fluid_outside));
+    h5::attr(g, "mirror_bounces", static_cast<std::int64_t>(s.mirror_bounces));
     h5::attr(g, "mean_dt", s.mean_dt);
     h5::attr(g, "ppe_iters_mean", s.ppe_iters_mean);
     h5::attr(g, "neighbours", s.times.neighbours);

@@ -24,6 +24,7 @@ struct RunSummary {
     long steps = 0;
     std::size_t particles = 0, boundary_particles = 0;
     std::size_t fluid_outside = 0;   // fluid particles through the walls at the end (repulsive walls can leak)
+    long mirror_bounces = 0;         // mirror walls: fluid particles reflected back into the tank
     double ppe_iters_mean = 0;
     PhaseTimes times;
 };

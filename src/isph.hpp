@@ -94,6 +94,7 @@ public:
                 ps.uz[i] += dt * ps.az[i];
             }
         });
+        w.refresh_images();   // mirror walls: the images carry u* into the divergence
         w.times.integration += omp_get_wtime() - t0;
 
         t0 = omp_get_wtime();

@@ -58,8 +58,9 @@ void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F
                 if (j == i) continue;
                 const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j], r2 = dx * dx + dz * dz;
                 const double F = pair_F[k];
-                // Eq. 16: V_j (u*_j - u*_i) . grad W, walls and dummies at rest.
-                const double uxj = ps.kind[j] == fluid ? ps.ux[j] : 0.0, uzj = ps.kind[j] == fluid ? ps.uz[j] : 0.0;
+                // Eq. 16: V_j (u*_j - u*_i) . grad W; wall and dummy particles hold u = 0,
+                // mirror images their fluid particle's mirrored u*.
+                const double uxj = ps.ux[j], uzj = ps.uz[j];
                 if constexpr (kernel_corrected) {   // grad W = F L_i r_ij
                     const double gx = ps.L_xx[i] * dx + ps.L_xz[i] * dz, gz = ps.L_zx[i] * dx + ps.L_zz[i] * dz;
                     divergence += ps.mass[j] / rho0 * F * ((uxj - uxi) * gx + (uzj - uzi) * gz);

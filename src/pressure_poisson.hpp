@@ -13,6 +13,8 @@
 //   out of its row (P_j = P_i), which is the homogeneous Neumann condition. A
 //   free-surface neighbour's column is dropped (P_j = 0 is known).
 // Wall particles have u* = 0; their rows carry the divergence the fluid brings them.
+// With mirror walls there are no wall rows: the images are dummies anchored to fluid
+// particles, and fold into those particles' columns.
 #include <cstdint>
 #include <utility>
 #include <vector>

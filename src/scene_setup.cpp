@@ -90,8 +90,11 @@ SceneExtent build_scene(const Settings& s, ParticleStore& ps) {
     // Walls: the same lattice continued outside the tank (left, right, floor). The first
     // line outside is the wall line; `layers` lines of dummies lie behind it. The level of
     // a point is its lattice distance from the tank interior (Chebyshev, so corners fill).
+    // Mirror walls have no particles of their own: their images are made each step
+    // (mirror_walls.hpp); the extent below still leaves room for them.
     const long layers = s.dummy_layers;
-    for (long k = -(layers + 1); k < nz; ++k)
+    const bool mirror = s.boundary.treatment == BoundaryTreatment::mirror;
+    for (long k = -(layers + 1); k < nz && !mirror; ++k)
         for (long i = -(layers + 1); i < nx + layers + 1; ++i) {
             const long out_x = i < 0 ? -i - 1 : (i >= nx ? i - nx : -1);
             const long out_z = k < 0 ? -k - 1 : -1;

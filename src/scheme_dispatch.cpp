@@ -69,8 +69,6 @@ std::unique_ptr<Scheme> isph_with_viscosity(const Settings& s) {
 }  // namespace
 
 std::unique_ptr<Scheme> make_scheme(const Settings& s) {
-    if (s.boundary.treatment == BoundaryTreatment::mirror)
-        throw InputError(s.source_file + ": key 'boundary.treatment': \"mirror\" is not implemented yet");
     if (s.method.scheme == SchemeKind::isph) {
         if (s.method.kernel == KernelKind::cubic) return isph_with_viscosity<CubicSpline>(s);
         return isph_with_viscosity<WendlandC2>(s);

@@ -76,6 +76,7 @@ struct Settings {
         int layers = 0;       // dummy lines behind the wall line; 0 = enough to fill 2h
         double r_b = 0.0;     // repulsive: range of Eq. 25, m; 0 = 1.2 dr0
         double D = 4.0e-4;    // repulsive: strength of Eq. 25, m^2/s^2
+        bool no_slip = false; // mirror: slip = "no-slip" (images reverse both velocity components) or "free"
     } boundary;
 
     struct {

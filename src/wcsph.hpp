@@ -74,6 +74,7 @@ public:
                     if (ps.kind[i] != dummy) ps.rho_n[i] = ps.rho[i], ps.rho[i] += 0.5 * dt * ps.drho[i];
             }
         });
+        w.refresh_images();
         w.times.integration += omp_get_wtime() - t0;
 
         update_fields(w);

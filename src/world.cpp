@@ -8,12 +8,15 @@
 #include <limits>
 
 #include "errors.hpp"
+#include "mirror_walls.hpp"
 
 namespace wisp {
 
 World::World(const Settings& s) : settings(s) {
     extent = build_scene(settings, ps);
     fluid_count = static_cast<std::size_t>(std::count(ps.kind.begin(), ps.kind.end(), fluid));
+    persistent_count = ps.size();
+    mirror_walls = s.boundary.treatment == BoundaryTreatment::mirror;
     const double g = std::hypot(s.physics.gx, s.physics.gz);
     speed_limit = g > 0 ? 10.0 * std::sqrt(2.0 * g * s.domain.tank_height) : std::numeric_limits<double>::infinity();
     // Cells as wide as the longest list radius, searched one cell around. (Cells of half
@@ -25,10 +28,15 @@ World::World(const Settings& s) : settings(s) {
 
 void World::sort() {
     const double t0 = omp_get_wtime();
+    if (mirror_walls) regenerate_mirror_images(*this);
     grid.sort(ps, order);
     reorder(ps, order, reorder_buffers);
     times.sort += omp_get_wtime() - t0;
     times.neighbours += omp_get_wtime() - t0;
+}
+
+void World::refresh_images() {
+    if (mirror_walls) refresh_mirror_images(*this);
 }
 
 void World::find_neighbours(double skin) {
@@ -45,28 +53,36 @@ double World::max_fluid_norm(const std::vector<double>& a, const std::vector<dou
 
 std::size_t World::fluid_outside() const {
     return reduce_particles(grid, std::size_t{0}, [](std::size_t a, std::size_t b) { return a + b; }, [&](std::uint32_t i) {
-        const double line = 0.5 * settings.domain.dr0;   // the wall particles' line
+        const double line = mirror_walls ? 0.0 : 0.5 * settings.domain.dr0;   // the wall particles' line, or plane
         return std::size_t{ps.kind[i] == fluid &&
                            (ps.x[i] < -line || ps.x[i] > extent.tank_length + line || ps.z[i] < -line)};
     });
 }
 
+// Inside the outermost wall particles, or with mirror walls no more than dr0 / 2 past a
+// wall plane (further, and its image would be inside the fluid).
+bool World::inside_walls(std::uint32_t i) const {
+    // Mirror walls: within dr0 / 2 of a plane the particle is reflected back next step.
+    const double slack = 0.5 * settings.domain.dr0;
+    if (mirror_walls) return ps.x[i] > -slack && ps.x[i] < extent.tank_length + slack && ps.z[i] > -slack;
+    return ps.x[i] > extent.xmin && ps.x[i] < extent.xmax && ps.z[i] > extent.zmin;
+}
+
 void World::check_health(bool walls_may_leak) const {
-    const SceneExtent& e = extent;
     constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
     const std::uint32_t bad = reduce_particles(grid, none, [](std::uint32_t a, std::uint32_t b) { return std::min(a, b); },
                                                [&](std::uint32_t i) {
         if (ps.kind[i] != fluid) return none;
         const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]) && std::isfinite(ps.ux[i]) &&
                             std::isfinite(ps.uz[i]) && std::isfinite(ps.p[i]);
-        const bool inside = walls_may_leak || (ps.x[i] > e.xmin && ps.x[i] < e.xmax && ps.z[i] > e.zmin);
+        const bool inside = walls_may_leak || inside_walls(i);
         const bool plausible = ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i] <= speed_limit * speed_limit;
         return finite && inside && plausible ? none : ps.id[i];
     });
     if (bad == none) return;
     const std::uint32_t i = ps.index_of_id[bad];
     const bool finite = std::isfinite(ps.x[i] + ps.z[i] + ps.ux[i] + ps.uz[i] + ps.p[i]);
-    const bool inside = walls_may_leak || (ps.x[i] > e.xmin && ps.x[i] < e.xmax && ps.z[i] > e.zmin);
+    const bool inside = walls_may_leak || inside_walls(i);
     char what[96];
     if (!finite) std::snprintf(what, sizeof what, "has a non-finite value");
     else if (!inside) std::snprintf(what, sizeof what, "left the tank");

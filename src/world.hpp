@@ -37,6 +37,11 @@ struct World {
     long step = 0;
     double last_dt = 0.0;
     std::size_t fluid_count = 0;
+    // Particles that live through the run (fluid, wall, dummy walls); mirror walls' images
+    // come and go above it.
+    std::size_t persistent_count = 0;
+    bool mirror_walls = false;
+    long mirror_bounces = 0;   // fluid particles reflected back across a mirror wall
     // No particle of a gravity-driven flow in this tank can be this fast: ten times the
     // speed of a free fall from the tank's top (infinite without gravity).
     double speed_limit = 0.0;
@@ -47,8 +52,12 @@ struct World {
     // WCSPH needs about C_t h u_max / c_s, 0.01 h in a dam break.
     double max_skin() const { return 0.05 * settings.h(); }
 
-    // Cell sort and reorder of every state field; sets the threads' blocks.
+    // Cell sort and reorder of every state field (with mirror walls, after making this
+    // step's images); sets the threads' blocks.
     void sort();
+    // With mirror walls: puts the images back in step with their fluid particles, after a
+    // scheme has moved the fluid inside a step. Otherwise nothing.
+    void refresh_images();
     // Moves the clock by one step of dt, then checks the particles (check_health).
     void end_step(double dt, bool walls_may_leak) {
         t += dt;
@@ -61,6 +70,7 @@ struct World {
     // non-finite value, is faster than speed_limit or, unless walls may leak (repulsive
     // walls), has left the tank (the lowest such id, for any thread count).
     void check_health(bool walls_may_leak) const;
+    bool inside_walls(std::uint32_t i) const;
 
     // The largest |(a_i, b_i)| over fluid particles: max speed with (ux, uz), max
     // acceleration with (ax, az). An exact reduction: the same for any thread count.

@@ -132,8 +132,7 @@ TEST_CASE("probes: bad kinds, positions and duplicates are refused") {
 }
 
 TEST_CASE("features of later issues are refused as not implemented yet") {
-    for (const auto& o : std::vector<std::string>{"boundary.treatment=mirror", "viscosity.surface=true",
-                                                  "viscosity.turbulence=smagorinsky"}) {
+    for (const auto& o : std::vector<std::string>{"viscosity.surface=true", "viscosity.turbulence=smagorinsky"}) {
         CAPTURE(o);
         CHECK(error_of({o}).find("not implemented yet") != std::string::npos);
     }
@@ -146,6 +145,11 @@ TEST_CASE("features of later issues are refused as not implemented yet") {
     // A WCSPH-only density setting is accepted with ISPH, and the user is told it has no effect.
     CHECK(error_of({"method.scheme=isph", "method.density=continuity"}).empty());
     CHECK(test::load("dambreak_dry.toml", {"method.scheme=isph"}).notes.size() == 1);
+    // Mirror walls take a slip condition and no dummy layers; slip belongs to them.
+    CHECK(error_of({"boundary.treatment=mirror", "boundary.slip=no-slip"}).empty());
+    CHECK(error_of({"boundary.treatment=mirror", "boundary.slip=sticky"}).find("boundary.slip") != std::string::npos);
+    CHECK(error_of({"boundary.treatment=mirror", "boundary.layers=3"}).find("no dummy layers") != std::string::npos);
+    CHECK(error_of({"boundary.slip=free"}).find("applies to boundary.treatment = \"mirror\" only") != std::string::npos);
     // Eigen's backend has no BoomerAMG.
     CHECK(error_of({"method.scheme=isph", "viscosity.model=laminar", "isph.solver=eigen-bicgstab",
                     "isph.preconditioner=boomeramg"}).find("needs isph.solver = \"hypre-bicgstab\"") != std::string::npos);

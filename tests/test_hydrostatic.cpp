@@ -2,7 +2,7 @@
 // (RMS) more than 3 dr0 below the surface within 5 % of rho0 g H with WCSPH, within 2 %
 // with ISPH (both variants, at dr0 = 0.005 m: the P = 0 surface row sits dr0 / 2 below the
 // water line, which alone is 1.7 % at the case's 0.01 m); no particle leaves the tank; the
-// fluid mass stays constant.
+// fluid mass stays constant. Dummy walls, and mirror walls with the same bounds.
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
@@ -61,6 +61,29 @@ TEST_CASE_TEMPLATE("hydrostatic tank, WCSPH, 1 s: pressure profile, containment,
     CHECK(p.rms < 0.05);
     CHECK(p.outside == 0);
     CHECK(std::fabs(fluid_mass(ps) - mass0) <= 1e-12 * mass0);
+}
+
+// Mirror walls (Colagrossi & Landrini 2003): the same bounds as dummy walls, both schemes.
+TEST_CASE("hydrostatic tank with mirror walls, WCSPH and ISPH, 1 s: the bounds of dummy walls") {
+    for (const bool isph : {false, true}) {
+        CAPTURE(isph);
+        std::vector<std::string> overrides = {"boundary.treatment=mirror"};
+        if (isph) overrides.insert(overrides.end(), {"method.scheme=isph", "domain.dr0=0.005"});
+        Simulation sim(test::load("hydrostatic.toml", overrides));
+        const ParticleStore& ps = sim.world().ps;
+        const double mass0 = fluid_mass(ps);
+        const RunSummary r = sim.run(nullptr, false);
+        CHECK(r.t == 1.0);
+        const Profile p = hydrostatic_profile(ps, sim.world().settings);
+        MESSAGE(std::string(isph ? "ISPH" : "WCSPH") << " with mirror walls: RMS pressure error / (rho0 g H) = " << p.rms
+                                                     << ", " << r.mirror_bounces << " bounces, " << r.boundary_particles
+                                                     << " images at the end");
+        CHECK(p.count > 1000);
+        CHECK(p.rms <= (isph ? 0.02 : 0.05));
+        CHECK(p.outside == 0);
+        CHECK(r.fluid_outside == 0);
+        CHECK(std::fabs(fluid_mass(ps) - mass0) <= 1e-12 * mass0);
+    }
 }
 
 TEST_CASE_TEMPLATE("hydrostatic tank, ISPH, 1 s: pressure profile, containment, mass", DensityInvariant, std::false_type,
