@@ -338,7 +338,6 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.boundary.layers = static_cast<int>(r.integer("boundary.layers", 0, 0));
     s.boundary.r_b = r.number_at_least("boundary.r_b", 1.2 * s.domain.dr0, 0.0, true);
     s.boundary.D = r.number_at_least("boundary.D", s.boundary.D, 0.0, false);
-    if (repulsive && s.method.scheme == SchemeKind::isph) r.fail("boundary.treatment", "\"repulsive\" with ISPH is not implemented yet");
 
     s.wcsph.c_s = r.number_at_least("wcsph.c_s", s.wcsph.c_s, 0.0, false);
     s.wcsph.c_factor = r.number_at_least("wcsph.c_factor", s.wcsph.c_factor, 0.0, true);

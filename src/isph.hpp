@@ -42,9 +42,12 @@ namespace wisp {
 // Template axes, chosen once per run in scheme_dispatch.cpp: the kernel; the viscosity
 // model; variable_viscosity (Smagorinsky and / or surface viscosity added to the laminar
 // nu); kernel_corrected (Eq. 19 in the pressure gradient, the divergence of the PPE and
-// the viscous term); tensile (Monaghan 2000 in the pressure gradient).
+// the viscous term); tensile (Monaghan 2000 in the pressure gradient); repulsive_walls
+// (Eq. 25 as a body force in the prediction; the wall particles are massless, so they
+// have no density, take no part in the PPE (identity rows, P = 0) and add nothing to the
+// fluid's sums).
 template <class Kernel, ViscosityModel viscosity_model, bool variable_viscosity = false, bool kernel_corrected = false,
-          bool tensile = false>
+          bool tensile = false, bool repulsive_walls = false>
 class Isph final : public Scheme {
     static_assert(!variable_viscosity || viscosity_model == ViscosityModel::laminar,
                   "turbulent and surface viscosity add to the laminar term");
@@ -58,7 +61,7 @@ public:
           surface_correction_(s.isph.surface_correction),
           fail_on_no_converge_(s.isph.fail_on_no_converge),
           solver_(make_ppe_solver(s.isph.solver, s.isph.preconditioner, s.isph.tol, s.isph.max_iter)),
-          inv_W_dr0_(1.0 / kernel_.W(s.domain.dr0)) {}
+          inv_W_dr0_(1.0 / kernel_.W(s.domain.dr0)), repulsive_D_(s.boundary.D), repulsive_rb2_(s.boundary.r_b * s.boundary.r_b) {}
 
     void prepare(World& w) override {
         // Positions do not change inside an ISPH step: the list needs no skin.
@@ -69,7 +72,9 @@ public:
         summation_density(w, kernel_, pair_F_, [&](std::uint32_t i, double sum) {
             ps.rho[i] = sum;
             ps.surface[i] = sum < beta_rho0_;
-        }, tensile ? &pair_W_ : nullptr);
+        }, tensile ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall);
+        if constexpr (repulsive_walls)
+            for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) { ps.p[i] = 0.0, ps.surface[i] = 1; });
         copy_to_dummies(w);
         if constexpr (kernel_corrected) correction_matrices(w);
         if (density_invariant_) density_error_source(w);
@@ -108,7 +113,7 @@ public:
 
         t0 = omp_get_wtime();
         correct(w, dt);
-        w.end_step(dt, false);
+        w.end_step(dt, repulsive_walls);
         w.times.integration += omp_get_wtime() - t0;
         return dt;
     }
@@ -166,6 +171,10 @@ private:
                     const double v = pair::artificial_viscosity(ps.mass[j], alpha_cs_h_, rho0_, rho0_, pair_F_[k],
                                                                 dux * dx + duz * dz, r2, h2);
                     ax -= v * dx, az -= v * dz;
+                }
+                if constexpr (repulsive_walls) {
+                    const double rep = ps.kind[j] == wall ? pair::repulsive_wall(repulsive_D_, repulsive_rb2_, r2) : 0.0;
+                    ax += rep * dx, az += rep * dz;
                 }
             }
             ps.ax[i] = ax + gx_;
@@ -265,6 +274,7 @@ private:
     std::vector<double> pair_F_, density_source_;
     std::vector<double> pair_W_;   // W per entry, kept only for the tensile correction
     double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction
+    double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2
     double last_accel_ = 0.0;
     int warnings_ = 0;
 };

@@ -1,7 +1,7 @@
 // The one dispatch point (STYLE.md): the kernel, density mode, viscosity model (and whether a
 // turbulent or surface viscosity adds to it), kernel correction, tensile correction and
 // wall treatment (WCSPH) named in the case file become template parameters of the scheme
-// here, once per run; ISPH has the same axes but density mode and wall treatment.
+// here, once per run; ISPH has the same axes but the density mode.
 #include "errors.hpp"
 #include "kernel_cubic.hpp"
 #include "kernel_wendland.hpp"
@@ -47,10 +47,17 @@ std::unique_ptr<Scheme> with_density(const Settings& s) {
     return with_viscosity<Kernel, DensityMode::continuity>(s);
 }
 
+template <class Kernel, ViscosityModel V, bool variable, bool corrected, bool tensile>
+std::unique_ptr<Scheme> isph_with_walls(const Settings& s) {
+    if (s.boundary.treatment == BoundaryTreatment::repulsive)
+        return std::make_unique<Isph<Kernel, V, variable, corrected, tensile, true>>(s);
+    return std::make_unique<Isph<Kernel, V, variable, corrected, tensile, false>>(s);
+}
+
 template <class Kernel, ViscosityModel V, bool variable, bool corrected>
 std::unique_ptr<Scheme> isph_with_tensile(const Settings& s) {
-    if (s.corrections.tensile) return std::make_unique<Isph<Kernel, V, variable, corrected, true>>(s);
-    return std::make_unique<Isph<Kernel, V, variable, corrected, false>>(s);
+    if (s.corrections.tensile) return isph_with_walls<Kernel, V, variable, corrected, true>(s);
+    return isph_with_walls<Kernel, V, variable, corrected, false>(s);
 }
 
 template <class Kernel, ViscosityModel V, bool variable>

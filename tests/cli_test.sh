@@ -28,7 +28,7 @@ expect 2 "key 'domain.dr0'" -- run "$src/cases/dambreak_wet.toml" --set domain.d
 expect 2 "key 'method.h_factor'" -- run "$src/cases/dambreak_wet.toml" --set method.h_factor=0.5 --out bad.h5
 expect 2 "outside the tank" -- run "$src/cases/dambreak_wet.toml" --set "domain.fluid=[[0.0, 0.0, 2.0, 0.2]]" --out bad.h5
 expect 2 "expected one of" -- run "$src/cases/dambreak_wet.toml" --set method.scheme=pcisph --out bad.h5
-expect 2 "not implemented yet" -- run "$src/cases/fig10_repulsive_walls.toml" --set method.scheme=isph --out bad.h5
+expect 2 "not implemented yet" -- run "$src/cases/dambreak_wet.toml" --set viscosity.surface=true --out bad.h5
 expect 2 "threads" -- run "$src/cases/dambreak_wet.toml" --threads zero --out bad.h5
 expect 2 "unknown option" -- run "$src/cases/dambreak_wet.toml" --fast
 [ -e bad.h5 ] && fail "a result file was written for bad input"
@@ -56,10 +56,9 @@ expect 1 "PPE did not converge at step 1," -- run "$src/cases/hydrostatic.toml" 
 grep -q "1 frames written before it are kept" err.txt || fail "failed ISPH run does not keep its first frame"
 expect 0 "summary:     failed: PPE did not converge" -- info ppe_failed.h5
 
-# Every case file is valid, with either scheme (repulsive walls are WCSPH only).
+# Every case file is valid, with either scheme.
 for case in "$src"/cases/*.toml; do
     "$wisp" check "$case" >/dev/null 2>err.txt || fail "wisp check $case: $(cat err.txt)"
-    grep -q 'treatment = "repulsive"' "$case" && continue
     for scheme in wcsph isph; do
         "$wisp" check "$case" --set method.scheme=$scheme >/dev/null 2>err.txt ||
             fail "wisp check $case --set method.scheme=$scheme: $(cat err.txt)"

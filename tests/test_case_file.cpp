@@ -136,9 +136,9 @@ TEST_CASE("features of later issues are refused as not implemented yet") {
         CAPTURE(o);
         CHECK(error_of({o}).find("not implemented yet") != std::string::npos);
     }
-    // Repulsive walls are not yet carried into ISPH; the corrections and viscosities are.
-    CHECK(error_of({"method.scheme=isph", "boundary.treatment=repulsive"}).find("not implemented yet") != std::string::npos);
-    for (const char* o : {"corrections.tensile=true", "corrections.kernel_gradient=true", "viscosity.turbulence=smagorinsky"}) {
+    // Every correction, viscosity and wall treatment is carried into ISPH.
+    for (const char* o : {"corrections.tensile=true", "corrections.kernel_gradient=true", "viscosity.turbulence=smagorinsky",
+                          "boundary.treatment=repulsive", "boundary.treatment=mirror"}) {
         CAPTURE(o);
         CHECK(error_of({"method.scheme=isph", "viscosity.model=laminar", o}).empty());
     }
