@@ -319,9 +319,10 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.viscosity.model = r.choice("viscosity.model", ViscosityModel::laminar,
                                  {{"laminar", ViscosityModel::laminar}, {"artificial", ViscosityModel::artificial}});
     s.viscosity.alpha = r.number_at_least("viscosity.alpha", s.viscosity.alpha, 0.0, false);
-    if (s.viscosity.variable() && s.viscosity.model == ViscosityModel::artificial)
+    if (s.viscosity.variable() && s.viscosity.model == ViscosityModel::artificial && s.method.scheme == SchemeKind::wcsph)
         r.fail(s.viscosity.smagorinsky ? "viscosity.turbulence" : "viscosity.surface",
-               "with viscosity.model = \"artificial\" is not implemented yet; it adds to the laminar term (Eq. 17)");
+               "with viscosity.model = \"artificial\" in WCSPH is not implemented yet; it adds to the laminar term (Eq. 17)"
+               " (ISPH takes it beside the artificial viscosity)");
 
     s.boundary.treatment = r.choice("boundary.treatment", BoundaryTreatment::dummy,
                                     {{"dummy", BoundaryTreatment::dummy}, {"repulsive", BoundaryTreatment::repulsive},

@@ -40,8 +40,9 @@
 namespace wisp {
 
 // Template axes, chosen once per run in scheme_dispatch.cpp: the kernel; the viscosity
-// model; variable_viscosity (Smagorinsky and / or surface viscosity added to the laminar
-// nu); kernel_corrected (Eq. 19 in the pressure gradient, the divergence of the PPE and
+// model; variable_viscosity (Smagorinsky and / or surface viscosity: added to the laminar
+// nu, or with artificial viscosity a laminar term of their own beside it, as the paper's
+// Fig. 2b has); kernel_corrected (Eq. 19 in the pressure gradient, the divergence of the PPE and
 // the viscous term); tensile (Monaghan 2000 in the pressure gradient); repulsive_walls
 // (Eq. 25 as a body force in the prediction; the wall particles are massless, so they
 // have no density, take no part in the PPE (identity rows, P = 0) and add nothing to the
@@ -49,9 +50,6 @@ namespace wisp {
 template <class Kernel, ViscosityModel viscosity_model, bool variable_viscosity = false, bool kernel_corrected = false,
           bool tensile = false, bool repulsive_walls = false>
 class Isph final : public Scheme {
-    static_assert(!variable_viscosity || viscosity_model == ViscosityModel::laminar,
-                  "turbulent and surface viscosity add to the laminar term");
-
 public:
     explicit Isph(const Settings& s)
         : kernel_(s.h()), rho0_(s.physics.rho0), beta_rho0_(s.method.surface_beta * s.physics.rho0), nu_(s.physics.nu),
@@ -171,6 +169,12 @@ private:
                     const double v = pair::artificial_viscosity(ps.mass[j], alpha_cs_h_, rho0_, rho0_, pair_F_[k],
                                                                 dux * dx + duz * dz, r2, h2);
                     ax -= v * dx, az -= v * dz;
+                    if constexpr (variable_viscosity) {
+                        const double r_dot_gradW = kernel_corrected ? pair_F_[k] * corrected_dot(ps, i, dx, dz) : pair_F_[k] * r2;
+                        const double l = pair::laminar_viscosity(ps.mass[j], rho0_ * ps.nu_extra[i], rho0_ * ps.nu_extra[j],
+                                                                 rho0_, rho0_, r_dot_gradW, r2, eta2_);
+                        ax += l * dux, az += l * duz;
+                    }
                 }
                 if constexpr (repulsive_walls) {
                     const double rep = ps.kind[j] == wall ? pair::repulsive_wall(repulsive_D_, repulsive_rb2_, r2) : 0.0;

@@ -33,7 +33,7 @@ std::unique_ptr<Scheme> with_correction(const Settings& s) {
 }
 
 // Turbulent and surface viscosity add to the laminar term only (the case reader refuses
-// them with artificial viscosity).
+// them with artificial viscosity in WCSPH; ISPH takes them beside it).
 template <class Kernel, DensityMode D>
 std::unique_ptr<Scheme> with_viscosity(const Settings& s) {
     if (s.viscosity.model == ViscosityModel::artificial) return with_correction<Kernel, D, ViscosityModel::artificial, false>(s);
@@ -68,7 +68,10 @@ std::unique_ptr<Scheme> isph_with_correction(const Settings& s) {
 
 template <class Kernel>
 std::unique_ptr<Scheme> isph_with_viscosity(const Settings& s) {
-    if (s.viscosity.model == ViscosityModel::artificial) return isph_with_correction<Kernel, ViscosityModel::artificial, false>(s);
+    if (s.viscosity.model == ViscosityModel::artificial) {
+        if (s.viscosity.variable()) return isph_with_correction<Kernel, ViscosityModel::artificial, true>(s);
+        return isph_with_correction<Kernel, ViscosityModel::artificial, false>(s);
+    }
     if (s.viscosity.variable()) return isph_with_correction<Kernel, ViscosityModel::laminar, true>(s);
     return isph_with_correction<Kernel, ViscosityModel::laminar, false>(s);
 }

@@ -136,6 +136,8 @@ TEST_CASE("features of later issues are refused as not implemented yet") {
         CAPTURE(o);
         CHECK(error_of({o}).find("not implemented yet") != std::string::npos);
     }
+    // ISPH takes turbulence and surface viscosity beside the artificial viscosity too.
+    CHECK(error_of({"method.scheme=isph", "viscosity.surface=true"}).empty());
     // Every correction, viscosity and wall treatment is carried into ISPH.
     for (const char* o : {"corrections.tensile=true", "corrections.kernel_gradient=true", "viscosity.turbulence=smagorinsky",
                           "boundary.treatment=repulsive", "boundary.treatment=mirror"}) {
