@@ -37,7 +37,10 @@ void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F
         cols.swap(block_col_[b]);
         values.swap(block_value_[b]);
         cols.clear(), values.clear();
-        std::vector<std::pair<int, double>>& entries = block_entries_[b];
+        // Thread-local while in use (swapped out of and back into the member), so that no
+        // two threads write vector headers that share a cache line.
+        std::vector<std::pair<int, double>> entries;
+        entries.swap(block_entries_[b]);
         const std::uint32_t first = w.grid.block_first_particle(b), last = w.grid.block_first_particle(b + 1);
         for (std::uint32_t i = first; i < last; ++i) {
             const int row = row_of_[i];
@@ -91,6 +94,7 @@ void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F
         }
         cols.swap(block_col_[b]);
         values.swap(block_value_[b]);
+        entries.swap(block_entries_[b]);
 #pragma omp barrier
 #pragma omp single
         {
