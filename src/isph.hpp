@@ -6,7 +6,7 @@
 // equations is rho0; the summation density (Eq. 13) finds the free surface (Eq. 24), feeds
 // the DI source term, and is what the result files hold as rho.
 //
-// Three measured departures from the bare scheme, all case-file options (DESIGN.md):
+// Two measured departures from the bare scheme, both case-file options (README):
 // - isph.surface_correction = true (default) applies the kernel gradient correction (Eq. 19)
 //   to the pressure gradient of free-surface particles (P_i = 0 there, so it is exact for a
 //   linear pressure). Without it their one-sided support holds them up with too little of
@@ -17,8 +17,9 @@
 //   solve, as MPS does (Koshizuka & Oka 1996). Without it the dry dam break diverges at
 //   t = 0.12 s: wall particles at the contact line, which the fluid slides away from,
 //   solve to about -600 Pa and pull fluid into the wall corner until it clumps.
-// - The viscosity of the paper's cases is artificial (Eq. 21, same c_s as WCSPH); with
-//   the laminar term alone the toe of the dry dam break goes through the floor at 0.045 s.
+// And a measured caution: the paper's cases use artificial viscosity (Eq. 21, the same c_s
+// as WCSPH); with the laminar term alone the toe of the dry dam break goes through the
+// floor at t = 0.045 s.
 #include <omp.h>
 
 #include <cmath>
@@ -42,8 +43,8 @@ namespace wisp {
 // Template axes, chosen once per run in scheme_dispatch.cpp: the kernel; the viscosity
 // model; variable_viscosity (Smagorinsky and / or surface viscosity: added to the laminar
 // nu, or with artificial viscosity a laminar term of their own beside it, as the paper's
-// Fig. 2b has); kernel_corrected (Eq. 19 in the pressure gradient, the divergence of the PPE and
-// the viscous term); tensile (Monaghan 2000 in the pressure gradient); repulsive_walls
+// Fig. 2b has); kernel_corrected (Eq. 19 in the pressure gradient, the divergence of the
+// PPE and the viscous term); tensile (Monaghan 2000 in the pressure gradient); repulsive_walls
 // (Eq. 25 as a body force in the prediction; the wall particles are massless, so they
 // have no density, take no part in the PPE (identity rows, P = 0) and add nothing to the
 // fluid's sums).
@@ -55,11 +56,12 @@ public:
         : kernel_(s.h()), rho0_(s.physics.rho0), beta_rho0_(s.method.surface_beta * s.physics.rho0), nu_(s.physics.nu),
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()), gx_(s.physics.gx),
           gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max),
-          di_relaxation_(s.isph.di_relaxation), density_invariant_(s.isph.variant == IsphVariant::di), clamp_negative_(s.isph.zero_negative_pressure),
-          surface_correction_(s.isph.surface_correction),
+          di_relaxation_(s.isph.di_relaxation), density_invariant_(s.isph.variant == IsphVariant::di),
+          clamp_negative_(s.isph.zero_negative_pressure), surface_correction_(s.isph.surface_correction),
           fail_on_no_converge_(s.isph.fail_on_no_converge),
           solver_(make_ppe_solver(s.isph.solver, s.isph.preconditioner, s.isph.tol, s.isph.max_iter)),
-          inv_W_dr0_(1.0 / kernel_.W(s.domain.dr0)), repulsive_D_(s.boundary.D), repulsive_rb2_(s.boundary.r_b * s.boundary.r_b) {}
+          inv_W_dr0_(1.0 / kernel_.W(s.domain.dr0)), repulsive_D_(s.boundary.D),
+          repulsive_rb2_(s.boundary.r_b * s.boundary.r_b) {}
 
     void prepare(World& w) override {
         // Positions do not change inside an ISPH step: the list needs no skin.
@@ -160,9 +162,10 @@ private:
                 const std::uint32_t j = nbr[k];
                 const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j], r2 = dx * dx + dz * dz;
                 const double dux = ps.ux[i] - ps.ux[j], duz = ps.uz[i] - ps.uz[j];
+                // r_ij . grad W of the laminar terms (unused, and so not computed, without them).
+                const double r_dot_gradW = kernel_corrected ? pair_F_[k] * corrected_dot(ps, i, dx, dz) : pair_F_[k] * r2;
                 if constexpr (viscosity_model == ViscosityModel::laminar) {
                     const double mu_j = rho0_ * (variable_viscosity ? nu_ + ps.nu_extra[j] : nu_);
-                    const double r_dot_gradW = kernel_corrected ? pair_F_[k] * corrected_dot(ps, i, dx, dz) : pair_F_[k] * r2;
                     const double v = pair::laminar_viscosity(ps.mass[j], mu_i, mu_j, rho0_, rho0_, r_dot_gradW, r2, eta2_);
                     ax += v * dux, az += v * duz;
                 } else {
@@ -170,7 +173,6 @@ private:
                                                                 dux * dx + duz * dz, r2, h2);
                     ax -= v * dx, az -= v * dz;
                     if constexpr (variable_viscosity) {
-                        const double r_dot_gradW = kernel_corrected ? pair_F_[k] * corrected_dot(ps, i, dx, dz) : pair_F_[k] * r2;
                         const double l = pair::laminar_viscosity(ps.mass[j], rho0_ * ps.nu_extra[i], rho0_ * ps.nu_extra[j],
                                                                  rho0_, rho0_, r_dot_gradW, r2, eta2_);
                         ax += l * dux, az += l * duz;

@@ -62,7 +62,6 @@ std::size_t World::fluid_outside() const {
 // Inside the outermost wall particles, or with mirror walls no more than dr0 / 2 past a
 // wall plane (further, and its image would be inside the fluid).
 bool World::inside_walls(std::uint32_t i) const {
-    // Mirror walls: within dr0 / 2 of a plane the particle is reflected back next step.
     const double slack = 0.5 * settings.domain.dr0;
     if (mirror_walls) return ps.x[i] > -slack && ps.x[i] < extent.tank_length + slack && ps.z[i] > -slack;
     return ps.x[i] > extent.xmin && ps.x[i] < extent.xmax && ps.z[i] > extent.zmin;
