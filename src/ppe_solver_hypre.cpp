@@ -79,6 +79,12 @@ SolveReport HypreBicgstab::solve(LinearSystem& system) {
         HYPRE_BoomerAMGSetMaxIter(amg, 1);   // one V-cycle per preconditioner application
         HYPRE_BoomerAMGSetTol(amg, 0.0);
         HYPRE_BoomerAMGSetPrintLevel(amg, 0);
+        // Aggressive coarsening on the first level: the set-up, redone every step since the
+        // matrix changes, is most of the solve. Measured on case A at dr0 = 0.0025: 10.0
+        // against 17.3 ms a step at tol 0.01 (1.2 against 1.0 iterations); at 1e-6, 15.7
+        // against 20.3 ms (5.3 against 2.9 iterations). PMIS coarsening, a larger strong
+        // threshold (0.5), a cap on interpolation weights or l1-Jacobi smoothing did not help.
+        HYPRE_BoomerAMGSetAggNumLevels(amg, 1);
         HYPRE_BiCGSTABSetPrecond(solver, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
                                  reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg);
     }
