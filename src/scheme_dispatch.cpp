@@ -1,13 +1,13 @@
 // The one dispatch point (STYLE.md): the kernel, density mode, viscosity model (and whether a
 // turbulent or surface viscosity adds to it), kernel correction, tensile correction and
 // wall treatment (WCSPH) named in the case file become template parameters of the scheme
-// here, once per run; ISPH has the same axes but the density mode.
-#include "errors.hpp"
+// here, once per run; ISPH has the same axes but the density mode. Mirror walls are no
+// axis: to the loops their images are dummy particles like any other (World makes them).
+#include "isph.hpp"
 #include "kernel_cubic.hpp"
 #include "kernel_wendland.hpp"
 #include "scheme.hpp"
 #include "wcsph.hpp"
-#include "isph.hpp"
 
 namespace wisp {
 
