@@ -2,7 +2,7 @@
 // 1 and with 2 threads ends with identical particles, bit for bit. The gather form
 // makes this hold: every particle sums its neighbours in the same order whatever
 // the thread count, and the only reductions that feed back (max speed, max
-// acceleration) are exact.
+// acceleration) are exact. The same holds for ISPH and for mirror walls.
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
@@ -50,4 +50,17 @@ TEST_CASE("200-step dam break: 1 and 2 threads give identical particles (continu
     double max_speed = 0;
     for (std::size_t i = 0; i < a.size(); ++i) max_speed = std::max(max_speed, std::hypot(a.ux[i], a.uz[i]));
     CHECK(max_speed > 0.05);
+}
+
+// ISPH: the assembly joins its blocks in row order and sorts each row's entries, and hypre
+// runs on one rank, so the pressure (and all that follows) is the same for any thread count.
+TEST_CASE("200-step ISPH dam break: 1 and 2 threads give identical particles (hypre Jacobi; Eigen; mirror walls)") {
+    for (const std::vector<std::string>& o : std::vector<std::vector<std::string>>{
+             {"domain.dr0=0.01", "method.scheme=isph"},
+             {"domain.dr0=0.01", "method.scheme=isph", "isph.solver=eigen-bicgstab", "isph.variant=di"},
+             {"domain.dr0=0.01", "method.scheme=isph", "boundary.treatment=mirror"},
+             {"domain.dr0=0.01", "boundary.treatment=mirror"}}) {
+        CAPTURE(o.size());
+        check_identical(run_steps(1, o), run_steps(2, o));
+    }
 }
