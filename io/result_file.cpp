@@ -166,6 +166,7 @@ void ResultFile::write_summary(const RunSummary& s) {
     h5::attr(g, "mirror_bounces", static_cast<std::int64_t>(s.mirror_bounces));
     h5::attr(g, "mean_dt", s.mean_dt);
     h5::attr(g, "ppe_iters_mean", s.ppe_iters_mean);
+    h5::attr(g, "ppe_unconverged", static_cast<std::int64_t>(s.ppe_unconverged));
     h5::attr(g, "neighbours", s.times.neighbours);
     h5::attr(g, "density", s.times.density);
     h5::attr(g, "forces", s.times.forces);

@@ -26,6 +26,7 @@ struct RunSummary {
     std::size_t fluid_outside = 0;   // fluid particles through the walls at the end (repulsive walls can leak)
     long mirror_bounces = 0;         // mirror walls: fluid particles reflected back into the tank
     double ppe_iters_mean = 0;
+    long ppe_unconverged = 0;        // ISPH solves that hit isph.max_iter (on_no_converge = "warn")
     PhaseTimes times;
 };
 

@@ -117,7 +117,12 @@ void print_result_info(const std::string& path, std::ostream& os) {
            << "phases (s):  neighbours " << number_attr(g, "neighbours") << ", density " << number_attr(g, "density")
            << ", forces " << number_attr(g, "forces") << ", integration " << number_attr(g, "integration")
            << ", output " << number_attr(g, "output") << ", ppe_assemble " << number_attr(g, "ppe_assemble")
-           << ", ppe_solve " << number_attr(g, "ppe_solve") << "\n";
+           << ", ppe_solve " << number_attr(g, "ppe_solve") << "\n"
+           << "walls:       fluid_outside " << number_attr(g, "fluid_outside") << ", mirror_bounces "
+           << number_attr(g, "mirror_bounces") << "\n";
+        if (number_attr(g, "ppe_iters_mean") > 0)
+            os << "PPE:         " << number_attr(g, "ppe_iters_mean") << " BiCGSTAB iterations a step, "
+               << number_attr(g, "ppe_unconverged") << " solves stopped at isph.max_iter\n";
         H5Gclose(g);
     } else {
         os << "summary:     none (the run is still going, or it was killed before it ended)\n";

@@ -78,6 +78,7 @@ RunSummary Simulation::summary(const std::string& status, double wall_s) const {
     s.mirror_bounces = world_.mirror_bounces;
     s.times = world_.times;
     s.ppe_iters_mean = world_.step ? static_cast<double>(ppe_iterations_) / world_.step : 0.0;
+    s.ppe_unconverged = ppe_unconverged_;
     return s;
 }
 
@@ -122,7 +123,9 @@ RunSummary Simulation::run(ResultFile* out, bool progress) {
             const double step_start = omp_get_wtime();
             const double target = std::min(next_frame * every, t_end);
             scheme_->advance(w, target - w.t);
-            ppe_iterations_ += scheme_->last_solve().iterations;
+            const SolveReport solve = scheme_->last_solve();
+            ppe_iterations_ += solve.iterations;
+            ppe_unconverged_ += solve.iterations > 0 && !solve.converged;
             if (w.t >= target - eps) w.t = target;   // output times are hit exactly
             scheme_->prepare(w);
             record(omp_get_wtime() - step_start, false);

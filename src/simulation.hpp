@@ -27,6 +27,7 @@ private:
     World world_;
     std::unique_ptr<Scheme> scheme_;
     long ppe_iterations_ = 0;   // summed over the steps, for ppe_iters_mean
+    long ppe_unconverged_ = 0;  // ISPH solves that stopped at isph.max_iter
 };
 
 }  // namespace wisp

@@ -55,6 +55,10 @@ expect 1 "PPE did not converge at step 1," -- run "$src/cases/hydrostatic.toml" 
     --set isph.tol=1e-12 --set isph.max_iter=2 --set isph.on_no_converge=fail --out ppe_failed.h5 --quiet
 grep -q "1 frames written before it are kept" err.txt || fail "failed ISPH run does not keep its first frame"
 expect 0 "summary:     failed: PPE did not converge" -- info ppe_failed.h5
+# With on_no_converge = "warn" the run goes on, and the result file counts the solves.
+expect 0 "warning: PPE did not converge" -- run "$src/cases/hydrostatic.toml" --set method.scheme=isph \
+    --set isph.max_iter=3 --set time.t_end=0.05 --out ppe_warned.h5 --quiet
+expect 0 "PPE: .* [1-9][0-9]* solves stopped at isph.max_iter" -- info ppe_warned.h5
 
 # Every case file is valid, with either scheme.
 for case in "$src"/cases/*.toml; do
