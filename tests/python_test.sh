@@ -25,4 +25,7 @@ PY
 /usr/bin/python3 "$src/perf/plot_result.py" "$dir/short.h5" --times 0 0.04 --outdir "$dir/png" > "$dir/list.txt"
 [ "$(grep -c png "$dir/list.txt")" -eq 4 ] || { echo "expected 4 PNGs:"; cat "$dir/list.txt"; exit 1; }
 for f in $(cat "$dir/list.txt"); do [ -s "$f" ] || { echo "empty $f"; exit 1; }; done
-echo "python: reader and plots ok"
+# The run-time-against-error study on its coarsest setting: one row per scheme.
+/usr/bin/python3 "$src/perf/study_front.py" --wisp "$wisp" --n 12 --schemes wcsph,isph-dv > "$dir/study.txt"
+[ "$(grep -c '^wcsph \|^isph-dv ' "$dir/study.txt")" -eq 2 ] || { echo "study rows missing:"; cat "$dir/study.txt"; exit 1; }
+echo "python: reader, plots and study ok"

@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""Run time against error: the dry dam break (cases/dambreak_dry.toml, Koshizuka & Oka
+geometry) by WCSPH and by ISPH (DV and DI) at several resolutions, each run's wall time
+against its surge-front error from Martin & Moyce (1952) Table 2 over 0.8 <= T <= 2.5.
+
+    /usr/bin/python3 perf/study_front.py [--wisp build/wisp] [--n 24,40,60] [--threads 2]
+                                         [--schemes wcsph,isph-dv,isph-di] [--keep DIR]
+
+--n lists the resolutions as particles across the column (dr0 = a / n, a = 0.146 m).
+Prints one row per run: scheme, n, dr0, fluid particles, steps, wall s, mean dt, the
+largest and the RMS relative front error, and each scheme's wall time against WCSPH's
+at the same n. Needs Debian's python3-h5py and python3-numpy.
+"""
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, "io", "python"))
+from wisp_reader import Result  # noqa: E402
+
+A = 0.146  # column width, m
+SCHEMES = {
+    "wcsph": [],
+    "isph-dv": ["method.scheme=isph", "isph.variant=dv"],
+    "isph-di": ["method.scheme=isph", "isph.variant=di"],
+}
+
+
+def martin_moyce():
+    path = os.path.join(ROOT, "cases", "reference", "martin_moyce_1952_n2_2_a2.25in_table2_front.csv")
+    rows = [line.strip().split(",") for line in open(path) if line[:1].isdigit()]
+    T, Z = np.array([[float(r[0]), float(r[1])] for r in rows]).T
+    keep = (T >= 0.8) & (T <= 2.5)
+    return T[keep], Z[keep]
+
+
+def run(wisp, n, scheme, threads, outdir):
+    out = os.path.join(outdir, f"dry_{scheme}_{n}.h5")
+    sets = [f"domain.dr0={A / n!r}", "time.t_end=0.22", "output.every=0"] + SCHEMES[scheme]
+    cmd = [wisp, "run", os.path.join(ROOT, "cases", "dambreak_dry.toml"), "--out", out, "--threads", str(threads), "--quiet"]
+    for s in sets:
+        cmd += ["--set", s]
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise SystemExit(f"study_front: {' '.join(cmd)} failed:\n{done.stderr}")
+    return Result(out)
+
+
+def front_errors(result, T_ref, Z_ref):
+    t, x = result.probes["front"]
+    T = t * np.sqrt(2 * 9.81 / A)
+    Z = np.interp(T_ref, T, x / A)
+    rel = (Z - Z_ref) / Z_ref
+    return np.abs(rel).max(), np.sqrt(np.mean(rel ** 2))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--wisp", default=os.path.join(ROOT, "build", "wisp"))
+    ap.add_argument("--n", default="24,40,60", help="particles across the column, comma-separated")
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--schemes", default="wcsph,isph-dv,isph-di")
+    ap.add_argument("--keep", help="keep the result files in this directory")
+    args = ap.parse_args()
+    schemes = args.schemes.split(",")
+    for s in schemes:
+        if s not in SCHEMES:
+            ap.error(f"unknown scheme {s!r}; expected some of {', '.join(SCHEMES)}")
+    T_ref, Z_ref = martin_moyce()
+    outdir = args.keep or tempfile.mkdtemp(prefix="wisp_study_")
+    os.makedirs(outdir, exist_ok=True)
+    print(f"# dry dam break to T = 2.5, front against Martin & Moyce Table 2 at {len(T_ref)} times, "
+          f"{args.threads} threads; wall s of the whole run")
+    print(f"{'scheme':8} {'n':>3} {'dr0':>9} {'fluid':>6} {'steps':>6} {'wall s':>8} {'mean dt':>9} "
+          f"{'max err':>8} {'rms err':>8} {'x WCSPH':>8}")
+    for n in [int(v) for v in args.n.split(",")]:
+        wcsph_wall = None
+        for scheme in schemes:
+            r = run(args.wisp, n, scheme, args.threads, outdir)
+            s = r.summary
+            worst, rms = front_errors(r, T_ref, Z_ref)
+            if scheme == "wcsph":
+                wcsph_wall = s["wall_s"]
+            speed = f"{wcsph_wall / s['wall_s']:8.2f}" if wcsph_wall else f"{'':8}"
+            print(f"{scheme:8} {n:3d} {A / n:9.5f} {int(s['particles']):6d} {int(s['steps']):6d} {s['wall_s']:8.2f} "
+                  f"{s['mean_dt']:9.3g} {100 * worst:7.1f}% {100 * rms:7.1f}% {speed}", flush=True)
+
+
+if __name__ == "__main__":
+    main()
