@@ -92,20 +92,16 @@ public:
         return *n->value<std::string>();
     }
 
-    // A named choice. `later` lists names that are part of the design but not built yet.
+    // A named choice.
     template <class Enum>
-    Enum choice(const std::string& key, Enum def, const std::vector<std::pair<std::string, Enum>>& names,
-                const std::vector<std::string>& later = {}) {
+    Enum choice(const std::string& key, Enum def, const std::vector<std::pair<std::string, Enum>>& names) {
         const toml::node* n = find(key);
         if (!n) { mark(key); return def; }
         const std::string v = string(key, "");
         for (const auto& [name, value] : names)
             if (name == v) return value;
-        for (const auto& name : later)
-            if (name == v) fail(key, "\"" + v + "\" is not implemented yet");
         std::string expected;
         for (const auto& [name, value] : names) expected += (expected.empty() ? "\"" : ", \"") + name + "\"";
-        for (const auto& name : later) expected += ", \"" + name + "\" (not implemented yet)";
         fail(key, "expected one of " + expected + ", got \"" + v + "\"");
     }
 
@@ -319,10 +315,6 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.viscosity.model = r.choice("viscosity.model", ViscosityModel::laminar,
                                  {{"laminar", ViscosityModel::laminar}, {"artificial", ViscosityModel::artificial}});
     s.viscosity.alpha = r.number_at_least("viscosity.alpha", s.viscosity.alpha, 0.0, false);
-    if (s.viscosity.variable() && s.viscosity.model == ViscosityModel::artificial && s.method.scheme == SchemeKind::wcsph)
-        r.fail(s.viscosity.smagorinsky ? "viscosity.turbulence" : "viscosity.surface",
-               "with viscosity.model = \"artificial\" in WCSPH is not implemented yet; it adds to the laminar term (Eq. 17)"
-               " (ISPH takes it beside the artificial viscosity)");
 
     s.boundary.treatment = r.choice("boundary.treatment", BoundaryTreatment::dummy,
                                     {{"dummy", BoundaryTreatment::dummy}, {"repulsive", BoundaryTreatment::repulsive},

@@ -32,11 +32,14 @@ std::unique_ptr<Scheme> with_correction(const Settings& s) {
     return with_tensile<Kernel, D, V, variable, false>(s);
 }
 
-// Turbulent and surface viscosity add to the laminar term only (the case reader refuses
-// them with artificial viscosity in WCSPH; ISPH takes them beside it).
+// Turbulent and surface viscosity add to the laminar nu, or with artificial viscosity
+// form a laminar term of their own beside it.
 template <class Kernel, DensityMode D>
 std::unique_ptr<Scheme> with_viscosity(const Settings& s) {
-    if (s.viscosity.model == ViscosityModel::artificial) return with_correction<Kernel, D, ViscosityModel::artificial, false>(s);
+    if (s.viscosity.model == ViscosityModel::artificial) {
+        if (s.viscosity.variable()) return with_correction<Kernel, D, ViscosityModel::artificial, true>(s);
+        return with_correction<Kernel, D, ViscosityModel::artificial, false>(s);
+    }
     if (s.viscosity.variable()) return with_correction<Kernel, D, ViscosityModel::laminar, true>(s);
     return with_correction<Kernel, D, ViscosityModel::laminar, false>(s);
 }

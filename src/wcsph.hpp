@@ -26,8 +26,6 @@ namespace wisp {
 template <class Kernel, DensityMode density_mode, ViscosityModel viscosity_model, bool kernel_corrected,
           bool variable_viscosity, bool tensile, bool repulsive_walls>
 class Wcsph final : public Scheme {
-    static_assert(!variable_viscosity || viscosity_model == ViscosityModel::laminar,
-                  "turbulent and surface viscosity add to the laminar term");
 public:
     explicit Wcsph(const Settings& s)
         : kernel_(s.h()), rho0_(s.physics.rho0), gamma_(s.wcsph.gamma), c_s_(s.sound_speed),
@@ -134,6 +132,7 @@ private:
             const double xi = ps.x[i], zi = ps.z[i], uxi = ps.ux[i], uzi = ps.uz[i];
             const double rhoi = ps.rho[i], pr2i = ps.p_rho2[i];
             const double mui = rhoi * (variable_viscosity ? nu_ + ps.nu_extra[i] : nu_);
+            const double mui_extra = variable_viscosity ? rhoi * ps.nu_extra[i] : 0.0;   // beside artificial viscosity
             // With the correction, grad W = F L_i r_ij: the direction (cx, cz) = L_i r_ij.
             const double l_xx = kernel_corrected ? ps.L_xx[i] : 1.0, l_xz = kernel_corrected ? ps.L_xz[i] : 0.0;
             const double l_zx = kernel_corrected ? ps.L_zx[i] : 0.0, l_zz = kernel_corrected ? ps.L_zz[i] : 1.0;
@@ -141,7 +140,7 @@ private:
             // As in the density pass: gather the neighbours into contiguous buffers, compute
             // every pair's terms in a loop that vectorises, then sum them in order.
             constexpr std::uint32_t chunk = neighbour_chunk;
-            double dx[chunk], dz[chunk], dux[chunk], duz[chunk], rhoj[chunk], pr2j[chunk], mj[chunk], nuj[chunk];
+            double dx[chunk], dz[chunk], dux[chunk], duz[chunk], rhoj[chunk], pr2j[chunk], mj[chunk], nuj[chunk], nuj_extra[chunk];
             double tx[chunk], tz[chunk], tr[chunk], is_wall[chunk];
             for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += chunk) {
                 const std::uint32_t count = std::min<std::uint32_t>(chunk, e - k0);
@@ -150,7 +149,7 @@ private:
                     dx[c] = xi - ps.x[j], dz[c] = zi - ps.z[j];
                     dux[c] = uxi - ps.ux[j], duz[c] = uzi - ps.uz[j];
                     rhoj[c] = ps.rho[j], pr2j[c] = ps.p_rho2[j], mj[c] = ps.mass[j];
-                    if constexpr (variable_viscosity) nuj[c] = nu_ + ps.nu_extra[j];
+                    if constexpr (variable_viscosity) nuj_extra[c] = ps.nu_extra[j], nuj[c] = nu_ + nuj_extra[c];
                     if constexpr (repulsive_walls) is_wall[c] = ps.kind[j] == wall ? 1.0 : 0.0;
                 }
                 const double* F = pair_F + k0;
@@ -175,6 +174,13 @@ private:
                         const double v = pair::artificial_viscosity(mj[c], alpha_cs_h_, rhoi, rhoj[c], F[c], u_dot_r, r2, h2);
                         fx -= v * cx;
                         fz -= v * cz;
+                        if constexpr (variable_viscosity) {   // turbulent / surface viscosity beside it
+                            const double r_dot_grad = F[c] * (dx[c] * cx + dz[c] * cz);
+                            const double l = pair::laminar_viscosity(mj[c], mui_extra, rhoj[c] * nuj_extra[c], rhoi, rhoj[c],
+                                                                     r_dot_grad, r2, eta2_);
+                            fx += l * dux[c];
+                            fz += l * duz[c];
+                        }
                     }
                     if constexpr (repulsive_walls) {
                         const double rep = is_wall[c] * pair::repulsive_wall(repulsive_D_, repulsive_rb2_, r2);

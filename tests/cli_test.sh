@@ -28,7 +28,6 @@ expect 2 "key 'domain.dr0'" -- run "$src/cases/dambreak_wet.toml" --set domain.d
 expect 2 "key 'method.h_factor'" -- run "$src/cases/dambreak_wet.toml" --set method.h_factor=0.5 --out bad.h5
 expect 2 "outside the tank" -- run "$src/cases/dambreak_wet.toml" --set "domain.fluid=[[0.0, 0.0, 2.0, 0.2]]" --out bad.h5
 expect 2 "expected one of" -- run "$src/cases/dambreak_wet.toml" --set method.scheme=pcisph --out bad.h5
-expect 2 "not implemented yet" -- run "$src/cases/dambreak_wet.toml" --set viscosity.surface=true --out bad.h5
 expect 2 "threads" -- run "$src/cases/dambreak_wet.toml" --threads zero --out bad.h5
 expect 2 "unknown option" -- run "$src/cases/dambreak_wet.toml" --fast
 [ -e bad.h5 ] && fail "a result file was written for bad input"

@@ -131,13 +131,14 @@ TEST_CASE("probes: bad kinds, positions and duplicates are refused") {
     CHECK(err("[[probes]]\nname = \"a\"\nkind = \"front\"\ncolour = 1\n").find("probes[0].colour") != std::string::npos);
 }
 
-TEST_CASE("features of later issues are refused as not implemented yet") {
-    for (const auto& o : std::vector<std::string>{"viscosity.surface=true", "viscosity.turbulence=smagorinsky"}) {
-        CAPTURE(o);
-        CHECK(error_of({o}).find("not implemented yet") != std::string::npos);
-    }
-    // ISPH takes turbulence and surface viscosity beside the artificial viscosity too.
-    CHECK(error_of({"method.scheme=isph", "viscosity.surface=true"}).empty());
+TEST_CASE("every option combines with either scheme; options of another choice are refused") {
+    // Turbulence and surface viscosity go beside artificial viscosity (case A has it) in both schemes.
+    for (const char* scheme : {"method.scheme=wcsph", "method.scheme=isph"})
+        for (const char* o : {"viscosity.surface=true", "viscosity.turbulence=smagorinsky"}) {
+            CAPTURE(scheme);
+            CAPTURE(o);
+            CHECK(error_of({scheme, o}).empty());
+        }
     // Every correction, viscosity and wall treatment is carried into ISPH.
     for (const char* o : {"corrections.tensile=true", "corrections.kernel_gradient=true", "viscosity.turbulence=smagorinsky",
                           "boundary.treatment=repulsive", "boundary.treatment=mirror"}) {
