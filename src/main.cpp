@@ -85,7 +85,7 @@ int run(const Args& a) {
     wisp::Settings s = wisp::load_case(a.target, a.overrides);
     if (!a.out.empty()) s.output.file = a.out;
     if (a.threads) omp_set_num_threads(a.threads);
-    wisp::Simulation sim(s);   // refuses what is not built yet before any file is written
+    wisp::Simulation sim(s);   // any refusal comes before a file is written
     for (const std::string& note : s.notes) std::fprintf(stderr, "wisp: note: %s\n", note.c_str());
     if (std::filesystem::exists(s.output.file))   // said even with --quiet: it is data being replaced
         std::fprintf(stderr, "wisp: replacing %s\n", s.output.file.c_str());
