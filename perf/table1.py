@@ -36,8 +36,10 @@ def run(wisp, dr0, scheme, t_end, threads, outdir):
            "--quiet", "--set", f"domain.dr0={dr0!r}", "--set", f"time.t_end={t_end!r}", "--set", "output.every=0",
            "--set", f"method.scheme={scheme}"]
     done = subprocess.run(cmd, capture_output=True, text=True)
-    if done.returncode != 0:
-        raise SystemExit(f"table1: {' '.join(cmd)} failed:\n{done.stderr}")
+    if done.returncode == 2:
+        raise SystemExit(f"table1: {' '.join(cmd)}:\n{done.stderr}")
+    if done.returncode != 0:   # the run failed: its summary says why and when; the table goes on
+        print(f"# {scheme} at dr0 = {dr0}: {done.stderr.strip().splitlines()[0]}", flush=True)
     return Result(out).summary
 
 
@@ -61,6 +63,9 @@ def main():
         paper = PAPER.get(dr0)
         p = (f"{paper[0]:6d}", f"{paper[1]:10d}", f"{paper[2]:7d}", f"{paper[2] / paper[1]:6.1f}", f"{paper[3]:8.2g}",
              f"{paper[4]:8.2g}") if paper else (f"{'':6}", f"{'':10}", f"{'':7}", f"{'':6}", f"{'':8}", f"{'':8}")
+        for name, r in (("ISPH", isph), ("WCSPH", wcsph)):
+            if r["status"] != "completed":
+                print(f"# {name} at dr0 = {dr0} stopped at t = {r['t']:.3g} s: its row times a shorter run")
         print(f"{dr0:7.4f} {int(isph['particles']):6d} {p[0]} | {isph['wall_s']:8.1f} {wcsph['wall_s']:8.1f} "
               f"{wcsph['wall_s'] / isph['wall_s']:6.1f} | {p[1]} {p[2]} {p[3]} | {isph['mean_dt']:9.3g} "
               f"{wcsph['mean_dt']:9.3g} | {p[4]} {p[5]}", flush=True)
