@@ -164,6 +164,7 @@ void ResultFile::write_summary(const RunSummary& s) {
     h5::attr(g, "boundary_particles", static_cast<std::int64_t>(s.boundary_particles));
     h5::attr(g, "fluid_outside", static_cast<std::int64_t>(s.fluid_outside));
     h5::attr(g, "mirror_bounces", static_cast<std::int64_t>(s.mirror_bounces));
+    h5::attr(g, "spilled", static_cast<std::int64_t>(s.spilled));
     h5::attr(g, "mean_dt", s.mean_dt);
     h5::attr(g, "ppe_iters_mean", s.ppe_iters_mean);
     h5::attr(g, "ppe_unconverged", static_cast<std::int64_t>(s.ppe_unconverged));

@@ -25,6 +25,7 @@ struct RunSummary {
     std::size_t particles = 0, boundary_particles = 0;
     std::size_t fluid_outside = 0;   // fluid particles through the walls at the end (repulsive walls can leak)
     long mirror_bounces = 0;         // mirror walls: fluid particles reflected back into the tank
+    long spilled = 0;                // fluid particles that went over a side wall's top
     double ppe_iters_mean = 0;
     long ppe_unconverged = 0;        // ISPH solves that hit isph.max_iter (on_no_converge = "warn")
     PhaseTimes times;

@@ -119,7 +119,7 @@ void print_result_info(const std::string& path, std::ostream& os) {
            << ", output " << number_attr(g, "output") << ", ppe_assemble " << number_attr(g, "ppe_assemble")
            << ", ppe_solve " << number_attr(g, "ppe_solve") << "\n"
            << "walls:       fluid_outside " << number_attr(g, "fluid_outside") << ", mirror_bounces "
-           << number_attr(g, "mirror_bounces") << "\n";
+           << number_attr(g, "mirror_bounces") << ", spilled " << number_attr(g, "spilled") << "\n";
         if (number_attr(g, "ppe_iters_mean") > 0)
             os << "PPE:         " << number_attr(g, "ppe_iters_mean") << " BiCGSTAB iterations a step, "
                << number_attr(g, "ppe_unconverged") << " solves stopped at isph.max_iter\n";

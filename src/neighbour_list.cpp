@@ -49,7 +49,7 @@ void NeighbourList::build(const ParticleStore& ps, const CellGrid& grid, double 
         local.clear();
         const std::uint32_t first = grid.block_first_particle(b), last = grid.block_first_particle(b + 1);
         for (std::uint32_t i = first; i < last; ++i) {
-            if (ps.kind[i] != dummy) gather_neighbours(ps, grid, i, radius2, local);
+            if (ps.kind[i] == fluid || ps.kind[i] == wall) gather_neighbours(ps, grid, i, radius2, local);
             offset_[i + 1] = static_cast<std::uint32_t>(local.size());
         }
         const std::size_t local_size = local.size();

@@ -10,8 +10,10 @@
 
 namespace wisp {
 
-enum Kind : std::uint8_t { fluid = 0, wall = 1, dummy = 2 };
-inline constexpr int kind_count = 3;
+// spilled: fluid that went over the top of a side wall and so left the tank; massless and
+// at rest from then on (World::spill_over_walls), it takes part in nothing.
+enum Kind : std::uint8_t { fluid = 0, wall = 1, dummy = 2, spilled = 3 };
+inline constexpr int kind_count = 4;
 
 struct ParticleStore {
     // State, reordered every step.

@@ -15,7 +15,7 @@ void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F
     const std::size_t n = ps.size();
     row_of_.resize(n);
     int rows = 0;
-    for (std::size_t i = 0; i < n; ++i) row_of_[i] = ps.kind[i] == dummy ? -1 : rows++;
+    for (std::size_t i = 0; i < n; ++i) row_of_[i] = ps.kind[i] == fluid || ps.kind[i] == wall ? rows++ : -1;
     system.row_start.resize(rows + 1);
     system.rhs.resize(rows);
     system.solution.resize(rows);
@@ -58,7 +58,7 @@ void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F
             const double uxi = moving ? ps.ux[i] : 0.0, uzi = moving ? ps.uz[i] : 0.0;
             for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
                 std::uint32_t j = nbr[k];
-                if (j == i) continue;
+                if (j == i || ps.kind[j] == spilled) continue;
                 const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j], r2 = dx * dx + dz * dz;
                 const double F = pair_F[k];
                 // Eq. 16: V_j (u*_j - u*_i) . grad W; wall and dummy particles hold u = 0,

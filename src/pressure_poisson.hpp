@@ -39,7 +39,7 @@ public:
     void scatter(World& w, const LinearSystem& system, bool zero_negative) const;
 
 private:
-    std::vector<int> row_of_;   // particle index -> row (-1: dummy)
+    std::vector<int> row_of_;   // particle index -> row (-1: dummy or spilled)
     std::vector<std::vector<int>> block_col_;
     std::vector<std::vector<double>> block_value_;
     std::vector<std::vector<std::pair<int, double>>> block_entries_;   // one row's entries, per block

@@ -76,6 +76,7 @@ RunSummary Simulation::summary(const std::string& status, double wall_s) const {
     s.boundary_particles = world_.ps.size() - world_.fluid_count;
     s.fluid_outside = world_.fluid_outside();
     s.mirror_bounces = world_.mirror_bounces;
+    s.spilled = world_.spilled_count;
     s.times = world_.times;
     s.ppe_iters_mean = world_.step ? static_cast<double>(ppe_iterations_) / world_.step : 0.0;
     s.ppe_unconverged = ppe_unconverged_;

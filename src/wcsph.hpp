@@ -69,7 +69,7 @@ public:
                     ps.uz[i] += 0.5 * dt * ps.az[i];
                 }
                 if constexpr (density_mode == DensityMode::continuity)
-                    if (ps.kind[i] != dummy) ps.rho_n[i] = ps.rho[i], ps.rho[i] += 0.5 * dt * ps.drho[i];
+                    if (ps.kind[i] == fluid || ps.kind[i] == wall) ps.rho_n[i] = ps.rho[i], ps.rho[i] += 0.5 * dt * ps.drho[i];
             }
         });
         w.refresh_images();
@@ -90,7 +90,7 @@ public:
                     ps.z[i] = ps.z_n[i] + 0.5 * dt * (ps.uz_n[i] + ps.uz[i]);
                 }
                 if constexpr (density_mode == DensityMode::continuity)
-                    if (ps.kind[i] != dummy) ps.rho[i] = ps.rho_n[i] + dt * ps.drho[i];
+                    if (ps.kind[i] == fluid || ps.kind[i] == wall) ps.rho[i] = ps.rho_n[i] + dt * ps.drho[i];
             }
         });
         w.end_step(dt, repulsive_walls);

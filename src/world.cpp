@@ -35,6 +35,17 @@ void World::sort() {
     times.neighbours += omp_get_wtime() - t0;
 }
 
+void World::spill_over_walls() {
+    const double top = extent.tank_height, length = extent.tank_length;
+    for (std::size_t i = 0; i < ps.size(); ++i) {   // serial: cheap beside a step, and rarely true
+        if (ps.kind[i] != fluid || ps.z[i] <= top || (ps.x[i] >= 0.0 && ps.x[i] <= length)) continue;
+        ps.kind[i] = spilled;
+        ps.mass[i] = 0.0;
+        ps.ux[i] = ps.uz[i] = ps.p[i] = 0.0;
+        ++spilled_count;
+    }
+}
+
 void World::refresh_images() {
     if (mirror_walls) refresh_mirror_images(*this);
 }

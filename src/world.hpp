@@ -42,6 +42,7 @@ struct World {
     std::size_t persistent_count = 0;
     bool mirror_walls = false;
     long mirror_bounces = 0;   // fluid particles reflected back across a mirror wall
+    long spilled_count = 0;    // fluid particles that went over a side wall's top
     // No particle of a gravity-driven flow in this tank can be this fast: ten times the
     // speed of a free fall from the tank's top (infinite without gravity).
     double speed_limit = 0.0;
@@ -58,13 +59,19 @@ struct World {
     // With mirror walls: puts the images back in step with their fluid particles, after a
     // scheme has moved the fluid inside a step. Otherwise nothing.
     void refresh_images();
-    // Moves the clock by one step of dt, then checks the particles (check_health).
+    // Moves the clock by one step of dt, then takes out the fluid that went over a wall
+    // (spill_over_walls) and checks the rest (check_health).
     void end_step(double dt, bool walls_may_leak) {
         t += dt;
         ++step;
         last_dt = dt;
+        spill_over_walls();
         check_health(walls_may_leak);
     }
+
+    // A fluid particle above the tank's top and beyond a side wall has left the tank: it
+    // becomes `spilled` (massless, at rest, counted in spilled_count) and the run goes on.
+    void spill_over_walls();
 
     // Throws RunFailure naming the step, time and particle if a fluid particle holds a
     // non-finite value, is faster than speed_limit or, unless walls may leak (repulsive

@@ -102,3 +102,32 @@ TEST_CASE_TEMPLATE("hydrostatic tank, ISPH, 1 s: pressure profile, containment, 
     CHECK(p.outside == 0);
     CHECK(std::fabs(fluid_mass(ps) - mass0) <= 1e-12 * mass0);
 }
+
+// Water thrown over a side wall leaves the tank: a blob of 4 particles above the tank
+// at its left wall, launched up and to the left, crosses x = 0 above the wall's top. It
+// becomes "spilled" (massless, at rest) and the run goes on, in both schemes.
+TEST_CASE("fluid thrown over a side wall is spilled and counted, and the run goes on") {
+    for (const bool isph : {false, true}) {
+        CAPTURE(isph);
+        Simulation sim(test::load("hydrostatic.toml", {isph ? "method.scheme=isph" : "method.scheme=wcsph",
+                                                       "domain.fluid=[[0.0, 0.0, 0.4, 0.2], [0.02, 0.3, 0.02, 0.02]]",
+                                                       "domain.initial_pressure=zero", "method.density=summation",
+                                                       "time.t_end=0.3"}));
+        ParticleStore& ps = sim.world().ps;
+        std::vector<std::uint32_t> blob;
+        for (std::size_t i = 0; i < ps.size(); ++i)
+            if (ps.kind[i] == fluid && ps.z[i] > 0.25) blob.push_back(ps.id[i]), ps.ux[i] = -0.5, ps.uz[i] = 2.5;
+        REQUIRE(blob.size() == 4);
+        const RunSummary r = sim.run(nullptr, false);
+        CHECK(r.status == "completed");
+        CHECK(r.t == 0.3);
+        CHECK(r.spilled == 4);
+        CHECK(r.fluid_outside == 0);
+        for (const std::uint32_t id : blob) {
+            const std::uint32_t i = ps.index_of_id[id];
+            CHECK(ps.kind[i] == spilled);
+            CHECK(ps.mass[i] == 0.0);
+            CHECK(ps.x[i] < 0.0);
+        }
+    }
+}

@@ -13,7 +13,7 @@ Needs Debian's python3-h5py and python3-numpy.
 import h5py
 import numpy as np
 
-FLUID, WALL, DUMMY = 0, 1, 2
+FLUID, WALL, DUMMY, SPILLED = 0, 1, 2, 3   # SPILLED: went over a side wall top, out of the run
 
 
 class Result:
