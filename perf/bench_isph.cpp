@@ -26,10 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "case_file.hpp"
-#include "probes.hpp"
-#include "result_file.hpp"
-#include "simulation.hpp"
+#include "bench_measure.hpp"
 
 #ifndef WISP_SOURCE_DIR
 #define WISP_SOURCE_DIR "."
@@ -38,40 +35,6 @@
 using namespace wisp;
 
 namespace {
-
-struct Measurement {
-    PhaseTimes times;
-    double seconds = 0, iterations = 0;
-    long steps = 0;
-};
-
-Measurement measure(const Settings& s, long steps, const std::string& out_path) {
-    Simulation sim(s);
-    World& w = sim.world();
-    std::vector<double> probe_values;
-    sim.scheme().prepare(w);
-    sim.scheme().advance(w, 1.0);   // warm: buffers sized, particles sorted
-    sim.scheme().prepare(w);
-    w.times = PhaseTimes{};
-    ResultFile out(out_path, w, s.method.scheme == SchemeKind::isph ? "isph" : "wcsph", settings_to_toml(s));
-    Measurement m;
-    const double start = omp_get_wtime();
-    for (long n = 0; n < steps; ++n) {
-        sim.scheme().advance(w, 1.0);
-        m.iterations += sim.scheme().last_solve().iterations;
-        sim.scheme().prepare(w);
-        const double t0 = omp_get_wtime();
-        evaluate_probes(w, probe_values);
-        out.add_probes(w.t, probe_values);
-        if (n == steps - 1) out.write_frame(w);
-        w.times.output += omp_get_wtime() - t0;
-    }
-    m.seconds = omp_get_wtime() - start;
-    m.times = w.times;
-    m.steps = steps;
-    m.iterations /= steps;
-    return m;
-}
 
 std::vector<std::string> split(const std::string& text) {
     std::vector<std::string> out;
@@ -141,7 +104,7 @@ int main(int argc, char** argv) {
             overrides.insert(overrides.end(), v.overrides.begin(), v.overrides.end());
             const Settings s = load_case(case_file, overrides);
             const bool isph = s.method.scheme == SchemeKind::isph;
-            const Measurement m = measure(s, steps_for(dr0), out_path);
+            const bench::Measurement m = bench::measure(s, steps_for(dr0), out_path);
             const PhaseTimes& t = m.times;
             const double ms = 1e3 / m.steps, step_ms = m.seconds * ms;
             const double dt = isph ? dt_summary.mean_dt * dr0 / dr0_ref : s.time.courant * s.h() / s.sound_speed;
@@ -149,7 +112,7 @@ int main(int argc, char** argv) {
             if (!isph) wcsph_per_sim_s = per_sim_s;
             std::printf("%-8s %-22s %5ld | %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f %8.2f | %6.1f | %9.3g %10.4g %8.2f\n",
                         dr0_text.c_str(), v.name, m.steps, t.neighbours * ms, (t.density + t.forces) * ms, t.ppe_assemble * ms,
-                        t.ppe_solve * ms, t.integration * ms, t.output * ms, step_ms, m.iterations, dt, per_sim_s,
+                        t.ppe_solve * ms, t.integration * ms, t.output * ms, step_ms, m.ppe_iterations, dt, per_sim_s,
                         wcsph_per_sim_s / per_sim_s);
             std::fflush(stdout);
         }

@@ -25,10 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "case_file.hpp"
-#include "probes.hpp"
-#include "result_file.hpp"
-#include "simulation.hpp"
+#include "bench_measure.hpp"
 
 #ifndef WISP_SOURCE_DIR
 #define WISP_SOURCE_DIR "."
@@ -59,46 +56,6 @@ std::size_t force_interactions(const World& w) {
         }
     }
     return pairs;
-}
-
-struct Measurement {
-    PhaseTimes times;
-    double seconds = 0;
-    long steps = 0;
-    std::size_t fluid = 0, all = 0, pairs = 0;
-    double ppe_iterations = 0;   // mean per step (ISPH)
-};
-
-// Runs `steps` steps of the case after one warm-up step, with output as a run does it:
-// probes every step, and one frame at the end.
-Measurement measure(const Settings& s, long steps, const std::string& out_path) {
-    Simulation sim(s);
-    World& w = sim.world();
-    std::vector<double> probe_values;
-    sim.scheme().prepare(w);
-    sim.scheme().advance(w, 1.0);   // warm: buffers sized, particles sorted
-    sim.scheme().prepare(w);
-    Measurement m;
-    m.pairs = force_interactions(w);
-    w.times = PhaseTimes{};
-    ResultFile out(out_path, w, s.method.scheme == SchemeKind::isph ? "isph" : "wcsph", settings_to_toml(s));
-    const double start = omp_get_wtime();
-    for (long n = 0; n < steps; ++n) {
-        sim.scheme().advance(w, 1.0);
-        m.ppe_iterations += sim.scheme().last_solve().iterations / static_cast<double>(steps);
-        sim.scheme().prepare(w);
-        const double t0 = omp_get_wtime();
-        evaluate_probes(w, probe_values);
-        out.add_probes(w.t, probe_values);
-        if (n == steps - 1) out.write_frame(w);
-        w.times.output += omp_get_wtime() - t0;
-    }
-    m.seconds = omp_get_wtime() - start;
-    m.times = w.times;
-    m.steps = steps;
-    m.fluid = w.fluid_count;
-    m.all = w.ps.size();
-    return m;
 }
 
 std::string set_dr0(double dr0) {
@@ -135,7 +92,7 @@ void option_costs(const std::string& case_file, double dr0, int threads, long st
         std::vector<std::string> overrides = {set_dr0(dr0)};
         if (isph) overrides.push_back("method.scheme=isph");
         overrides.insert(overrides.end(), assignments.begin(), assignments.end());
-        const Measurement m = measure(load_case(case_file, overrides), steps, out_path);
+        const bench::Measurement m = bench::measure(load_case(case_file, overrides), steps, out_path);
         const double ms = 1e3 / m.steps;
         const double step = m.seconds * ms;
         if (base == 0) base = step;
@@ -187,7 +144,8 @@ int main(int argc, char** argv) {
         for (double dr0 : resolutions) {
             for (double threads : thread_counts) {
                 omp_set_num_threads(static_cast<int>(threads));
-                const Measurement m = measure(load_case(case_file, {set_dr0(dr0)}), steps_for(dr0), out_path);
+                const bench::Measurement m = bench::measure(load_case(case_file, {set_dr0(dr0)}), steps_for(dr0), out_path,
+                                                            [](const World& w, bench::Measurement& mm) { mm.pairs = force_interactions(w); });
                 const PhaseTimes& t = m.times;
                 const double ms = 1e3 / m.steps;
                 const double per_step = m.seconds / m.steps;
