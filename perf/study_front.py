@@ -13,9 +13,7 @@ at the same n. Needs Debian's python3-h5py and python3-numpy.
 """
 import argparse
 import os
-import subprocess
 import sys
-import tempfile
 
 import numpy as np
 
@@ -23,6 +21,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "io", "python"))
 from wisp_reader import Result  # noqa: E402
+from wisp_runs import add_common_arguments, output_dir, run_case  # noqa: E402
 
 A = 0.146  # column width, m
 SCHEMES = {
@@ -43,10 +42,7 @@ def martin_moyce():
 def run(wisp, n, scheme, threads, outdir):
     out = os.path.join(outdir, f"dry_{scheme}_{n}.h5")
     sets = [f"domain.dr0={A / n!r}", "time.t_end=0.22", "output.every=0"] + SCHEMES[scheme]
-    cmd = [wisp, "run", os.path.join(ROOT, "cases", "dambreak_dry.toml"), "--out", out, "--threads", str(threads), "--quiet"]
-    for s in sets:
-        cmd += ["--set", s]
-    done = subprocess.run(cmd, capture_output=True, text=True)
+    cmd, done = run_case(wisp, "dambreak_dry.toml", out, sets, threads)
     if done.returncode != 0:
         raise SystemExit(f"study_front: {' '.join(cmd)} failed:\n{done.stderr}")
     return Result(out)
@@ -62,19 +58,16 @@ def front_errors(result, T_ref, Z_ref):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--wisp", default=os.path.join(ROOT, "build", "wisp"))
+    add_common_arguments(ap)
     ap.add_argument("--n", default="24,40,60", help="particles across the column, comma-separated")
-    ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--schemes", default="wcsph,isph-dv,isph-di")
-    ap.add_argument("--keep", help="keep the result files in this directory")
     args = ap.parse_args()
     schemes = args.schemes.split(",")
     for s in schemes:
         if s not in SCHEMES:
             ap.error(f"unknown scheme {s!r}; expected some of {', '.join(SCHEMES)}")
     T_ref, Z_ref = martin_moyce()
-    outdir = args.keep or tempfile.mkdtemp(prefix="wisp_study_")
-    os.makedirs(outdir, exist_ok=True)
+    outdir = output_dir(args, "wisp_study_")
     print(f"# dry dam break to T = 2.5, front against Martin & Moyce Table 2 at {len(T_ref)} times, "
           f"{args.threads} threads; wall s of the whole run")
     print(f"{'scheme':8} {'n':>3} {'dr0':>9} {'fluid':>6} {'steps':>6} {'wall s':>8} {'mean dt':>9} "

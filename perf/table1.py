@@ -11,14 +11,13 @@ not comparable, its mean dt still is). Needs Debian's python3-h5py and python3-n
 """
 import argparse
 import os
-import subprocess
 import sys
-import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "io", "python"))
 from wisp_reader import Result  # noqa: E402
+from wisp_runs import add_common_arguments, output_dir, run_case  # noqa: E402
 
 # dr0: (particles, ISPH s, WCSPH s, ISPH mean dt, WCSPH mean dt), METHOD.md section 10.
 PAPER = {
@@ -32,10 +31,8 @@ PAPER = {
 
 def run(wisp, dr0, scheme, t_end, threads, outdir):
     out = os.path.join(outdir, f"table1_{scheme}_{dr0}.h5")
-    cmd = [wisp, "run", os.path.join(ROOT, "cases", "dambreak_wet.toml"), "--out", out, "--threads", str(threads),
-           "--quiet", "--set", f"domain.dr0={dr0!r}", "--set", f"time.t_end={t_end!r}", "--set", "output.every=0",
-           "--set", f"method.scheme={scheme}"]
-    done = subprocess.run(cmd, capture_output=True, text=True)
+    sets = [f"domain.dr0={dr0!r}", f"time.t_end={t_end!r}", "output.every=0", f"method.scheme={scheme}"]
+    cmd, done = run_case(wisp, "dambreak_wet.toml", out, sets, threads)
     if done.returncode == 2:
         raise SystemExit(f"table1: {' '.join(cmd)}:\n{done.stderr}")
     if done.returncode != 0:   # the run failed: its summary says why and when; the table goes on
@@ -45,14 +42,11 @@ def run(wisp, dr0, scheme, t_end, threads, outdir):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--wisp", default=os.path.join(ROOT, "build", "wisp"))
+    add_common_arguments(ap)
     ap.add_argument("--t-end", type=float, default=3.2)
-    ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--dr0", default="0.012,0.01,0.0075,0.005,0.0025")
-    ap.add_argument("--keep", help="keep the result files in this directory")
     args = ap.parse_args()
-    outdir = args.keep or tempfile.mkdtemp(prefix="wisp_table1_")
-    os.makedirs(outdir, exist_ok=True)
+    outdir = output_dir(args, "wisp_table1_")
     print(f"# case A, {args.t_end:g} s of flow, {args.threads} threads; wisp wall s and mean dt beside the paper's "
           f"(3.2 s on a Core2 Duo T7500)")
     print(f"{'dr0':>7} {'fluid':>6} {'paper':>6} | {'ISPH s':>8} {'WCSPH s':>8} {'ratio':>6} | "

@@ -1,0 +1,29 @@
+"""What the study scripts of perf/ share: their common options, their output folder, and
+one `wisp run` of a case with --set overrides."""
+import os
+import subprocess
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def add_common_arguments(ap):
+    """--wisp, --threads and --keep, the same in every study."""
+    ap.add_argument("--wisp", default=os.path.join(ROOT, "build", "wisp"))
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--keep", help="keep the result files in this directory")
+
+
+def output_dir(args, prefix):
+    """The --keep folder, or a fresh temporary one."""
+    outdir = args.keep or tempfile.mkdtemp(prefix=prefix)
+    os.makedirs(outdir, exist_ok=True)
+    return outdir
+
+
+def run_case(wisp, case, out, sets, threads):
+    """Runs cases/CASE with each of `sets` as --set, writing OUT; returns (command, finished process)."""
+    cmd = [wisp, "run", os.path.join(ROOT, "cases", case), "--out", out, "--threads", str(threads), "--quiet"]
+    for s in sets:
+        cmd += ["--set", s]
+    return cmd, subprocess.run(cmd, capture_output=True, text=True)
