@@ -6,6 +6,7 @@
 //   nu_sart = alpha_s dr0^2 (|u_i| / U_max) |div u_i|, U_max the largest fluid speed.
 // The velocity gradient is grad u_i = sum_j V_j (u_j - u_i) (x) grad_i W_ij, with the
 // corrected kernel gradient where the kernel correction is on.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -54,6 +55,13 @@ void compute_extra_viscosity(World& w, const std::vector<double>& pair_F) {
         ps.nu_extra[i] = nu;
     });
     for_each_particle(w.grid, dummy, dummy, [&](std::uint32_t i) { ps.nu_extra[i] = 0.0; });
+}
+
+// The largest turbulent + surface viscosity of the step (ps.nu_extra filled), for the
+// viscous limit of Eq. 23. An exact reduction: the same for any thread count.
+inline double max_extra_viscosity(const World& w) {
+    return reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); },
+                            [&](std::uint32_t i) { return w.ps.nu_extra[i]; });
 }
 
 }  // namespace wisp

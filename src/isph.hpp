@@ -254,8 +254,7 @@ private:
         if (fa > 0) dt = std::min(dt, std::sqrt(h / fa));
         double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
         if constexpr (variable_viscosity)
-            nu_max += reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); },
-                                       [&](std::uint32_t i) { return ps.nu_extra[i]; });
+            nu_max += max_extra_viscosity(w);
         if (nu_max > 0) dt = std::min(dt, h * h / nu_max);
         dt *= courant_;
         if (dt_max_ > 0) dt = std::min(dt, dt_max_);

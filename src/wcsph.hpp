@@ -223,8 +223,7 @@ private:
         // Artificial viscosity acts like nu = alpha c_s h / 8 in 2D (Monaghan 1992).
         double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
         if constexpr (variable_viscosity)
-            nu_max += reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); },
-                                       [&](std::uint32_t i) { return ps.nu_extra[i]; });
+            nu_max += max_extra_viscosity(w);
         double dt = h / c_s_;
         if (a_max > 0) dt = std::min(dt, std::sqrt(h / a_max));
         if (nu_max > 0) dt = std::min(dt, h * h / nu_max);

@@ -22,28 +22,6 @@ double fluid_mass(const ParticleStore& ps) {
         if (ps.kind[i] == fluid) m += ps.mass[i];
     return m;
 }
-
-
-struct Profile {
-    double rms = 0;               // RMS of P - rho0 g (H - z) below H - 3 dr0, over rho0 g H
-    std::size_t count = 0, outside = 0;
-};
-
-Profile hydrostatic_profile(const ParticleStore& ps, const Settings& s) {
-    const double H = 0.3, dr0 = s.domain.dr0, g = 9.81, rho0 = s.physics.rho0;
-    Profile r;
-    double sum2 = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-        if (ps.kind[i] != fluid) continue;
-        r.outside += !(ps.x[i] > 0.0 && ps.x[i] < 0.4 && ps.z[i] > 0.0);
-        if (ps.z[i] > H - 3.0 * dr0) continue;
-        const double err = ps.p[i] - rho0 * g * (H - ps.z[i]);
-        sum2 += err * err;
-        ++r.count;
-    }
-    r.rms = std::sqrt(sum2 / r.count) / (rho0 * g * H);
-    return r;
-}
 }  // namespace
 
 TEST_CASE_TEMPLATE("hydrostatic tank, WCSPH, 1 s: pressure profile, containment, mass", Corrected,
@@ -55,7 +33,7 @@ TEST_CASE_TEMPLATE("hydrostatic tank, WCSPH, 1 s: pressure profile, containment,
     const RunSummary r = sim.run(nullptr, false);
     CHECK(r.t == 1.0);
 
-    const Profile p = hydrostatic_profile(ps, sim.world().settings);
+    const test::Profile p = test::hydrostatic_profile(ps, sim.world().settings);
     MESSAGE(std::string(Corrected::value ? "with" : "without") << " kernel correction: RMS pressure error / (rho0 g H) = " << p.rms << " over " << p.count << " particles");
     CHECK(p.count > 1000);
     CHECK(p.rms < 0.05);
@@ -74,7 +52,7 @@ TEST_CASE("hydrostatic tank with mirror walls, WCSPH and ISPH, 1 s: the bounds o
         const double mass0 = fluid_mass(ps);
         const RunSummary r = sim.run(nullptr, false);
         CHECK(r.t == 1.0);
-        const Profile p = hydrostatic_profile(ps, sim.world().settings);
+        const test::Profile p = test::hydrostatic_profile(ps, sim.world().settings);
         MESSAGE(std::string(isph ? "ISPH" : "WCSPH") << " with mirror walls: RMS pressure error / (rho0 g H) = " << p.rms
                                                      << ", " << r.mirror_bounces << " bounces, " << r.boundary_particles
                                                      << " images at the end");
@@ -94,7 +72,7 @@ TEST_CASE_TEMPLATE("hydrostatic tank, ISPH, 1 s: pressure profile, containment, 
     const double mass0 = fluid_mass(ps);
     const RunSummary r = sim.run(nullptr, false);
     CHECK(r.t == 1.0);
-    const Profile p = hydrostatic_profile(ps, sim.world().settings);
+    const test::Profile p = test::hydrostatic_profile(ps, sim.world().settings);
     MESSAGE(std::string(DensityInvariant::value ? "DI" : "DV") << ": RMS pressure error / (rho0 g H) = " << p.rms << " over " << p.count
                                                     << " particles, " << r.steps << " steps, " << r.ppe_iters_mean << " PPE iterations a step");
     CHECK(p.count > 3000);

@@ -22,19 +22,6 @@
 
 using namespace wisp;
 
-namespace {
-double hydrostatic_rms(const ParticleStore& ps, double H, double dr0, std::size_t& count) {
-    double sum2 = 0;
-    count = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-        if (ps.kind[i] != fluid || ps.z[i] > H - 3.0 * dr0) continue;
-        const double err = ps.p[i] - 1000.0 * 9.81 * (H - ps.z[i]);
-        sum2 += err * err;
-        ++count;
-    }
-    return std::sqrt(sum2 / count) / (1000.0 * 9.81 * H);
-}
-}  // namespace
 
 // The Dirichlet problem on a lattice of spacing 1 / n: fluid rows at ((i + 1/2) dr0, (k +
 // 1/2) dr0), i, k < n, inside walls at x = -dr0 / 2, x = 1 + dr0 / 2 and z = -dr0 / 2. The
@@ -157,11 +144,10 @@ TEST_CASE_TEMPLATE("ISPH projections of still water give the hydrostatic pressur
     CHECK(r.converged);
     CHECK(r.residual <= 1e-8);
     CHECK(r.iterations > 0);
-    std::size_t count = 0;
-    const double rms = hydrostatic_rms(w.ps, 0.3, s.domain.dr0, count);
-    MESSAGE("RMS pressure error / (rho0 g H) = " << rms << " over " << count << " particles");
-    CHECK(count > 1000);
-    CHECK(rms < 0.01);
+    const test::Profile p = test::hydrostatic_profile(w.ps, s);
+    MESSAGE("RMS pressure error / (rho0 g H) = " << p.rms << " over " << p.count << " particles");
+    CHECK(p.count > 1000);
+    CHECK(p.rms < 0.01);
     // Surface particles hold P = 0 exactly; dummies hold their wall particle's pressure.
     for (std::size_t i = 0; i < w.ps.size(); ++i) {
         if (w.ps.surface[i] && w.ps.kind[i] != dummy) CHECK(w.ps.p[i] == 0.0);

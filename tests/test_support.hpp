@@ -1,5 +1,6 @@
 #pragma once
 // Shared helpers of the tests: lattices, and cases loaded from the project's cases/.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,30 @@ inline void perturb_and_prepare(World& w, std::vector<double>& pair_F) {
     });
     copy_to_dummies(w);
     compute_kernel_correction(w, pair_F);
+}
+
+// Still water of the hydrostatic case (0.3 m deep in a 0.4 m tank): the RMS of
+// P - rho0 g (H - z) more than 3 dr0 below the surface, over rho0 g H, and the fluid
+// particles outside the tank.
+struct Profile {
+    double rms = 0;               // RMS of P - rho0 g (H - z) below H - 3 dr0, over rho0 g H
+    std::size_t count = 0, outside = 0;
+};
+
+inline Profile hydrostatic_profile(const ParticleStore& ps, const Settings& s) {
+    const double H = 0.3, dr0 = s.domain.dr0, g = 9.81, rho0 = s.physics.rho0;
+    Profile r;
+    double sum2 = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != fluid) continue;
+        r.outside += !(ps.x[i] > 0.0 && ps.x[i] < 0.4 && ps.z[i] > 0.0);
+        if (ps.z[i] > H - 3.0 * dr0) continue;
+        const double err = ps.p[i] - rho0 * g * (H - ps.z[i]);
+        sum2 += err * err;
+        ++r.count;
+    }
+    r.rms = std::sqrt(sum2 / r.count) / (rho0 * g * H);
+    return r;
 }
 
 }  // namespace wisp::test
