@@ -338,8 +338,8 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.wcsph.gamma = r.number_at_least("wcsph.gamma", s.wcsph.gamma, 1.0, false);
 
     if (s.method.scheme != SchemeKind::isph)
-        for (const char* key : {"isph.variant", "isph.di_relaxation", "isph.negative_pressure", "isph.surface_correction", "isph.solver", "isph.preconditioner", "isph.tol",
-                                "isph.max_iter", "isph.on_no_converge"})
+        for (const char* key : {"isph.variant", "isph.di_relaxation", "isph.negative_pressure", "isph.surface_correction",
+                                "isph.solver", "isph.preconditioner", "isph.tol", "isph.max_iter", "isph.on_no_converge"})
             if (r.has(key)) r.fail(key, "applies to method.scheme = \"isph\" only");
     s.isph.variant = r.choice("isph.variant", IsphVariant::dv, {{"dv", IsphVariant::dv}, {"di", IsphVariant::di}});
     s.isph.di_relaxation = r.number_at_least("isph.di_relaxation", s.isph.di_relaxation, 0.0, true);
