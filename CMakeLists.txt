@@ -29,6 +29,8 @@ add_library(wisp_core STATIC
   src/world.cpp
   src/mirror_walls.cpp
   src/scheme_dispatch.cpp
+  src/dispatch_wcsph_cubic.cpp
+  src/dispatch_wcsph_wendland.cpp
   src/simulation.cpp
   src/pressure_poisson.cpp
   src/ppe_solver_hypre.cpp

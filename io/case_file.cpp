@@ -241,6 +241,29 @@ void read_domain(KeyReader& r, const toml::table& root, Settings& s) {
     }
 }
 
+// wcsph.density_diffusion and wcsph.delta: a term of the continuity equation (Eq. 14),
+// so refused with density summation. ISPH has no density equation: as with method.density,
+// the setting is accepted (so that every case runs with either scheme) and said to have
+// no effect.
+void read_density_diffusion(KeyReader& r, Settings& s) {
+    s.wcsph.density_diffusion = r.choice("wcsph.density_diffusion", DensityDiffusionKind::none,
+                                         {{"none", DensityDiffusionKind::none}, {"molteni", DensityDiffusionKind::molteni},
+                                          {"antuono", DensityDiffusionKind::antuono},
+                                          {"fourtakas", DensityDiffusionKind::fourtakas}});
+    s.wcsph.delta = r.number_at_least("wcsph.delta", s.wcsph.delta, 0.0, true);
+    const bool on = s.wcsph.density_diffusion != DensityDiffusionKind::none;
+    if (!on && r.has("wcsph.delta")) r.fail("wcsph.delta", "applies only with wcsph.density_diffusion other than \"none\"");
+    if (!on) return;
+    if (s.method.scheme == SchemeKind::isph) {
+        s.notes.push_back(s.source_file + ": wcsph.density_diffusion is a term of WCSPH's continuity equation; ISPH has "
+                                          "no density equation, so it has no effect");
+        return;
+    }
+    if (s.method.density != DensityMode::continuity)
+        r.fail("wcsph.density_diffusion", "needs method.density = \"continuity\": it is a term of the continuity "
+                                          "equation (Eq. 14), and density summation has none");
+}
+
 void check_probe_positions(const KeyReader& r, const Settings& s) {
     for (std::size_t i = 0; i < s.probes.size(); ++i) {
         const ProbeSpec& p = s.probes[i];
@@ -324,6 +347,9 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     if (!mirror && r.has("boundary.slip")) r.fail("boundary.slip", "applies to boundary.treatment = \"mirror\" only");
     if (mirror && r.has("boundary.layers")) r.fail("boundary.layers", "mirror walls have no dummy layers");
     s.boundary.no_slip = r.choice("boundary.slip", false, {{"free", false}, {"no-slip", true}});
+    if (repulsive && r.has("boundary.dummy_pressure"))
+        r.fail("boundary.dummy_pressure", "repulsive walls have no dummy particles or images");
+    s.boundary.hydrostatic_dummies = r.choice("boundary.dummy_pressure", false, {{"copy", false}, {"hydrostatic", true}});
     if (!repulsive)
         for (const char* key : {"boundary.r_b", "boundary.D"})
             if (r.has(key)) r.fail(key, "applies to boundary.treatment = \"repulsive\" only");
@@ -336,6 +362,7 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.wcsph.c_factor = r.number_at_least("wcsph.c_factor", s.wcsph.c_factor, 0.0, true);
     s.wcsph.u_ref = r.number_at_least("wcsph.u_ref", s.wcsph.u_ref, 0.0, false);
     s.wcsph.gamma = r.number_at_least("wcsph.gamma", s.wcsph.gamma, 1.0, false);
+    read_density_diffusion(r, s);
 
     if (s.method.scheme != SchemeKind::isph)
         for (const char* key : {"isph.variant", "isph.di_relaxation", "isph.negative_pressure", "isph.surface_correction",
@@ -358,6 +385,12 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.isph.max_iter = r.integer("isph.max_iter", s.isph.max_iter, 1);
     s.isph.fail_on_no_converge = r.choice("isph.on_no_converge", false, {{"warn", false}, {"fail", true}});
     if (s.method.scheme == SchemeKind::isph) {
+        if (s.boundary.hydrostatic_dummies) {
+            s.boundary.hydrostatic_dummies = false;
+            s.notes.push_back(s.source_file + ": boundary.dummy_pressure = \"hydrostatic\" is a WCSPH setting; ISPH's wall "
+                                              "rows already carry the fluid's weight (src/pressure_poisson.hpp), so its "
+                                              "dummies copy their wall particle's pressure");
+        }
         // So that every case file runs with --set method.scheme=isph, the WCSPH density
         // setting is accepted and said to have no effect.
         if (s.method.density == DensityMode::continuity)
@@ -426,6 +459,14 @@ std::string str(const std::string& v) {
     }
     return out + "\"";
 }
+const char* density_diffusion_name(DensityDiffusionKind k) {
+    switch (k) {
+        case DensityDiffusionKind::molteni: return "molteni";
+        case DensityDiffusionKind::antuono: return "antuono";
+        case DensityDiffusionKind::fourtakas: return "fourtakas";
+        default: return "none";
+    }
+}
 }  // namespace
 
 std::string settings_to_toml(const Settings& s) {
@@ -454,11 +495,16 @@ std::string settings_to_toml(const Settings& s) {
     if (s.boundary.treatment == BoundaryTreatment::repulsive)
         os << "[boundary]\ntreatment = \"repulsive\"\nr_b = " << num(s.boundary.r_b) << "\nD = " << num(s.boundary.D) << "\n\n";
     else if (s.boundary.treatment == BoundaryTreatment::mirror)
-        os << "[boundary]\ntreatment = \"mirror\"\nslip = \"" << (s.boundary.no_slip ? "no-slip" : "free") << "\"\n\n";
+        os << "[boundary]\ntreatment = \"mirror\"\nslip = \"" << (s.boundary.no_slip ? "no-slip" : "free") << "\"\n";
     else
-        os << "[boundary]\ntreatment = \"dummy\"\nlayers = " << s.dummy_layers << "\n\n";
+        os << "[boundary]\ntreatment = \"dummy\"\nlayers = " << s.dummy_layers << "\n";
+    if (s.boundary.treatment != BoundaryTreatment::repulsive)
+        os << "dummy_pressure = \"" << (s.boundary.hydrostatic_dummies ? "hydrostatic" : "copy") << "\"\n\n";
     os << "[wcsph]\nc_s = " << num(s.sound_speed) << "\nc_factor = " << num(s.wcsph.c_factor) << "\nu_ref = "
-       << num(s.wcsph.u_ref) << "\ngamma = " << num(s.wcsph.gamma) << "\n\n";
+       << num(s.wcsph.u_ref) << "\ngamma = " << num(s.wcsph.gamma) << "\ndensity_diffusion = \""
+       << density_diffusion_name(s.wcsph.density_diffusion) << "\"\n"
+       << (s.wcsph.density_diffusion != DensityDiffusionKind::none ? "delta = " + num(s.wcsph.delta) + "\n" : std::string())
+       << "\n";
     if (s.method.scheme == SchemeKind::isph)
         os << "[isph]\nvariant = \"" << (s.isph.variant == IsphVariant::dv ? "dv" : "di") << "\"\n"
            << (s.isph.variant == IsphVariant::di ? "di_relaxation = " + num(s.isph.di_relaxation) + "\n" : std::string())

@@ -61,4 +61,19 @@ inline double artificial_viscosity(double m_j, double alpha_cs_h, double rho_i, 
     return m_j * pi_ij * F;
 }
 
+// Density diffusion (METHOD.md section 11): D rho_i/Dt += delta h c_s V_j psi_ij . grad_i W_ij.
+// psi_over_F is psi_ij . grad_i W_ij / F: -2 (rho_j - rho_i) for Molteni & Colagrossi, with
+// the hydrostatic part taken off the difference (Fourtakas) or (<grad rho>_i + <grad rho>_j)
+// . r_ij subtracted (Antuono). Returns V_j psi . grad W.
+inline double density_diffusion(double V_j, double F, double psi_over_F) { return V_j * psi_over_F * F; }
+
+// Fourtakas et al.'s hydrostatic density difference rho0 [(1 + x)^(1/gamma) - 1], x = rho0 g .
+// (r_j - r_i) / B, by its Taylor series to x^4 (no pow per pair). Within a kernel's reach
+// |x| <= 2 |g| h gamma / c_s^2, 0.07 h / H with the usual c_s = 10 sqrt(2 g H): the series'
+// relative error is below 1e-5 there.
+inline double hydrostatic_density_difference(double rho0, double inv_gamma, double x) {
+    const double a = inv_gamma;
+    return rho0 * a * x * (1.0 + (a - 1.0) / 2.0 * x * (1.0 + (a - 2.0) / 3.0 * x * (1.0 + (a - 3.0) / 4.0 * x)));
+}
+
 }  // namespace wisp::pair

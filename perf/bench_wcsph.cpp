@@ -81,7 +81,14 @@ void option_costs(const std::string& case_file, double dr0, int threads, long st
         variants.push_back({"isph.surface_correction=false", {"isph.surface_correction=false"}});
         variants.push_back({"isph.negative_pressure=keep", {"isph.negative_pressure=keep"}});
     } else {
-        variants.insert(variants.begin() + 3, {"method.density=continuity", {"method.density=continuity"}});
+        // Density diffusion is a term of the continuity equation: compare with that row.
+        const std::vector<std::pair<std::string, std::vector<std::string>>> continuity = {
+            {"method.density=continuity", {"method.density=continuity"}},
+            {"continuity + molteni", {"method.density=continuity", "wcsph.density_diffusion=molteni"}},
+            {"continuity + antuono", {"method.density=continuity", "wcsph.density_diffusion=antuono"}},
+            {"continuity + fourtakas", {"method.density=continuity", "wcsph.density_diffusion=fourtakas"}},
+        };
+        variants.insert(variants.begin() + 3, continuity.begin(), continuity.end());
     }
     variants.push_back({"case as it is (again)", {}});
     std::printf("# option costs (%s): %s, dr0 = %g, %d threads, %ld steps each\n", isph ? "ISPH" : "WCSPH", case_file.c_str(),

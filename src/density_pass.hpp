@@ -55,14 +55,15 @@ void summation_density(World& w, const Kernel& kernel, std::vector<double>& pair
     });
 }
 
-// Dummy particles copy density and pressure from their wall particle (METHOD.md section 9).
+// Dummy particles copy density and pressure from their wall particle (METHOD.md section 9),
+// the pressure plus the hydrostatic offset with boundary.dummy_pressure = "hydrostatic".
 inline void copy_to_dummies(World& w) {
     ParticleStore& ps = w.ps;
     for_each_particle(w.grid, dummy, dummy, [&](std::uint32_t i) {
         const std::uint32_t a = ps.index_of_id[ps.anchor[i]];
         ps.rho[i] = ps.rho[a];
-        ps.p[i] = ps.p[a];
-        ps.p_rho2[i] = ps.p_rho2[a];
+        ps.p[i] = ps.p[a] + w.dummy_offset(i, a);
+        ps.p_rho2[i] = ps.p[i] / (ps.rho[i] * ps.rho[i]);
     });
 }
 

@@ -84,8 +84,7 @@ public:
     double advance(World& w, double dt_cap) override {
         ParticleStore& ps = w.ps;
         double t0 = omp_get_wtime();
-        if constexpr (variable_viscosity) compute_extra_viscosity<kernel_corrected>(w, pair_F_);
-        predict_acceleration(w);
+        compute_rates(w);
         w.times.forces += omp_get_wtime() - t0;
 
         t0 = omp_get_wtime();
@@ -119,6 +118,11 @@ public:
     }
 
     SolveReport last_solve() const override { return report_; }
+
+    void compute_rates(World& w) override {
+        if constexpr (variable_viscosity) compute_extra_viscosity<kernel_corrected>(w, pair_F_);
+        predict_acceleration(w);
+    }
 
     // (grad P / rho)_i of fluid particle i at the current pressures (Eq. 15, with the
     // tensile term and kernel correction where on, and Eq. 19 on the free surface).

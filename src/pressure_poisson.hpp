@@ -12,6 +12,12 @@
 //   so its term goes to that particle's column; a wall particle's own dummies cancel
 //   out of its row (P_j = P_i), which is the homogeneous Neumann condition. A
 //   free-surface neighbour's column is dropped (P_j = 0 is known).
+// Wall rows carry the divergence of the fluid's u* moving into the resting wall, so they
+// already impose the projection's dP/dn = rho0 (u* - u_wall) . n / dt, gravity's part
+// included. A hydrostatic offset on the dummies (boundary.dummy_pressure = "hydrostatic",
+// Adami et al. 2012) would count the fluid's weight twice: measured on the still tank from
+// P = 0 (dr0 = 0.005, 2 s), 2.9 times the hydrostatic pressure at the floor against 0.98
+// with the copy. ISPH therefore keeps the copy (case_file.cpp says so).
 // Wall particles have u* = 0; their rows carry the divergence the fluid brings them.
 // With mirror walls there are no wall rows: the images are dummies anchored to fluid
 // particles, and fold into those particles' columns.

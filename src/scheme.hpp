@@ -16,6 +16,10 @@ public:
     virtual void prepare(World& w) = 0;
     // Advances by one dt no longer than dt_cap (so that output times are hit); returns dt.
     virtual double advance(World& w, double dt_cap) = 0;
+    // The rates at the current state, without stepping (after prepare()): WCSPH's force
+    // pass (ps.ax, ps.az and, with the continuity density, ps.drho); ISPH's predicted
+    // acceleration (gravity and the viscous terms). For tests and diagnostics.
+    virtual void compute_rates(World& w) = 0;
     // The pressure solve of the last step (ISPH); zeros for a scheme without one.
     virtual SolveReport last_solve() const { return {}; }
 };
@@ -30,5 +34,8 @@ inline double fit_to_output(double dt, double dt_cap) {
 
 // The one dispatch point (STYLE.md): case-file names become template parameters here.
 std::unique_ptr<Scheme> make_scheme(const Settings& s);
+// Its WCSPH half per kernel (wcsph_dispatch.hpp, instantiated in dispatch_wcsph_*.cpp).
+template <class Kernel>
+std::unique_ptr<Scheme> make_wcsph(const Settings& s);
 
 }  // namespace wisp

@@ -15,6 +15,8 @@ enum class BoundaryTreatment { dummy, repulsive, mirror };
 enum class ProbeKind { pressure, front, height };
 enum class Preconditioner { jacobi, boomeramg };
 enum class PpeBackendKind { hypre_bicgstab, eigen_bicgstab };
+// WCSPH density diffusion added to Eq. 14 (METHOD.md section 11).
+enum class DensityDiffusionKind { none, molteni, antuono, fourtakas };
 enum class IsphVariant { dv, di };   // source term: div(u*) / dt, or (rho0 - rho*) / (rho0 dt^2)
 
 struct Rect {
@@ -77,6 +79,7 @@ struct Settings {
         double r_b = 0.0;     // repulsive: range of Eq. 25, m; 0 = 1.2 dr0
         double D = 4.0e-4;    // repulsive: strength of Eq. 25, m^2/s^2
         bool no_slip = false; // mirror: slip = "no-slip" (images reverse both velocity components) or "free"
+        bool hydrostatic_dummies = false;   // dummy_pressure = "hydrostatic": p_d = p_w + rho0 g . (r_d - r_w); "copy": p_d = p_w
     } boundary;
 
     struct {
@@ -84,6 +87,8 @@ struct Settings {
         double c_factor = 10.0;
         double u_ref = 0.0;      // m/s; 0 = sqrt(2 g H), H the tallest fluid rectangle's top
         double gamma = 7.0;
+        DensityDiffusionKind density_diffusion = DensityDiffusionKind::none;   // continuity only
+        double delta = 0.1;      // the diffusion coefficient is delta h c_s
     } wcsph;
 
     struct {

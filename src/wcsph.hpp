@@ -5,8 +5,9 @@
 // the free surface (Eq. 24), fixed dummy-particle walls (section 9).
 // The kernel, density mode, viscosity model, kernel gradient correction (Eq. 19),
 // the turbulent / surface viscosity (section 1, Eq. 22), the tensile correction
-// (Monaghan 2000) and repulsive walls (Eq. 25) are template parameters, chosen once in scheme_dispatch.cpp, so a term that is off
-// costs nothing per pair.
+// (Monaghan 2000) and repulsive walls (Eq. 25) are template parameters, chosen once in
+// scheme_dispatch.cpp, so a term that is off costs nothing per pair; so is density diffusion
+// (continuity only, METHOD.md section 11, density_diffusion.hpp).
 #include <omp.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "errors.hpp"
+#include "density_diffusion.hpp"
 #include "density_pass.hpp"
 #include "effective_viscosity.hpp"
 #include "kernel_correction.hpp"
@@ -24,15 +26,20 @@
 namespace wisp {
 
 template <class Kernel, DensityMode density_mode, ViscosityModel viscosity_model, bool kernel_corrected,
-          bool variable_viscosity, bool tensile, bool repulsive_walls>
+          bool variable_viscosity, bool tensile, bool repulsive_walls,
+          DensityDiffusionKind diffusion = DensityDiffusionKind::none>
 class Wcsph final : public Scheme {
+    static_assert(diffusion == DensityDiffusionKind::none || density_mode == DensityMode::continuity,
+                  "density diffusion is a term of the continuity equation");
+    static constexpr bool diffusive = diffusion != DensityDiffusionKind::none;
+
 public:
     explicit Wcsph(const Settings& s)
         : kernel_(s.h()), rho0_(s.physics.rho0), gamma_(s.wcsph.gamma), c_s_(s.sound_speed),
           tait_b_(s.physics.rho0 * s.sound_speed * s.sound_speed / s.wcsph.gamma),
           beta_rho0_(s.method.surface_beta * s.physics.rho0), nu_(s.physics.nu),
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
-          gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max) {
+          gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max), diffusion_(s) {
         if (gamma_ == std::round(gamma_) && gamma_ <= 16) gamma_whole_ = static_cast<int>(gamma_);
         inv_W_dr0_ = 1.0 / kernel_.W(s.domain.dr0);
         repulsive_D_ = s.boundary.D;
@@ -98,6 +105,8 @@ public:
         return dt;
     }
 
+    void compute_rates(World& w) override { compute_forces(w); }
+
 private:
     // Density (Eq. 13 or the integrated one), free-surface flag (Eq. 24), pressure
     // (Eq. 4, P = 0 on the surface), then dummies copy their wall particle.
@@ -116,6 +125,7 @@ private:
         copy_to_dummies(w);
         if constexpr (kernel_corrected) compute_kernel_correction(w, pair_F_);
         if constexpr (variable_viscosity) compute_extra_viscosity<kernel_corrected>(w, pair_F_);
+        if constexpr (diffusion == DensityDiffusionKind::antuono) renormalised_density_gradient(w, pair_F_, grad_rho_x_, grad_rho_z_);
         w.times.density += omp_get_wtime() - t0;
     }
 
@@ -133,6 +143,10 @@ private:
             const double rhoi = ps.rho[i], pr2i = ps.p_rho2[i];
             const double mui = rhoi * (variable_viscosity ? nu_ + ps.nu_extra[i] : nu_);
             const double mui_extra = variable_viscosity ? rhoi * ps.nu_extra[i] : 0.0;   // beside artificial viscosity
+            // Density diffusion: into fluid particles only, from fluid neighbours only.
+            const double diffusion_i = diffusive && ps.kind[i] == fluid ? diffusion_.coefficient : 0.0;
+            const double grad_rho_xi = diffusion == DensityDiffusionKind::antuono ? grad_rho_x_[i] : 0.0;
+            const double grad_rho_zi = diffusion == DensityDiffusionKind::antuono ? grad_rho_z_[i] : 0.0;
             // With the correction, grad W = F L_i r_ij: the direction (cx, cz) = L_i r_ij.
             const double l_xx = kernel_corrected ? ps.L_xx[i] : 1.0, l_xz = kernel_corrected ? ps.L_xz[i] : 0.0;
             const double l_zx = kernel_corrected ? ps.L_zx[i] : 0.0, l_zz = kernel_corrected ? ps.L_zz[i] : 1.0;
@@ -141,7 +155,7 @@ private:
             // every pair's terms in a loop that vectorises, then sum them in order.
             constexpr std::uint32_t chunk = neighbour_chunk;
             double dx[chunk], dz[chunk], dux[chunk], duz[chunk], rhoj[chunk], pr2j[chunk], mj[chunk], nuj[chunk], nuj_extra[chunk];
-            double tx[chunk], tz[chunk], tr[chunk], is_wall[chunk];
+            double tx[chunk], tz[chunk], tr[chunk], is_wall[chunk], is_fluid[chunk], gjx[chunk], gjz[chunk];
             for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += chunk) {
                 const std::uint32_t count = std::min<std::uint32_t>(chunk, e - k0);
                 for (std::uint32_t c = 0; c < count; ++c) {
@@ -151,6 +165,8 @@ private:
                     rhoj[c] = ps.rho[j], pr2j[c] = ps.p_rho2[j], mj[c] = ps.mass[j];
                     if constexpr (variable_viscosity) nuj_extra[c] = ps.nu_extra[j], nuj[c] = nu_ + nuj_extra[c];
                     if constexpr (repulsive_walls) is_wall[c] = ps.kind[j] == wall ? 1.0 : 0.0;
+                    if constexpr (diffusive) is_fluid[c] = ps.kind[j] == fluid ? 1.0 : 0.0;
+                    if constexpr (diffusion == DensityDiffusionKind::antuono) gjx[c] = grad_rho_x_[j], gjz[c] = grad_rho_z_[j];
                 }
                 const double* F = pair_F + k0;
                 for (std::uint32_t c = 0; c < count; ++c) {
@@ -189,6 +205,12 @@ private:
                     }
                     tx[c] = fx, tz[c] = fz;
                     if constexpr (density_mode == DensityMode::continuity) tr[c] = pair::continuity(mj[c], F[c], u_dot_c);
+                    if constexpr (diffusive) {
+                        const bool antuono = diffusion == DensityDiffusionKind::antuono;
+                        tr[c] += diffusion_i * is_fluid[c] *
+                                 diffusion_term(dx[c], dz[c], rhoi, rhoj[c], mj[c], F[c], antuono ? grad_rho_xi + gjx[c] : 0.0,
+                                                antuono ? grad_rho_zi + gjz[c] : 0.0);
+                    }
                 }
                 for (std::uint32_t c = 0; c < count; ++c) {
                     ax += tx[c], az += tz[c];
@@ -202,6 +224,18 @@ private:
             if constexpr (density_mode == DensityMode::continuity) ps.drho[i] = drho;
         });
         w.times.forces += omp_get_wtime() - t0;
+    }
+
+    // V_j psi_ij . grad_i W_ij of density diffusion (METHOD.md section 11); (dx, dz) = r_ij,
+    // (gx, gz) = <grad rho>_i + <grad rho>_j (antuono only).
+    double diffusion_term(double dx, double dz, double rhoi, double rhoj, double mj, double F, double gx, double gz) const {
+        double difference = rhoj - rhoi;
+        if constexpr (diffusion == DensityDiffusionKind::fourtakas)   // r_j - r_i = -r_ij
+            difference -= pair::hydrostatic_density_difference(diffusion_.rho0, diffusion_.inv_gamma,
+                                                               -(diffusion_.hydro_gx * dx + diffusion_.hydro_gz * dz));
+        double psi_over_F = -2.0 * difference;
+        if constexpr (diffusion == DensityDiffusionKind::antuono) psi_over_F -= gx * dx + gz * dz;
+        return pair::density_diffusion(mj / rhoj, F, psi_over_F);
     }
 
     // Eq. 4, P = B ((rho / rho0)^gamma - 1); a whole gamma (the usual 7) by multiplication.
@@ -236,11 +270,13 @@ private:
     Kernel kernel_;
     std::vector<double> pair_F_;   // (1/r) dW/dr per neighbour-list entry, from the last density pass
     std::vector<double> pair_W_;   // W per entry, kept only for the tensile correction
-    int gamma_whole_ = 0;
+    int gamma_whole_ = 0;          // gamma when it is a whole number up to 16, else 0
     double dt_skin_ = 0.0;         // the dt that keeps this step inside the list's skin
     double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction
-    double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2          // gamma when it is a whole number up to 16, else 0
+    double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2
     double rho0_, gamma_, c_s_, tait_b_, beta_rho0_, nu_, eta2_, alpha_cs_h_, gx_, gz_, courant_, dt_max_;
+    DensityDiffusionConstants diffusion_;
+    std::vector<double> grad_rho_x_, grad_rho_z_;   // antuono's renormalised density gradient
 };
 
 }  // namespace wisp

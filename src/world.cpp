@@ -18,6 +18,7 @@ World::World(const Settings& s) : settings(s) {
     persistent_count = ps.size();
     mirror_walls = s.boundary.treatment == BoundaryTreatment::mirror;
     const double g = std::hypot(s.physics.gx, s.physics.gz);
+    if (s.boundary.hydrostatic_dummies) dummy_rho0_gx_ = s.physics.rho0 * s.physics.gx, dummy_rho0_gz_ = s.physics.rho0 * s.physics.gz;
     speed_limit = g > 0 ? 10.0 * std::sqrt(2.0 * g * s.domain.tank_height) : std::numeric_limits<double>::infinity();
     // Cells as wide as the longest list radius, searched one cell around. (Cells of half
     // that width searched two around have fewer candidates, but measured slower here:

@@ -47,7 +47,15 @@ struct World {
     // speed of a free fall from the tank's top (infinite without gravity).
     double speed_limit = 0.0;
 
+
     explicit World(const Settings& s);
+
+    // The pressure a dummy particle (or mirror image) i carries beyond its anchor a's:
+    // rho0 g . (r_i - r_a) with boundary.dummy_pressure = "hydrostatic" (Adami, Hu & Adams
+    // 2012, for a wall at rest), 0 with "copy".
+    double dummy_offset(std::uint32_t i, std::uint32_t a) const {
+        return dummy_rho0_gx_ * (ps.x[i] - ps.x[a]) + dummy_rho0_gz_ * (ps.z[i] - ps.z[a]);
+    }
 
     // The largest skin the cell grid supports; a scheme that needs more shortens dt.
     // WCSPH needs about C_t h u_max / c_s, 0.01 h in a dam break.
@@ -88,6 +96,9 @@ struct World {
 
     // Neighbour list of radius 2h + skin (skin <= max_skin()) over the sorted particles.
     void find_neighbours(double skin);
+
+private:
+    double dummy_rho0_gx_ = 0.0, dummy_rho0_gz_ = 0.0;   // rho0 g, or 0 (dummy_offset)
 };
 
 }  // namespace wisp

@@ -6,6 +6,7 @@
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -108,4 +109,32 @@ TEST_CASE("fluid thrown over a side wall is spilled and counted, and the run goe
             CHECK(ps.x[i] < 0.0);
         }
     }
+}
+
+// boundary.dummy_pressure = "hydrostatic" (Adami, Hu & Adams 2012): every dummy (and mirror
+// image) carries its anchor's pressure plus rho0 g . (r_d - r_anchor), positive below the
+// floor; ISPH keeps the copy and says so (its wall rows already carry the fluid's weight).
+TEST_CASE("hydrostatic dummies carry p_w + rho0 g . (r_d - r_w); ISPH is told it keeps the copy") {
+    for (const char* walls : {"boundary.treatment=dummy", "boundary.treatment=mirror"}) {
+        CAPTURE(walls);
+        Simulation sim(test::load("hydrostatic.toml", {"boundary.dummy_pressure=hydrostatic", walls}));
+        World& w = sim.world();
+        make_scheme(w.settings)->prepare(w);
+        const ParticleStore& ps = w.ps;
+        std::size_t below_floor = 0;
+        for (std::uint32_t i = 0; i < ps.size(); ++i) {
+            if (ps.kind[i] != dummy) continue;
+            const std::uint32_t a = ps.index_of_id[ps.anchor[i]];
+            CHECK(ps.p[i] == doctest::Approx(ps.p[a] + 1000.0 * 9.81 * (ps.z[a] - ps.z[i])).epsilon(1e-12));
+            if (ps.z[i] < ps.z[a] - 0.5 * w.settings.domain.dr0) {
+                ++below_floor;
+                CHECK(ps.p[i] > ps.p[a]);
+            }
+        }
+        CHECK(below_floor > 50);
+    }
+    const Settings isph = test::load("hydrostatic.toml", {"boundary.dummy_pressure=hydrostatic", "method.scheme=isph"});
+    CHECK_FALSE(isph.boundary.hydrostatic_dummies);
+    CHECK(std::any_of(isph.notes.begin(), isph.notes.end(),
+                      [](const std::string& n) { return n.find("dummy_pressure") != std::string::npos; }));
 }
