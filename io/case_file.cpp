@@ -212,32 +212,78 @@ void read_probes(KeyReader& r, const toml::table& root, Settings& s) {
     }
 }
 
+// A list of number arrays of `width` each (rectangles, circles), or none.
+std::vector<std::vector<double>> read_shapes(KeyReader& r, const toml::table& root, const std::string& name, std::size_t width,
+                                             const std::string& form) {
+    const std::string key = "domain." + name;
+    r.mark(key);
+    std::vector<std::vector<double>> out;
+    const toml::node* n = root["domain"][name].node();
+    if (!n) return out;
+    const toml::array* list = n->as_array();
+    if (!list) r.fail(key, "expected a list " + form);
+    for (std::size_t i = 0; i < list->size(); ++i) {
+        const toml::array* shape = (*list)[i].as_array();
+        const std::string item = key + "[" + std::to_string(i) + "]";
+        if (!shape || shape->size() != width) r.fail(item, "expected " + form.substr(1, form.find(']')) + " in m");
+        std::vector<double> v(width);
+        for (std::size_t k = 0; k < width; ++k) {
+            if (!(*shape)[k].is_number()) r.fail(item, "expected numbers, got " + repr((*shape)[k]));
+            v[k] = *(*shape)[k].value<double>();
+        }
+        out.push_back(v);
+    }
+    return out;
+}
+
+// domain.tank (none without walls), dr0, the fluid's rectangles and circles, and the
+// initial velocity gradient.
 void read_domain(KeyReader& r, const toml::table& root, Settings& s) {
+    const bool walls = s.has_walls();
     const auto tank = r.numbers("domain.tank", 2);
-    if (tank.empty()) r.fail("domain.tank", "required: [length, height] in m");
-    if (!(tank[0] > 0 && tank[1] > 0)) r.fail("domain.tank", "expected positive length and height");
-    s.domain.tank_length = tank[0];
-    s.domain.tank_height = tank[1];
+    if (!walls && !tank.empty()) r.fail("domain.tank", "boundary.treatment = \"none\" has no walls, so no tank");
+    if (walls && tank.empty()) r.fail("domain.tank", "required: [length, height] in m");
+    if (walls && !(tank[0] > 0 && tank[1] > 0)) r.fail("domain.tank", "expected positive length and height");
+    if (walls) s.domain.tank_length = tank[0], s.domain.tank_height = tank[1];
     if (!r.has("domain.dr0")) r.fail("domain.dr0", "required: the particle spacing in m");
     s.domain.dr0 = r.number_at_least("domain.dr0", 0.0, 0.0, true);
-    r.mark("domain.fluid");
-    const toml::array* fluid = root["domain"]["fluid"].as_array();
-    if (!fluid || fluid->empty()) r.fail("domain.fluid", "required: a list of rectangles [[x0, z0, width, height], ...]");
+
+    const auto rects = read_shapes(r, root, "fluid", 4, "[[x0, z0, width, height], ...]");
+    const auto circles = read_shapes(r, root, "circles", 3, "[[x_centre, z_centre, radius], ...]");
+    if (rects.empty() && circles.empty())
+        r.fail("domain.fluid", "required: a list of rectangles [[x0, z0, width, height], ...] (or domain.circles)");
     const double tol = 1e-9 * std::max(s.domain.tank_length, s.domain.tank_height);
-    for (std::size_t i = 0; i < fluid->size(); ++i) {
-        const toml::array* rect = (*fluid)[i].as_array();
+    const auto outside_tank = [&](double x0, double z0, double x1, double z1) {
+        return walls && (x0 < -tol || z0 < -tol || x1 > s.domain.tank_length + tol || z1 > s.domain.tank_height + tol);
+    };
+    const std::string tank_text = "the tank [0, " + repr(toml::value<double>(s.domain.tank_length)) + "] x [0, " +
+                                  repr(toml::value<double>(s.domain.tank_height)) + "]";
+    for (std::size_t i = 0; i < rects.size(); ++i) {
+        const auto& v = rects[i];
         const std::string key = "domain.fluid[" + std::to_string(i) + "]";
-        if (!rect || rect->size() != 4) r.fail(key, "expected [x0, z0, width, height] in m");
-        double v[4];
-        for (int k = 0; k < 4; ++k) {
-            if (!(*rect)[k].is_number()) r.fail(key, "expected numbers, got " + repr((*rect)[k]));
-            v[k] = *(*rect)[k].value<double>();
-        }
         if (!(v[2] > 0 && v[3] > 0)) r.fail(key, "expected positive width and height");
-        if (v[0] < -tol || v[1] < -tol || v[0] + v[2] > s.domain.tank_length + tol || v[1] + v[3] > s.domain.tank_height + tol)
-            r.fail(key, "fluid lies outside the tank [0, " + repr(toml::value<double>(s.domain.tank_length)) + "] x [0, " +
-                            repr(toml::value<double>(s.domain.tank_height)) + "]");
+        if (outside_tank(v[0], v[1], v[0] + v[2], v[1] + v[3])) r.fail(key, "fluid lies outside " + tank_text);
         s.domain.fluid.push_back({v[0], v[1], v[2], v[3]});
+    }
+    for (std::size_t i = 0; i < circles.size(); ++i) {
+        const auto& v = circles[i];
+        const std::string key = "domain.circles[" + std::to_string(i) + "]";
+        if (!(v[2] > 0)) r.fail(key, "expected a positive radius");
+        if (outside_tank(v[0] - v[2], v[1] - v[2], v[0] + v[2], v[1] + v[2])) r.fail(key, "fluid lies outside " + tank_text);
+        s.domain.circles.push_back({v[0], v[1], v[2]});
+    }
+
+    r.mark("domain.initial_velocity_gradient");
+    if (const toml::node* n = r.find("domain.initial_velocity_gradient")) {
+        const toml::array* rows = n->as_array();
+        const auto row = [&](std::size_t k) -> const toml::array* {
+            const toml::array* a = rows && rows->size() == 2 ? (*rows)[k].as_array() : nullptr;
+            return a && a->size() == 2 && (*a)[0].is_number() && (*a)[1].is_number() ? a : nullptr;
+        };
+        if (!row(0) || !row(1))
+            r.fail("domain.initial_velocity_gradient", "expected [[dux/dx, dux/dz], [duz/dx, duz/dz]] in 1/s, got " + repr(*n));
+        s.domain.gxx = *(*row(0))[0].value<double>(), s.domain.gxz = *(*row(0))[1].value<double>();
+        s.domain.gzx = *(*row(1))[0].value<double>(), s.domain.gzz = *(*row(1))[1].value<double>();
     }
 }
 
@@ -265,6 +311,7 @@ void read_density_diffusion(KeyReader& r, Settings& s) {
 }
 
 void check_probe_positions(const KeyReader& r, const Settings& s) {
+    if (!s.has_walls()) return;   // an open domain: a probe may be anywhere
     for (std::size_t i = 0; i < s.probes.size(); ++i) {
         const ProbeSpec& p = s.probes[i];
         const bool x_out = p.x < 0 || p.x > s.domain.tank_length;
@@ -277,11 +324,14 @@ void check_probe_positions(const KeyReader& r, const Settings& s) {
 void resolve_derived(Settings& s) {
     double top = 0.0;
     for (const Rect& f : s.domain.fluid) top = std::max(top, f.z0 + f.height);
+    for (const Circle& c : s.domain.circles) top = std::max(top, c.zc + c.radius);
     const double g = std::hypot(s.physics.gx, s.physics.gz);
     if (s.wcsph.u_ref <= 0.0) s.wcsph.u_ref = std::sqrt(2.0 * g * top);
     s.sound_speed = s.wcsph.c_s > 0.0 ? s.wcsph.c_s : s.wcsph.c_factor * s.wcsph.u_ref;
     const int needed = static_cast<int>(std::ceil(2.0 * s.h() / s.domain.dr0 - 1e-9));
-    s.dummy_layers = s.boundary.treatment == BoundaryTreatment::repulsive ? 0 : s.boundary.layers > 0 ? s.boundary.layers : needed;
+    // Mirror walls have no dummies, but their extent leaves room for the images.
+    const bool layered = s.boundary.treatment == BoundaryTreatment::dummy || s.boundary.treatment == BoundaryTreatment::mirror;
+    s.dummy_layers = !layered ? 0 : s.boundary.layers > 0 ? s.boundary.layers : needed;
 }
 
 }  // namespace
@@ -304,6 +354,10 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
 
     s.case_info.name = r.string("case.name", std::filesystem::path(path).stem().string());
     s.case_info.description = r.string("case.description", "");
+    // The wall treatment first: without walls the domain has no tank.
+    s.boundary.treatment = r.choice("boundary.treatment", BoundaryTreatment::dummy,
+                                    {{"dummy", BoundaryTreatment::dummy}, {"repulsive", BoundaryTreatment::repulsive},
+                                     {"mirror", BoundaryTreatment::mirror}, {"none", BoundaryTreatment::none}});
     read_domain(r, root, s);
 
     s.domain.hydrostatic_start = r.string("domain.initial_pressure", "zero") == "hydrostatic";
@@ -339,9 +393,6 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
                                  {{"laminar", ViscosityModel::laminar}, {"artificial", ViscosityModel::artificial}});
     s.viscosity.alpha = r.number_at_least("viscosity.alpha", s.viscosity.alpha, 0.0, false);
 
-    s.boundary.treatment = r.choice("boundary.treatment", BoundaryTreatment::dummy,
-                                    {{"dummy", BoundaryTreatment::dummy}, {"repulsive", BoundaryTreatment::repulsive},
-                                     {"mirror", BoundaryTreatment::mirror}});
     const bool repulsive = s.boundary.treatment == BoundaryTreatment::repulsive;
     const bool mirror = s.boundary.treatment == BoundaryTreatment::mirror;
     if (!mirror && r.has("boundary.slip")) r.fail("boundary.slip", "applies to boundary.treatment = \"mirror\" only");
@@ -354,6 +405,9 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
         for (const char* key : {"boundary.r_b", "boundary.D"})
             if (r.has(key)) r.fail(key, "applies to boundary.treatment = \"repulsive\" only");
     if (repulsive && r.has("boundary.layers")) r.fail("boundary.layers", "repulsive walls have no dummy layers");
+    if (!s.has_walls())
+        for (const char* key : {"boundary.layers", "boundary.dummy_pressure"})
+            if (r.has(key)) r.fail(key, "boundary.treatment = \"none\" has no walls");
     s.boundary.layers = static_cast<int>(r.integer("boundary.layers", 0, 0));
     s.boundary.r_b = r.number_at_least("boundary.r_b", 1.2 * s.domain.dr0, 0.0, true);
     s.boundary.D = r.number_at_least("boundary.D", s.boundary.D, 0.0, false);
@@ -425,6 +479,9 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
         s.output.fields = all_frame_fields();
     }
 
+    if (s.domain.hydrostatic_start && (!s.has_walls() || !s.domain.circles.empty()))
+        r.fail("domain.initial_pressure", "\"hydrostatic\" needs a tank and rectangles of fluid (its depth is measured "
+                                          "from the top of the rectangle above each particle)");
     if (s.domain.hydrostatic_start && s.method.density == DensityMode::summation && s.method.scheme == SchemeKind::wcsph)
         r.fail("domain.initial_pressure", "\"hydrostatic\" needs method.density = \"continuity\": density summation "
                                           "recomputes the density from the positions, so a start pressure would be lost");
@@ -432,6 +489,10 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     check_probe_positions(r, s);
     r.reject_unknown(root, "");
     resolve_derived(s);
+    const bool needs_c_s = s.method.scheme == SchemeKind::wcsph || s.viscosity.model == ViscosityModel::artificial;
+    if (needs_c_s && !(s.sound_speed > 0))
+        r.fail(s.wcsph.c_s > 0 ? "wcsph.c_s" : "wcsph.u_ref",
+               "the sound speed resolves to 0 (u_ref = sqrt(2 g H) is 0 without gravity): set wcsph.c_s, or wcsph.u_ref");
     return s;
 }
 
@@ -476,12 +537,21 @@ std::string settings_to_toml(const Settings& s) {
     const char* density = s.method.density == DensityMode::summation ? "summation" : "continuity";
     const char* viscosity = s.viscosity.model == ViscosityModel::laminar ? "laminar" : "artificial";
     os << "[case]\nname = " << str(s.case_info.name) << "\ndescription = " << str(s.case_info.description) << "\n\n";
-    os << "[domain]\ntank = [" << num(s.domain.tank_length) << ", " << num(s.domain.tank_height) << "]\nfluid = [";
+    os << "[domain]\n";
+    if (s.has_walls()) os << "tank = [" << num(s.domain.tank_length) << ", " << num(s.domain.tank_height) << "]\n";
+    os << "fluid = [";
     for (std::size_t k = 0; k < s.domain.fluid.size(); ++k) {
         const Rect& f = s.domain.fluid[k];
         os << (k ? ", " : "") << "[" << num(f.x0) << ", " << num(f.z0) << ", " << num(f.width) << ", " << num(f.height) << "]";
     }
-    os << "]\ndr0 = " << num(s.domain.dr0) << "\ninitial_pressure = \"" << (s.domain.hydrostatic_start ? "hydrostatic" : "zero")
+    os << "]\ncircles = [";
+    for (std::size_t k = 0; k < s.domain.circles.size(); ++k) {
+        const Circle& c = s.domain.circles[k];
+        os << (k ? ", " : "") << "[" << num(c.xc) << ", " << num(c.zc) << ", " << num(c.radius) << "]";
+    }
+    os << "]\ninitial_velocity_gradient = [[" << num(s.domain.gxx) << ", " << num(s.domain.gxz) << "], [" << num(s.domain.gzx)
+       << ", " << num(s.domain.gzz) << "]]";
+    os << "\ndr0 = " << num(s.domain.dr0) << "\ninitial_pressure = \"" << (s.domain.hydrostatic_start ? "hydrostatic" : "zero")
        << "\"\n\n";
     os << "[physics]\nrho0 = " << num(s.physics.rho0) << "\nnu = " << num(s.physics.nu) << "\ngravity = ["
        << num(s.physics.gx) << ", " << num(s.physics.gz) << "]\n\n";
@@ -496,9 +566,12 @@ std::string settings_to_toml(const Settings& s) {
         os << "[boundary]\ntreatment = \"repulsive\"\nr_b = " << num(s.boundary.r_b) << "\nD = " << num(s.boundary.D) << "\n\n";
     else if (s.boundary.treatment == BoundaryTreatment::mirror)
         os << "[boundary]\ntreatment = \"mirror\"\nslip = \"" << (s.boundary.no_slip ? "no-slip" : "free") << "\"\n";
+    else if (s.boundary.treatment == BoundaryTreatment::none)
+        os << "[boundary]\ntreatment = \"none\"\n";
     else
         os << "[boundary]\ntreatment = \"dummy\"\nlayers = " << s.dummy_layers << "\n";
-    if (s.boundary.treatment != BoundaryTreatment::repulsive)
+    if (s.boundary.treatment == BoundaryTreatment::none) os << "\n";
+    else if (s.boundary.treatment != BoundaryTreatment::repulsive)
         os << "dummy_pressure = \"" << (s.boundary.hydrostatic_dummies ? "hydrostatic" : "copy") << "\"\n\n";
     os << "[wcsph]\nc_s = " << num(s.sound_speed) << "\nc_factor = " << num(s.wcsph.c_factor) << "\nu_ref = "
        << num(s.wcsph.u_ref) << "\ngamma = " << num(s.wcsph.gamma) << "\ndensity_diffusion = \""

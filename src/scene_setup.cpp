@@ -12,7 +12,28 @@ namespace {
 bool inside_fluid(const Settings& s, double x, double z) {
     for (const Rect& r : s.domain.fluid)
         if (x > r.x0 && x < r.x0 + r.width && z > r.z0 && z < r.z0 + r.height) return true;
+    for (const Circle& c : s.domain.circles)
+        if ((x - c.xc) * (x - c.xc) + (z - c.zc) * (z - c.zc) < c.radius * c.radius) return true;
     return false;
+}
+
+// The lattice columns i and rows k whose points (i + 1/2, k + 1/2) dr0 can lie in a fluid
+// shape: [i0, i1) x [k0, k1).
+struct LatticeRange {
+    long i0, i1, k0, k1;
+};
+
+LatticeRange fluid_lattice(const Settings& s) {
+    double xmin = 1e300, xmax = -1e300, zmin = 1e300, zmax = -1e300;
+    for (const Rect& r : s.domain.fluid)
+        xmin = std::min(xmin, r.x0), xmax = std::max(xmax, r.x0 + r.width), zmin = std::min(zmin, r.z0),
+        zmax = std::max(zmax, r.z0 + r.height);
+    for (const Circle& c : s.domain.circles)
+        xmin = std::min(xmin, c.xc - c.radius), xmax = std::max(xmax, c.xc + c.radius), zmin = std::min(zmin, c.zc - c.radius),
+        zmax = std::max(zmax, c.zc + c.radius);
+    const double dr0 = s.domain.dr0;
+    return {std::lround(std::floor(xmin / dr0)) - 1, std::lround(std::ceil(xmax / dr0)) + 1,
+            std::lround(std::floor(zmin / dr0)) - 1, std::lround(std::ceil(zmax / dr0)) + 1};
 }
 
 void push(ParticleStore& ps, double x, double z, Kind kind, double mass, double rho0) {
@@ -80,11 +101,16 @@ SceneExtent build_scene(const Settings& s, ParticleStore& ps) {
     const double mass = s.physics.rho0 * dr0 * dr0;
     ps = ParticleStore{};
 
-    // Fluid: lattice points (i + 1/2, k + 1/2) dr0 strictly inside a fluid rectangle.
-    for (long k = 0; k < nz; ++k)
-        for (long i = 0; i < nx; ++i) {
+    // Fluid: lattice points (i + 1/2, k + 1/2) dr0 strictly inside a fluid rectangle or
+    // circle, row by row; each moving with u = G r (domain.initial_velocity_gradient).
+    const LatticeRange lattice = fluid_lattice(s);
+    for (long k = lattice.k0; k < lattice.k1; ++k)
+        for (long i = lattice.i0; i < lattice.i1; ++i) {
             const double x = (i + 0.5) * dr0, z = (k + 0.5) * dr0;
-            if (inside_fluid(s, x, z)) push(ps, x, z, fluid, mass, s.physics.rho0);
+            if (!inside_fluid(s, x, z)) continue;
+            push(ps, x, z, fluid, mass, s.physics.rho0);
+            ps.ux.back() = s.domain.gxx * x + s.domain.gxz * z;
+            ps.uz.back() = s.domain.gzx * x + s.domain.gzz * z;
         }
 
     // Walls: the same lattice continued outside the tank (left, right, floor). The first
@@ -94,7 +120,7 @@ SceneExtent build_scene(const Settings& s, ParticleStore& ps) {
     // (mirror_walls.hpp); the extent below still leaves room for them.
     const long layers = s.dummy_layers;
     const bool mirror = s.boundary.treatment == BoundaryTreatment::mirror;
-    for (long k = -(layers + 1); k < nz && !mirror; ++k)
+    for (long k = -(layers + 1); k < nz && !mirror && s.has_walls(); ++k)
         for (long i = -(layers + 1); i < nx + layers + 1; ++i) {
             const long out_x = i < 0 ? -i - 1 : (i >= nx ? i - nx : -1);
             const long out_z = k < 0 ? -k - 1 : -1;
@@ -110,6 +136,10 @@ SceneExtent build_scene(const Settings& s, ParticleStore& ps) {
     ps.resize(ps.x.size());
     ps.rebuild_index_of_id();
 
+    if (!s.has_walls()) {   // an open domain: the fluid's lattice box (World's grid follows the particles)
+        e.xmin = lattice.i0 * dr0, e.xmax = lattice.i1 * dr0, e.zmin = lattice.k0 * dr0, e.zmax = lattice.k1 * dr0;
+        return e;
+    }
     const double margin = (layers + 1) * dr0;
     e.xmin = -margin;
     e.zmin = -margin;

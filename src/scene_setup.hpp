@@ -7,7 +7,7 @@
 namespace wisp {
 
 struct SceneExtent {
-    double tank_length;   // m, the case's length rounded to a whole number of dr0
+    double tank_length;   // m, the case's length rounded to a whole number of dr0 (0: no walls)
     double tank_height;   // m, likewise
     double xmin, zmin, xmax, zmax;   // m, the box that holds every particle at the start
 };

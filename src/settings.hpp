@@ -11,7 +11,7 @@ enum class SchemeKind { wcsph, isph };
 enum class KernelKind { cubic, wendland };
 enum class DensityMode { summation, continuity };
 enum class ViscosityModel { laminar, artificial };
-enum class BoundaryTreatment { dummy, repulsive, mirror };
+enum class BoundaryTreatment { dummy, repulsive, mirror, none };   // none: no walls, an open domain
 enum class ProbeKind { pressure, front, height };
 enum class Preconditioner { jacobi, boomeramg };
 enum class PpeBackendKind { hypre_bicgstab, eigen_bicgstab };
@@ -21,6 +21,10 @@ enum class IsphVariant { dv, di };   // source term: div(u*) / dt, or (rho0 - rh
 
 struct Rect {
     double x0, z0, width, height;
+};
+
+struct Circle {
+    double xc, zc, radius;
 };
 
 struct ProbeSpec {
@@ -38,8 +42,11 @@ struct Settings {
     } case_info;
 
     struct {
-        double tank_length = 0.0, tank_height = 0.0;   // m; the tank's inner walls are x = 0, x = L, z = 0
+        double tank_length = 0.0, tank_height = 0.0;   // m; the tank's inner walls are x = 0, x = L, z = 0 (0: no tank)
         std::vector<Rect> fluid;                       // m
+        std::vector<Circle> circles;                   // m, fluid disks beside the rectangles
+        // Initial velocity u = G r (domain.initial_velocity_gradient = [[Gxx, Gxz], [Gzx, Gzz]]), 1/s.
+        double gxx = 0.0, gxz = 0.0, gzx = 0.0, gzz = 0.0;
         double dr0 = 0.0;                              // m, initial particle spacing
         bool hydrostatic_start = false;                // initial_pressure = "hydrostatic" (continuity only)
     } domain;
@@ -120,6 +127,7 @@ struct Settings {
 
     // Derived values, filled by resolve_derived() once the keys are read.
     double h() const { return method.h_factor * domain.dr0; }
+    bool has_walls() const { return boundary.treatment != BoundaryTreatment::none; }
     double sound_speed = 0.0;    // m/s, the c_s of the run
     std::vector<std::string> notes;   // what the reader tells the user (settings without effect)
     int dummy_layers = 0;        // the number actually used

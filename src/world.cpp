@@ -19,17 +19,31 @@ World::World(const Settings& s) : settings(s) {
     mirror_walls = s.boundary.treatment == BoundaryTreatment::mirror;
     const double g = std::hypot(s.physics.gx, s.physics.gz);
     if (s.boundary.hydrostatic_dummies) dummy_rho0_gx_ = s.physics.rho0 * s.physics.gx, dummy_rho0_gz_ = s.physics.rho0 * s.physics.gz;
-    speed_limit = g > 0 ? 10.0 * std::sqrt(2.0 * g * s.domain.tank_height) : std::numeric_limits<double>::infinity();
+    const double fall_height = s.has_walls() ? s.domain.tank_height : extent.zmax - extent.zmin;
+    speed_limit = g > 0 ? 10.0 * std::sqrt(2.0 * g * fall_height) : std::numeric_limits<double>::infinity();
+    configure_grid(extent.xmin, extent.zmin, extent.xmax, extent.zmax);
+}
+
+void World::configure_grid(double xmin, double zmin, double xmax, double zmax) {
     // Cells as wide as the longest list radius, searched one cell around. (Cells of half
     // that width searched two around have fewer candidates, but measured slower here:
     // five short rows cost more than three long ones.)
     constexpr int reach = 1;
-    grid.configure(extent.xmin, extent.zmin, extent.xmax, extent.zmax, (2.0 * settings.h() + max_skin()) / reach, reach);
+    grid.configure(xmin, zmin, xmax, zmax, (2.0 * settings.h() + max_skin()) / reach, reach);
+}
+
+// An open domain's grid covers the particles' bounding box of this step.
+void World::follow_particles() {
+    const auto [xmin, xmax] = std::minmax_element(ps.x.begin(), ps.x.end());
+    const auto [zmin, zmax] = std::minmax_element(ps.z.begin(), ps.z.end());
+    if (ps.size() == 0 || !std::isfinite(*xmin + *xmax + *zmin + *zmax)) return;   // check_health names the culprit
+    configure_grid(*xmin, *zmin, *xmax, *zmax);
 }
 
 void World::sort() {
     const double t0 = omp_get_wtime();
     if (mirror_walls) regenerate_mirror_images(*this);
+    if (!settings.has_walls()) follow_particles();
     grid.sort(ps, order);
     reorder(ps, order, reorder_buffers);
     times.sort += omp_get_wtime() - t0;
@@ -37,6 +51,7 @@ void World::sort() {
 }
 
 void World::spill_over_walls() {
+    if (!settings.has_walls()) return;
     const double top = extent.tank_height, length = extent.tank_length;
     for (std::size_t i = 0; i < ps.size(); ++i) {   // serial: cheap beside a step, and rarely true
         if (ps.kind[i] != fluid || ps.z[i] <= top || (ps.x[i] >= 0.0 && ps.x[i] <= length)) continue;
@@ -64,6 +79,7 @@ double World::max_fluid_norm(const std::vector<double>& a, const std::vector<dou
 }
 
 std::size_t World::fluid_outside() const {
+    if (!settings.has_walls()) return 0;
     return reduce_particles(grid, std::size_t{0}, [](std::size_t a, std::size_t b) { return a + b; }, [&](std::uint32_t i) {
         const double line = mirror_walls ? 0.0 : 0.5 * settings.domain.dr0;   // the wall particles' line, or plane
         return std::size_t{ps.kind[i] == fluid &&
@@ -74,6 +90,7 @@ std::size_t World::fluid_outside() const {
 // Inside the outermost wall particles, or with mirror walls no more than dr0 / 2 past a
 // wall plane (further, and its image would be inside the fluid).
 bool World::inside_walls(std::uint32_t i) const {
+    if (!settings.has_walls()) return true;
     const double slack = 0.5 * settings.domain.dr0;
     if (mirror_walls) return ps.x[i] > -slack && ps.x[i] < extent.tank_length + slack && ps.z[i] > -slack;
     return ps.x[i] > extent.xmin && ps.x[i] < extent.xmax && ps.z[i] > extent.zmin;

@@ -62,7 +62,8 @@ struct World {
     double max_skin() const { return 0.05 * settings.h(); }
 
     // Cell sort and reorder of every state field (with mirror walls, after making this
-    // step's images); sets the threads' blocks.
+    // step's images; in an open domain, on a grid fitted to the particles); sets the
+    // threads' blocks.
     void sort();
     // With mirror walls: puts the images back in step with their fluid particles, after a
     // scheme has moved the fluid inside a step. Otherwise nothing.
@@ -98,6 +99,8 @@ struct World {
     void find_neighbours(double skin);
 
 private:
+    void configure_grid(double xmin, double zmin, double xmax, double zmax);
+    void follow_particles();
     double dummy_rho0_gx_ = 0.0, dummy_rho0_gz_ = 0.0;   // rho0 g, or 0 (dummy_offset)
 };
 
