@@ -380,8 +380,18 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.method.h_factor = r.number_at_least("method.h_factor", s.method.h_factor, 1.0, false);
     s.method.density = r.choice("method.density", DensityMode::summation,
                                 {{"summation", DensityMode::summation}, {"continuity", DensityMode::continuity}});
+    s.method.surface_detection = r.choice("method.surface_detection", SurfaceDetection::density,
+                                          {{"density", SurfaceDetection::density}, {"divergence", SurfaceDetection::divergence}});
+    const bool by_divergence = s.method.surface_detection == SurfaceDetection::divergence;
+    if (by_divergence && r.has("method.surface_beta"))
+        r.fail("method.surface_beta", "applies to method.surface_detection = \"density\" only");
+    if (!by_divergence && r.has("method.surface_div_threshold"))
+        r.fail("method.surface_div_threshold", "applies to method.surface_detection = \"divergence\" only");
     s.method.surface_beta = r.number_at_least("method.surface_beta", s.method.surface_beta, 0.0, true);
     if (s.method.surface_beta >= 1.0) r.fail("method.surface_beta", "expected a number in (0, 1)");
+    s.method.surface_div_threshold = r.number_at_least("method.surface_div_threshold", s.method.surface_div_threshold, 0.0, true);
+    if (s.method.surface_div_threshold >= 2.0)
+        r.fail("method.surface_div_threshold", "expected a number in (0, 2): div r is 2 inside the fluid");
 
     s.corrections.kernel_gradient = r.boolean("corrections.kernel_gradient", false);
     s.corrections.tensile = r.boolean("corrections.tensile", false);
@@ -556,7 +566,11 @@ std::string settings_to_toml(const Settings& s) {
     os << "[physics]\nrho0 = " << num(s.physics.rho0) << "\nnu = " << num(s.physics.nu) << "\ngravity = ["
        << num(s.physics.gx) << ", " << num(s.physics.gz) << "]\n\n";
     os << "[method]\nscheme = \"" << scheme << "\"\nkernel = \"" << kernel << "\"\nh_factor = " << num(s.method.h_factor)
-       << "\ndensity = \"" << density << "\"\nsurface_beta = " << num(s.method.surface_beta) << "\n\n";
+       << "\ndensity = \"" << density << "\"\n";
+    if (s.method.surface_detection == SurfaceDetection::divergence)
+        os << "surface_detection = \"divergence\"\nsurface_div_threshold = " << num(s.method.surface_div_threshold) << "\n\n";
+    else
+        os << "surface_detection = \"density\"\nsurface_beta = " << num(s.method.surface_beta) << "\n\n";
     os << "[viscosity]\nmodel = \"" << viscosity << "\"\nalpha = " << num(s.viscosity.alpha) << "\nturbulence = \""
        << (s.viscosity.smagorinsky ? "smagorinsky" : "none") << "\"\ncs = " << num(s.viscosity.cs)
        << "\nsurface = " << (s.viscosity.surface ? "true" : "false") << "\nalpha_s = " << num(s.viscosity.alpha_s) << "\n\n";

@@ -19,21 +19,27 @@ inline constexpr std::uint32_t neighbour_chunk = 32;   // neighbours per vectori
 // Calls finish(i, rho_sum_i) for each fluid and wall particle, on its owning thread.
 // With pair_W, also keeps W per list entry (the tensile correction needs it).
 // Targets are fluid and wall particles, or fluid alone with last_target = fluid.
+// With div_r, also the divergence of position (Lee et al. 2008) of each target,
+// div r_i = -sum_j V_j r_ij . grad_i W_ij with V_j = m_j / rho0 (1.98 inside a lattice at
+// h = 1.2 dr0, 2 in the continuum), written before finish(i, ...) is called.
 template <class Kernel, class Finish>
 void summation_density(World& w, const Kernel& kernel, std::vector<double>& pair_F, Finish&& finish,
-                       std::vector<double>* pair_W = nullptr, Kind last_target = wall) {
+                       std::vector<double>* pair_W = nullptr, Kind last_target = wall, std::vector<double>* div_r = nullptr) {
     const ParticleStore& ps = w.ps;
     const std::uint32_t* nbr = w.neighbours.data();
     pair_F.resize(w.neighbours.pair_count());
     double* F_all = pair_F.data();
     if (pair_W) pair_W->resize(w.neighbours.pair_count());
     double* W_all = pair_W ? pair_W->data() : nullptr;
+    if (div_r) div_r->resize(ps.size());
+    double* div_out = div_r ? div_r->data() : nullptr;
+    const double inv_rho0 = 1.0 / w.settings.physics.rho0;
     for_each_particle(w.grid, fluid, last_target, [&](std::uint32_t i) {
         const double xi = ps.x[i], zi = ps.z[i];
-        double sum = 0.0;
+        double sum = 0.0, div = 0.0;
         // Gather the neighbours' values into small contiguous buffers, then evaluate the
         // kernel over them in a loop the compiler vectorises (sqrt and division dominate).
-        double r2[neighbour_chunk], m[neighbour_chunk], term[neighbour_chunk];
+        double r2[neighbour_chunk], m[neighbour_chunk], term[neighbour_chunk], div_term[neighbour_chunk];
         for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += neighbour_chunk) {
             const std::uint32_t count = std::min<std::uint32_t>(neighbour_chunk, e - k0);
             for (std::uint32_t c = 0; c < count; ++c) {
@@ -47,13 +53,32 @@ void summation_density(World& w, const Kernel& kernel, std::vector<double>& pair
                 const KernelValues k = kernel.W_and_F(std::sqrt(r2[c]));
                 term[c] = pair::density(m[c], k.W);
                 F_out[c] = k.F;
-                if (W_all) W_all[k0 + c] = k.W;   // loop-invariant test: the compiler unswitches it
+                if (W_all) W_all[k0 + c] = k.W;   // loop-invariant tests: the compiler unswitches them
+                if (div_out) div_term[c] = -m[c] * k.F * r2[c];
             }
             for (std::uint32_t c = 0; c < count; ++c) sum += term[c];   // in order: the same sum on any build
+            if (div_out)
+                for (std::uint32_t c = 0; c < count; ++c) div += div_term[c];
         }
+        if (div_out) div_out[i] = div * inv_rho0;
         finish(i, sum);
     });
 }
+
+// The free-surface test of method.surface_detection: Eq. 24, rho_sum < beta rho0
+// ("density"), or div r < threshold ("divergence", Lee et al. 2008).
+struct FreeSurfaceTest {
+    bool by_divergence;
+    double beta_rho0, threshold;
+    explicit FreeSurfaceTest(const Settings& s)
+        : by_divergence(s.method.surface_detection == SurfaceDetection::divergence),
+          beta_rho0(s.method.surface_beta * s.physics.rho0), threshold(s.method.surface_div_threshold) {}
+    // The divergence of position to compute in the density pass (ps.div_r), or none.
+    std::vector<double>* divergence_output(ParticleStore& ps) const { return by_divergence ? &ps.div_r : nullptr; }
+    bool operator()(const ParticleStore& ps, std::uint32_t i, double rho_sum) const {
+        return by_divergence ? ps.div_r[i] < threshold : rho_sum < beta_rho0;
+    }
+};
 
 // Dummy particles copy density and pressure from their wall particle (METHOD.md section 9),
 // the pressure plus the hydrostatic offset with boundary.dummy_pressure = "hydrostatic".

@@ -53,7 +53,7 @@ template <class Kernel, ViscosityModel viscosity_model, bool variable_viscosity 
 class Isph final : public Scheme {
 public:
     explicit Isph(const Settings& s)
-        : kernel_(s.h()), rho0_(s.physics.rho0), beta_rho0_(s.method.surface_beta * s.physics.rho0), nu_(s.physics.nu),
+        : kernel_(s.h()), rho0_(s.physics.rho0), surface_test_(s), nu_(s.physics.nu),
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()), gx_(s.physics.gx),
           gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max),
           di_relaxation_(s.isph.di_relaxation), density_invariant_(s.isph.variant == IsphVariant::di),
@@ -71,8 +71,8 @@ public:
         ParticleStore& ps = w.ps;
         summation_density(w, kernel_, pair_F_, [&](std::uint32_t i, double sum) {
             ps.rho[i] = sum;
-            ps.surface[i] = sum < beta_rho0_;
-        }, tensile ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall);
+            ps.surface[i] = surface_test_(ps, i, sum);
+        }, tensile ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
         if constexpr (repulsive_walls)
             for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) { ps.p[i] = 0.0, ps.surface[i] = 1; });
         copy_to_dummies(w);
@@ -274,7 +274,9 @@ private:
     }
 
     Kernel kernel_;
-    double rho0_, beta_rho0_, nu_, eta2_, alpha_cs_h_, gx_, gz_, courant_, dt_max_, di_relaxation_;
+    double rho0_;
+    FreeSurfaceTest surface_test_;
+    double nu_, eta2_, alpha_cs_h_, gx_, gz_, courant_, dt_max_, di_relaxation_;
     bool density_invariant_, clamp_negative_, surface_correction_, fail_on_no_converge_;
     std::unique_ptr<PpeSolver> solver_;
     PressurePoisson ppe_;

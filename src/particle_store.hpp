@@ -33,6 +33,7 @@ struct ParticleStore {
     std::vector<double> x_n, z_n, ux_n, uz_n, rho_n;  // state at the start of the step
     std::vector<double> p_rho2;        // P / rho^2, per particle once per pass
     std::vector<double> rho_sum;       // Eq. 13 summation density (the surface test of Eq. 24)
+    std::vector<double> div_r;         // divergence of position (method.surface_detection = "divergence")
     std::vector<double> L_xx, L_xz, L_zx, L_zz;   // kernel gradient correction matrix (Eq. 19)
     std::vector<double> nu_extra;      // turbulent + surface viscosity added to nu, m^2/s
     std::vector<std::uint32_t> index_of_id;  // inverse of id, rebuilt after each reorder
@@ -46,7 +47,7 @@ struct ParticleStore {
 
     void resize(std::size_t n) {
         for_each_state_field([n](auto& v) { v.resize(n); });
-        for (auto* v : {&ax, &az, &drho, &x_n, &z_n, &ux_n, &uz_n, &rho_n, &p_rho2, &rho_sum, &L_xx, &L_xz, &L_zx, &L_zz, &nu_extra})
+        for (auto* v : {&ax, &az, &drho, &x_n, &z_n, &ux_n, &uz_n, &rho_n, &p_rho2, &rho_sum, &div_r, &L_xx, &L_xz, &L_zx, &L_zz, &nu_extra})
             v->resize(n);
         index_of_id.resize(n);
     }

@@ -12,6 +12,7 @@ enum class KernelKind { cubic, wendland };
 enum class DensityMode { summation, continuity };
 enum class ViscosityModel { laminar, artificial };
 enum class BoundaryTreatment { dummy, repulsive, mirror, none };   // none: no walls, an open domain
+enum class SurfaceDetection { density, divergence };   // Eq. 24, or div r (Lee et al. 2008)
 enum class ProbeKind { pressure, front, height };
 enum class Preconditioner { jacobi, boomeramg };
 enum class PpeBackendKind { hypre_bicgstab, eigen_bicgstab };
@@ -63,6 +64,8 @@ struct Settings {
         double h_factor = 1.2;                       // h = h_factor dr0
         DensityMode density = DensityMode::summation;
         double surface_beta = 0.9;                   // Eq. 24: free surface where rho_sum < beta rho0
+        SurfaceDetection surface_detection = SurfaceDetection::density;
+        double surface_div_threshold = 1.5;          // divergence: free surface where div r < this
     } method;
 
     struct {

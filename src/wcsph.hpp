@@ -37,7 +37,7 @@ public:
     explicit Wcsph(const Settings& s)
         : kernel_(s.h()), rho0_(s.physics.rho0), gamma_(s.wcsph.gamma), c_s_(s.sound_speed),
           tait_b_(s.physics.rho0 * s.sound_speed * s.sound_speed / s.wcsph.gamma),
-          beta_rho0_(s.method.surface_beta * s.physics.rho0), nu_(s.physics.nu),
+          surface_test_(s), nu_(s.physics.nu),
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
           gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max), diffusion_(s) {
         if (gamma_ == std::round(gamma_) && gamma_ <= 16) gamma_whole_ = static_cast<int>(gamma_);
@@ -116,10 +116,10 @@ private:
         double* rho_sum = density_mode == DensityMode::summation ? ps.rho.data() : ps.rho_sum.data();
         summation_density(w, kernel_, pair_F_, [&](std::uint32_t i, double sum) {
             rho_sum[i] = sum;
-            ps.surface[i] = sum < beta_rho0_;
+            ps.surface[i] = surface_test_(ps, i, sum);
             ps.p[i] = ps.surface[i] ? 0.0 : tait_pressure(ps.rho[i]);
             ps.p_rho2[i] = ps.p[i] / (ps.rho[i] * ps.rho[i]);
-        }, tensile ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall);
+        }, tensile ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
         if constexpr (repulsive_walls)   // massless walls: no density or pressure of their own
             for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) { ps.p[i] = 0.0, ps.p_rho2[i] = 0.0; });
         copy_to_dummies(w);
@@ -274,7 +274,9 @@ private:
     double dt_skin_ = 0.0;         // the dt that keeps this step inside the list's skin
     double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction
     double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2
-    double rho0_, gamma_, c_s_, tait_b_, beta_rho0_, nu_, eta2_, alpha_cs_h_, gx_, gz_, courant_, dt_max_;
+    double rho0_, gamma_, c_s_, tait_b_;
+    FreeSurfaceTest surface_test_;
+    double nu_, eta2_, alpha_cs_h_, gx_, gz_, courant_, dt_max_;
     DensityDiffusionConstants diffusion_;
     std::vector<double> grad_rho_x_, grad_rho_z_;   // antuono's renormalised density gradient
 };

@@ -1,0 +1,53 @@
+// Free-surface detection (method.surface_detection): Eq. 24 (rho_sum < beta rho0) and the
+// divergence of position (Lee et al. 2008, div r < 1.5). On the still tank's lattice div r
+// is 1.98 inside (METHOD.md section 11), and both tests flag exactly the top row of the
+// fluid (the wall particles above the water line too), in both schemes' own passes.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+
+#include "errors.hpp"
+#include "scheme.hpp"
+#include "test_support.hpp"
+
+using namespace wisp;
+
+TEST_CASE("divergence of position: 1.98 inside the lattice, below 1.5 on the top row only") {
+    for (const char* scheme : {"method.scheme=wcsph", "method.scheme=isph"}) {
+        for (const char* detection : {"method.surface_detection=density", "method.surface_detection=divergence"}) {
+            CAPTURE(scheme);
+            CAPTURE(detection);
+            World w(test::load("hydrostatic.toml", {scheme, detection}));
+            make_scheme(w.settings)->prepare(w);
+            const ParticleStore& ps = w.ps;
+            const double dr0 = w.settings.domain.dr0, h = w.settings.h();
+            const bool by_divergence = std::string(detection).find("divergence") != std::string::npos;
+            std::size_t top_row = 0, flagged = 0, wrong = 0;
+            for (std::uint32_t i = 0; i < ps.size(); ++i) {
+                if (ps.kind[i] != fluid) continue;
+                const bool top = ps.z[i] > 0.3 - dr0;
+                top_row += top;
+                flagged += ps.surface[i];
+                wrong += ps.surface[i] != top;
+                const bool deep = ps.z[i] < 0.3 - 2.0 * h && ps.z[i] > 2.0 * h && ps.x[i] > 2.0 * h && ps.x[i] < 0.4 - 2.0 * h;
+                if (by_divergence && deep) CHECK(ps.div_r[i] == doctest::Approx(1.98).epsilon(2e-3));
+            }
+            CHECK(top_row == 40);
+            CHECK(flagged == top_row);
+            CHECK(wrong == 0);
+        }
+    }
+}
+
+TEST_CASE("surface detection keys: each criterion's threshold belongs to it") {
+    CHECK_THROWS_WITH_AS(test::load("hydrostatic.toml", {"method.surface_detection=divergence", "method.surface_beta=0.8"}),
+                         doctest::Contains("method.surface_beta"), InputError);
+    CHECK_THROWS_WITH_AS(test::load("hydrostatic.toml", {"method.surface_div_threshold=1.6"}),
+                         doctest::Contains("method.surface_div_threshold"), InputError);
+    CHECK_THROWS_WITH_AS(test::load("hydrostatic.toml", {"method.surface_detection=divergence", "method.surface_div_threshold=2.5"}),
+                         doctest::Contains("(0, 2)"), InputError);
+    CHECK_THROWS_WITH_AS(test::load("hydrostatic.toml", {"method.surface_detection=curvature"}),
+                         doctest::Contains("expected one of"), InputError);
+}
