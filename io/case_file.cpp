@@ -430,7 +430,8 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
 
     if (s.method.scheme != SchemeKind::isph)
         for (const char* key : {"isph.variant", "isph.di_relaxation", "isph.negative_pressure", "isph.surface_correction",
-                                "isph.solver", "isph.preconditioner", "isph.tol", "isph.max_iter", "isph.on_no_converge"})
+                                "isph.solver", "isph.preconditioner", "isph.tol", "isph.max_iter", "isph.on_no_converge",
+                                "isph.shifting", "isph.shifting_a", "isph.shifting_cap"})
             if (r.has(key)) r.fail(key, "applies to method.scheme = \"isph\" only");
     s.isph.variant = r.choice("isph.variant", IsphVariant::dv, {{"dv", IsphVariant::dv}, {"di", IsphVariant::di}});
     s.isph.di_relaxation = r.number_at_least("isph.di_relaxation", s.isph.di_relaxation, 0.0, true);
@@ -448,6 +449,12 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.isph.tol = r.number_at_least("isph.tol", s.isph.tol, 0.0, true);
     s.isph.max_iter = r.integer("isph.max_iter", s.isph.max_iter, 1);
     s.isph.fail_on_no_converge = r.choice("isph.on_no_converge", false, {{"warn", false}, {"fail", true}});
+    s.isph.shifting = r.choice("isph.shifting", false, {{"none", false}, {"lind", true}});
+    if (!s.isph.shifting)
+        for (const char* key : {"isph.shifting_a", "isph.shifting_cap"})
+            if (r.has(key)) r.fail(key, "applies to isph.shifting = \"lind\" only");
+    s.isph.shifting_a = r.number_at_least("isph.shifting_a", s.isph.shifting_a, 0.0, true);
+    s.isph.shifting_cap = r.number_at_least("isph.shifting_cap", s.isph.shifting_cap, 0.0, false);
     if (s.method.scheme == SchemeKind::isph) {
         if (s.boundary.hydrostatic_dummies) {
             s.boundary.hydrostatic_dummies = false;
@@ -600,7 +607,10 @@ std::string settings_to_toml(const Settings& s) {
            << (s.isph.solver == PpeBackendKind::hypre_bicgstab ? "hypre-bicgstab" : "eigen-bicgstab") << "\"\npreconditioner = \""
        << (s.isph.preconditioner == Preconditioner::jacobi ? "jacobi" : "boomeramg") << "\"\ntol = " << num(s.isph.tol)
        << "\nmax_iter = " << s.isph.max_iter << "\non_no_converge = \"" << (s.isph.fail_on_no_converge ? "fail" : "warn")
-       << "\"\n\n";
+       << "\"\nshifting = \"" << (s.isph.shifting ? "lind" : "none") << "\"\n"
+       << (s.isph.shifting ? "shifting_a = " + num(s.isph.shifting_a) + "\nshifting_cap = " + num(s.isph.shifting_cap) + "\n"
+                           : std::string())
+       << "\n";
     os << "[time]\nt_end = " << num(s.time.t_end) << "\ncourant = " << num(s.time.courant) << "\ndt_max = "
        << num(s.time.dt_max) << "\nmax_steps = " << s.time.max_steps << "\n\n";
     os << "[output]\nfile = " << str(s.output.file) << "\nevery = " << num(s.output.every) << "\nfields = [";

@@ -33,6 +33,7 @@
 #include "effective_viscosity.hpp"
 #include "errors.hpp"
 #include "kernel_correction.hpp"
+#include "particle_shifting.hpp"
 #include "pair_terms.hpp"
 #include "ppe_solver.hpp"
 #include "pressure_poisson.hpp"
@@ -61,18 +62,24 @@ public:
           fail_on_no_converge_(s.isph.fail_on_no_converge),
           solver_(make_ppe_solver(s.isph.solver, s.isph.preconditioner, s.isph.tol, s.isph.max_iter)),
           inv_W_dr0_(1.0 / kernel_.W(s.domain.dr0)), repulsive_D_(s.boundary.D),
-          repulsive_rb2_(s.boundary.r_b * s.boundary.r_b) {}
+          repulsive_rb2_(s.boundary.r_b * s.boundary.r_b) {
+        if (s.isph.shifting) shifting_ = std::make_unique<ParticleShifting<Kernel>>(s, kernel_);
+    }
 
     void prepare(World& w) override {
-        // Positions do not change inside an ISPH step: the list needs no skin.
+        // Positions do not change inside an ISPH step: the list needs no skin, but for the
+        // shift (a small fraction of dr0) if shifting is on.
         w.sort();
-        w.find_neighbours(1e-9 * kernel_.h);
+        w.find_neighbours(shifting_ ? w.max_skin() : 1e-9 * kernel_.h);
         const double t0 = omp_get_wtime();
         ParticleStore& ps = w.ps;
-        summation_density(w, kernel_, pair_F_, [&](std::uint32_t i, double sum) {
-            ps.rho[i] = sum;
-            ps.surface[i] = surface_test_(ps, i, sum);
-        }, tensile ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
+        density_pass(w);
+        if (shifting_) {   // shift, then the density pass again at the shifted positions
+            const double shift = shifting_->apply(w, pair_F_, w.last_dt);
+            largest_shift_ = std::max(largest_shift_, shift);
+            w.refresh_images();
+            density_pass(w);
+        }
         if constexpr (repulsive_walls)
             for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) { ps.p[i] = 0.0, ps.surface[i] = 1; });
         copy_to_dummies(w);
@@ -152,7 +159,19 @@ public:
         return {gx, gz};
     }
 
+    // The largest particle shift of the run so far, m (0 without shifting).
+    double largest_shift() const { return largest_shift_; }
+
 private:
+    // Summation density (Eq. 13, the result files' rho) and the free-surface flags.
+    void density_pass(World& w) {
+        ParticleStore& ps = w.ps;
+        summation_density(w, kernel_, pair_F_, [&](std::uint32_t i, double sum) {
+            ps.rho[i] = sum;
+            ps.surface[i] = surface_test_(ps, i, sum);
+        }, tensile ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
+    }
+
     // g plus the viscous term at u^n into ax, az: laminar (Eq. 17 with rho = rho0, nu plus
     // the turbulent and surface viscosity where on) or artificial (Eq. 21 with the run's c_s).
     void predict_acceleration(World& w) {
@@ -288,6 +307,8 @@ private:
     double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2
     double last_accel_ = 0.0;
     int warnings_ = 0;
+    std::unique_ptr<ParticleShifting<Kernel>> shifting_;   // isph.shifting = "lind", else null
+    double largest_shift_ = 0.0;
 };
 
 }  // namespace wisp

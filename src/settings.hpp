@@ -111,6 +111,9 @@ struct Settings {
         double tol = 0.01;           // ||r|| / ||b|| at which BiCGSTAB stops (the paper's 0.01)
         long max_iter = 500;
         bool fail_on_no_converge = false;   // on_no_converge = "fail" | "warn"
+        bool shifting = false;        // shifting = "lind" (Lind et al. 2012) | "none"
+        double shifting_a = 2.0;      // A of D = A h |u| dt (Skillen et al. 2013)
+        double shifting_cap = 0.0;    // largest |delta r| per step, in dr0; 0 = no cap
     } isph;
 
     struct {
