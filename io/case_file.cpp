@@ -402,6 +402,9 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.viscosity.model = r.choice("viscosity.model", ViscosityModel::laminar,
                                  {{"laminar", ViscosityModel::laminar}, {"artificial", ViscosityModel::artificial}});
     s.viscosity.alpha = r.number_at_least("viscosity.alpha", s.viscosity.alpha, 0.0, false);
+    if (s.viscosity.model != ViscosityModel::artificial && r.has("viscosity.alpha_wall"))
+        r.fail("viscosity.alpha_wall", "applies to viscosity.model = \"artificial\" only");
+    s.viscosity.alpha_wall = r.number_at_least("viscosity.alpha_wall", s.viscosity.alpha, 0.0, false);
 
     const bool repulsive = s.boundary.treatment == BoundaryTreatment::repulsive;
     const bool mirror = s.boundary.treatment == BoundaryTreatment::mirror;
@@ -578,7 +581,9 @@ std::string settings_to_toml(const Settings& s) {
         os << "surface_detection = \"divergence\"\nsurface_div_threshold = " << num(s.method.surface_div_threshold) << "\n\n";
     else
         os << "surface_detection = \"density\"\nsurface_beta = " << num(s.method.surface_beta) << "\n\n";
-    os << "[viscosity]\nmodel = \"" << viscosity << "\"\nalpha = " << num(s.viscosity.alpha) << "\nturbulence = \""
+    os << "[viscosity]\nmodel = \"" << viscosity << "\"\nalpha = " << num(s.viscosity.alpha) << "\n"
+       << (s.viscosity.model == ViscosityModel::artificial ? "alpha_wall = " + num(s.viscosity.alpha_wall) + "\n" : std::string())
+       << "turbulence = \""
        << (s.viscosity.smagorinsky ? "smagorinsky" : "none") << "\"\ncs = " << num(s.viscosity.cs)
        << "\nsurface = " << (s.viscosity.surface ? "true" : "false") << "\nalpha_s = " << num(s.viscosity.alpha_s) << "\n\n";
     os << "[corrections]\nkernel_gradient = " << (s.corrections.kernel_gradient ? "true" : "false")

@@ -55,7 +55,8 @@ class Isph final : public Scheme {
 public:
     explicit Isph(const Settings& s)
         : kernel_(s.h()), rho0_(s.physics.rho0), surface_test_(s), nu_(s.physics.nu),
-          eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()), gx_(s.physics.gx),
+          eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
+          wall_av_ratio_(s.viscosity.alpha > 0 ? s.viscosity.alpha_wall / s.viscosity.alpha : 0.0), gx_(s.physics.gx),
           gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max),
           di_relaxation_(s.isph.di_relaxation), density_invariant_(s.isph.variant == IsphVariant::di),
           clamp_negative_(s.isph.zero_negative_pressure), surface_correction_(s.isph.surface_correction),
@@ -192,8 +193,9 @@ private:
                     const double v = pair::laminar_viscosity(ps.mass[j], mu_i, mu_j, rho0_, rho0_, r_dot_gradW, r2, eta2_);
                     ax += v * dux, az += v * duz;
                 } else {
-                    const double v = pair::artificial_viscosity(ps.mass[j], alpha_cs_h_, rho0_, rho0_, pair_F_[k],
-                                                                dux * dx + duz * dz, r2, h2);
+                    const double scale = ps.kind[j] == fluid ? 1.0 : wall_av_ratio_;   // viscosity.alpha_wall
+                    const double v = scale * pair::artificial_viscosity(ps.mass[j], alpha_cs_h_, rho0_, rho0_, pair_F_[k],
+                                                                        dux * dx + duz * dz, r2, h2);
                     ax -= v * dx, az -= v * dz;
                     if constexpr (variable_viscosity) {
                         const double l = pair::laminar_viscosity(ps.mass[j], rho0_ * ps.nu_extra[i], rho0_ * ps.nu_extra[j],
@@ -295,7 +297,9 @@ private:
     Kernel kernel_;
     double rho0_;
     FreeSurfaceTest surface_test_;
-    double nu_, eta2_, alpha_cs_h_, gx_, gz_, courant_, dt_max_, di_relaxation_;
+    double nu_, eta2_, alpha_cs_h_;
+    double wall_av_ratio_;   // viscosity.alpha_wall / alpha
+    double gx_, gz_, courant_, dt_max_, di_relaxation_;
     bool density_invariant_, clamp_negative_, surface_correction_, fail_on_no_converge_;
     std::unique_ptr<PpeSolver> solver_;
     PressurePoisson ppe_;

@@ -39,6 +39,7 @@ public:
           tait_b_(s.physics.rho0 * s.sound_speed * s.sound_speed / s.wcsph.gamma),
           surface_test_(s), nu_(s.physics.nu),
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
+          wall_av_ratio_(s.viscosity.alpha > 0 ? s.viscosity.alpha_wall / s.viscosity.alpha : 0.0),
           gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max), diffusion_(s) {
         if (gamma_ == std::round(gamma_) && gamma_ <= 16) gamma_whole_ = static_cast<int>(gamma_);
         inv_W_dr0_ = 1.0 / kernel_.W(s.domain.dr0);
@@ -155,7 +156,7 @@ private:
             // every pair's terms in a loop that vectorises, then sum them in order.
             constexpr std::uint32_t chunk = neighbour_chunk;
             double dx[chunk], dz[chunk], dux[chunk], duz[chunk], rhoj[chunk], pr2j[chunk], mj[chunk], nuj[chunk], nuj_extra[chunk];
-            double tx[chunk], tz[chunk], tr[chunk], is_wall[chunk], is_fluid[chunk], gjx[chunk], gjz[chunk];
+            double tx[chunk], tz[chunk], tr[chunk], is_wall[chunk], is_fluid[chunk], gjx[chunk], gjz[chunk], av_scale[chunk];
             for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += chunk) {
                 const std::uint32_t count = std::min<std::uint32_t>(chunk, e - k0);
                 for (std::uint32_t c = 0; c < count; ++c) {
@@ -166,6 +167,8 @@ private:
                     if constexpr (variable_viscosity) nuj_extra[c] = ps.nu_extra[j], nuj[c] = nu_ + nuj_extra[c];
                     if constexpr (repulsive_walls) is_wall[c] = ps.kind[j] == wall ? 1.0 : 0.0;
                     if constexpr (diffusive) is_fluid[c] = ps.kind[j] == fluid ? 1.0 : 0.0;
+                    if constexpr (viscosity_model == ViscosityModel::artificial)   // viscosity.alpha_wall against walls
+                        av_scale[c] = ps.kind[j] == fluid ? 1.0 : wall_av_ratio_;
                     if constexpr (diffusion == DensityDiffusionKind::antuono) gjx[c] = grad_rho_x_[j], gjz[c] = grad_rho_z_[j];
                 }
                 const double* F = pair_F + k0;
@@ -187,7 +190,8 @@ private:
                     } else {
                         // mu_ij keeps u_ij . r_ij (Eq. 21); only grad W is corrected.
                         const double u_dot_r = dux[c] * dx[c] + duz[c] * dz[c];
-                        const double v = pair::artificial_viscosity(mj[c], alpha_cs_h_, rhoi, rhoj[c], F[c], u_dot_r, r2, h2);
+                        const double v =
+                            av_scale[c] * pair::artificial_viscosity(mj[c], alpha_cs_h_, rhoi, rhoj[c], F[c], u_dot_r, r2, h2);
                         fx -= v * cx;
                         fz -= v * cz;
                         if constexpr (variable_viscosity) {   // turbulent / surface viscosity beside it
@@ -276,7 +280,9 @@ private:
     double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2
     double rho0_, gamma_, c_s_, tait_b_;
     FreeSurfaceTest surface_test_;
-    double nu_, eta2_, alpha_cs_h_, gx_, gz_, courant_, dt_max_;
+    double nu_, eta2_, alpha_cs_h_;
+    double wall_av_ratio_;         // viscosity.alpha_wall / alpha: artificial viscosity against wall, dummy and image particles
+    double gx_, gz_, courant_, dt_max_;
     DensityDiffusionConstants diffusion_;
     std::vector<double> grad_rho_x_, grad_rho_z_;   // antuono's renormalised density gradient
 };

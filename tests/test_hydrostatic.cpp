@@ -138,3 +138,41 @@ TEST_CASE("hydrostatic dummies carry p_w + rho0 g . (r_d - r_w); ISPH is told it
     CHECK(std::any_of(isph.notes.begin(), isph.notes.end(),
                       [](const std::string& n) { return n.find("dummy_pressure") != std::string::npos; }));
 }
+
+// Still water started from P = 0 (not from the hydrostatic answer), after 2 s. ISPH: the
+// DI variant with a converged solve (BoomerAMG, 1e-6) at Courant 0.05, within 0.5 % RMS of
+// rho0 g H and nothing faster than 1e-2 sqrt(g H) (the issue's targets; at Courant 0.1 the
+// top row still moves at 1.5e-2 sqrt(g H), with the paper's tolerance 0.01 the RMS is 1 %).
+// WCSPH (dr0 = 0.01): the start launches the column's acoustic mode, which density
+// diffusion damps at delta h c_s k^2; fourtakas must bring the RMS error at 2 s down to a
+// quarter of the undiffused run's or less (measured: 12.2 % without, 2.7 % with).
+TEST_CASE("still water from P = 0, 2 s: ISPH settles to rho0 g (H - z); WCSPH's density diffusion damps the start") {
+    const double sqrt_gH = std::sqrt(9.81 * 0.3);
+    const auto max_speed = [](const ParticleStore& ps) {
+        double u = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i)
+            if (ps.kind[i] == fluid) u = std::max(u, std::hypot(ps.ux[i], ps.uz[i]));
+        return u;
+    };
+    {
+        Simulation sim(test::load("hydrostatic.toml", {"method.scheme=isph", "domain.dr0=0.005", "domain.initial_pressure=zero",
+                                                       "time.t_end=2", "isph.variant=di", "isph.preconditioner=boomeramg",
+                                                       "isph.tol=1e-6", "time.courant=0.05"}));
+        sim.run(nullptr, false);
+        const test::Profile p = test::hydrostatic_profile(sim.world().ps, sim.world().settings);
+        const double u = max_speed(sim.world().ps) / sqrt_gH;
+        MESSAGE("ISPH (DI, converged solve) from P = 0: RMS " << p.rms << " of rho0 g H, largest speed " << u << " sqrt(g H)");
+        CHECK(p.rms < 0.005);
+        CHECK(u < 0.01);
+    }
+    double rms[2];
+    const char* diffusion[2] = {"wcsph.density_diffusion=none", "wcsph.density_diffusion=fourtakas"};
+    for (int k = 0; k < 2; ++k) {
+        Simulation sim(test::load("hydrostatic.toml", {"domain.initial_pressure=zero", "time.t_end=2", diffusion[k]}));
+        sim.run(nullptr, false);
+        rms[k] = test::hydrostatic_profile(sim.world().ps, sim.world().settings).rms;
+        MESSAGE("WCSPH from P = 0, " << std::string(diffusion[k]) << ": RMS " << rms[k] << " of rho0 g H, largest speed "
+                                     << max_speed(sim.world().ps) / sqrt_gH << " sqrt(g H)");
+    }
+    CHECK(rms[1] < 0.25 * rms[0]);
+}
