@@ -292,17 +292,22 @@ void read_domain(KeyReader& r, const toml::table& root, Settings& s) {
 // the setting is accepted (so that every case runs with either scheme) and said to have
 // no effect.
 void read_density_diffusion(KeyReader& r, Settings& s) {
-    s.wcsph.density_diffusion = r.choice("wcsph.density_diffusion", DensityDiffusionKind::none,
+    // The default: fourtakas with the continuity density (README, "Defaults"), none with summation.
+    const DensityDiffusionKind by_default =
+        s.method.density == DensityMode::continuity ? DensityDiffusionKind::fourtakas : DensityDiffusionKind::none;
+    s.wcsph.density_diffusion = r.choice("wcsph.density_diffusion", by_default,
                                          {{"none", DensityDiffusionKind::none}, {"molteni", DensityDiffusionKind::molteni},
                                           {"antuono", DensityDiffusionKind::antuono},
                                           {"fourtakas", DensityDiffusionKind::fourtakas}});
     s.wcsph.delta = r.number_at_least("wcsph.delta", s.wcsph.delta, 0.0, true);
     const bool on = s.wcsph.density_diffusion != DensityDiffusionKind::none;
-    if (!on && r.has("wcsph.delta")) r.fail("wcsph.delta", "applies only with wcsph.density_diffusion other than \"none\"");
+    if (!on && r.has("wcsph.delta")) r.fail("wcsph.delta", "applies only with a wcsph.density_diffusion other than \"none\"");
     if (!on) return;
     if (s.method.scheme == SchemeKind::isph) {
-        s.notes.push_back(s.source_file + ": wcsph.density_diffusion is a term of WCSPH's continuity equation; ISPH has "
-                                          "no density equation, so it has no effect");
+        if (r.has("wcsph.density_diffusion"))
+            s.notes.push_back(s.source_file + ": wcsph.density_diffusion is a term of WCSPH's continuity equation; ISPH has "
+                                              "no density equation, so it has no effect");
+        s.wcsph.density_diffusion = DensityDiffusionKind::none;
         return;
     }
     if (s.method.density != DensityMode::continuity)
@@ -378,7 +383,7 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.method.kernel = r.choice("method.kernel", KernelKind::cubic,
                                {{"cubic", KernelKind::cubic}, {"wendland", KernelKind::wendland}});
     s.method.h_factor = r.number_at_least("method.h_factor", s.method.h_factor, 1.0, false);
-    s.method.density = r.choice("method.density", DensityMode::summation,
+    s.method.density = r.choice("method.density", DensityMode::continuity,
                                 {{"summation", DensityMode::summation}, {"continuity", DensityMode::continuity}});
     s.method.surface_detection = r.choice("method.surface_detection", SurfaceDetection::density,
                                           {{"density", SurfaceDetection::density}, {"divergence", SurfaceDetection::divergence}});
@@ -399,7 +404,7 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.viscosity.cs = r.number_at_least("viscosity.cs", s.viscosity.cs, 0.0, false);
     s.viscosity.surface = r.boolean("viscosity.surface", false);
     s.viscosity.alpha_s = r.number_at_least("viscosity.alpha_s", s.viscosity.alpha_s, 0.0, false);
-    s.viscosity.model = r.choice("viscosity.model", ViscosityModel::laminar,
+    s.viscosity.model = r.choice("viscosity.model", ViscosityModel::artificial,
                                  {{"laminar", ViscosityModel::laminar}, {"artificial", ViscosityModel::artificial}});
     s.viscosity.alpha = r.number_at_least("viscosity.alpha", s.viscosity.alpha, 0.0, false);
     if (s.viscosity.model != ViscosityModel::artificial && r.has("viscosity.alpha_wall"))
@@ -452,7 +457,7 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.isph.tol = r.number_at_least("isph.tol", s.isph.tol, 0.0, true);
     s.isph.max_iter = r.integer("isph.max_iter", s.isph.max_iter, 1);
     s.isph.fail_on_no_converge = r.choice("isph.on_no_converge", false, {{"warn", false}, {"fail", true}});
-    s.isph.shifting = r.choice("isph.shifting", false, {{"none", false}, {"lind", true}});
+    s.isph.shifting = r.choice("isph.shifting", true, {{"none", false}, {"lind", true}});
     if (!s.isph.shifting)
         for (const char* key : {"isph.shifting_a", "isph.shifting_cap"})
             if (r.has(key)) r.fail(key, "applies to isph.shifting = \"lind\" only");
@@ -467,7 +472,7 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
         }
         // So that every case file runs with --set method.scheme=isph, the WCSPH density
         // setting is accepted and said to have no effect.
-        if (s.method.density == DensityMode::continuity)
+        if (s.method.density == DensityMode::continuity && r.has("method.density"))
             s.notes.push_back(s.source_file + ": method.density = \"continuity\" is a WCSPH setting; ISPH solves for the "
                                               "pressure and uses the summation density (Eq. 13) for its free-surface test");
     }

@@ -62,14 +62,14 @@ struct Settings {
         SchemeKind scheme = SchemeKind::wcsph;
         KernelKind kernel = KernelKind::cubic;
         double h_factor = 1.2;                       // h = h_factor dr0
-        DensityMode density = DensityMode::summation;
+        DensityMode density = DensityMode::continuity;
         double surface_beta = 0.9;                   // Eq. 24: free surface where rho_sum < beta rho0
         SurfaceDetection surface_detection = SurfaceDetection::density;
         double surface_div_threshold = 1.5;          // divergence: free surface where div r < this
     } method;
 
     struct {
-        ViscosityModel model = ViscosityModel::laminar;
+        ViscosityModel model = ViscosityModel::artificial;
         double alpha = 0.1;        // Eq. 21
         double alpha_wall = 0.1;   // Eq. 21's alpha between fluid and wall, dummy or image particles (default: alpha)
         bool smagorinsky = false;  // turbulence = "smagorinsky": nu_T = (cs dr0)^2 |S| (section 1)
@@ -98,7 +98,7 @@ struct Settings {
         double c_factor = 10.0;
         double u_ref = 0.0;      // m/s; 0 = sqrt(2 g H), H the tallest fluid rectangle's top
         double gamma = 7.0;
-        DensityDiffusionKind density_diffusion = DensityDiffusionKind::none;   // continuity only
+        DensityDiffusionKind density_diffusion = DensityDiffusionKind::fourtakas;   // continuity only (none with summation)
         double delta = 0.1;      // the diffusion coefficient is delta h c_s
     } wcsph;
 
@@ -112,7 +112,7 @@ struct Settings {
         double tol = 0.01;           // ||r|| / ||b|| at which BiCGSTAB stops (the paper's 0.01)
         long max_iter = 500;
         bool fail_on_no_converge = false;   // on_no_converge = "fail" | "warn"
-        bool shifting = false;        // shifting = "lind" (Lind et al. 2012) | "none"
+        bool shifting = true;         // shifting = "lind" (Lind et al. 2012) | "none"
         double shifting_a = 2.0;      // A of D = A h |u| dt (Skillen et al. 2013)
         double shifting_cap = 0.0;    // largest |delta r| per step, in dr0; 0 = no cap
     } isph;

@@ -143,7 +143,8 @@ TEST_CASE("density diffusion needs the continuity density; ISPH is told it has n
                          doctest::Contains("wcsph.density_diffusion"), InputError);
     CHECK_THROWS_WITH_AS(test::load("hydrostatic.toml", {"wcsph.density_diffusion=moltenni"}),
                          doctest::Contains("expected one of \"none\""), InputError);
-    CHECK_THROWS_WITH_AS(test::load("hydrostatic.toml", {"wcsph.delta=0.2"}), doctest::Contains("wcsph.delta"), InputError);
+    CHECK_THROWS_WITH_AS(test::load("hydrostatic.toml", {"wcsph.density_diffusion=none", "wcsph.delta=0.2"}),
+                         doctest::Contains("wcsph.delta"), InputError);
     const Settings s = test::load("hydrostatic.toml", {"wcsph.density_diffusion=fourtakas", "method.scheme=isph"});
     CHECK(std::any_of(s.notes.begin(), s.notes.end(), [](const std::string& n) { return n.find("no effect") != std::string::npos; }));
 }

@@ -18,7 +18,7 @@ namespace {
 double smallest_gap_after(bool tensile, int steps) {
     Simulation sim(test::load("hydrostatic.toml", {"domain.tank=[0.2, 0.2]", "domain.fluid=[[0.0, 0.0, 0.2, 0.2]]",
                                                    "domain.dr0=0.005", "domain.initial_pressure=zero", "physics.gravity=[0.0, 0.0]",
-                                                   "viscosity.model=laminar", "wcsph.c_s=10.0",
+                                                   "viscosity.model=laminar", "wcsph.c_s=10.0", "wcsph.density_diffusion=none",
                                                    tensile ? "corrections.tensile=true" : "corrections.tensile=false"}));
     World& w = sim.world();
     ParticleStore& ps = w.ps;
