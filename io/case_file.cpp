@@ -407,9 +407,12 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
     s.viscosity.model = r.choice("viscosity.model", ViscosityModel::artificial,
                                  {{"laminar", ViscosityModel::laminar}, {"artificial", ViscosityModel::artificial}});
     s.viscosity.alpha = r.number_at_least("viscosity.alpha", s.viscosity.alpha, 0.0, false);
+    // Said to have no effect rather than refused, so that a paper case (which sets it) runs
+    // with --set viscosity.model=laminar.
     if (s.viscosity.model != ViscosityModel::artificial && r.has("viscosity.alpha_wall"))
-        r.fail("viscosity.alpha_wall", "applies to viscosity.model = \"artificial\" only");
-    s.viscosity.alpha_wall = r.number_at_least("viscosity.alpha_wall", s.viscosity.alpha, 0.0, false);
+        s.notes.push_back(s.source_file + ": viscosity.alpha_wall is artificial viscosity's; with viscosity.model = \"" +
+                          "laminar\" it has no effect");
+    s.viscosity.alpha_wall = r.number_at_least("viscosity.alpha_wall", 0.0, 0.0, false);   // README, "Defaults"
 
     const bool repulsive = s.boundary.treatment == BoundaryTreatment::repulsive;
     const bool mirror = s.boundary.treatment == BoundaryTreatment::mirror;

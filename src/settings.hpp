@@ -71,7 +71,7 @@ struct Settings {
     struct {
         ViscosityModel model = ViscosityModel::artificial;
         double alpha = 0.1;        // Eq. 21
-        double alpha_wall = 0.1;   // Eq. 21's alpha between fluid and wall, dummy or image particles (default: alpha)
+        double alpha_wall = 0.0;   // Eq. 21's alpha between fluid and wall, dummy or image particles
         bool smagorinsky = false;  // turbulence = "smagorinsky": nu_T = (cs dr0)^2 |S| (section 1)
         double cs = 0.12;
         bool surface = false;      // Eq. 22 (Akbari 2017) on free-surface particles

@@ -43,10 +43,14 @@ double interpolate(const Curve& c, double T) {
 
 
 // Runs the case at a / 24 and compares the front with Table 2 at its 8 times in [0.8, 2.5].
+// With the walls' artificial viscosity (alpha_wall = alpha = 0.1): the experiment's front
+// is slowed by its gate and the floor's friction, which that viscosity stands in for. The
+// engine's default (alpha_wall = 0, which converges sooner with resolution: README) runs
+// ahead of the experiment by up to 16 % at T = 1.2 with ISPH, 12 % with WCSPH.
 void check_front(const std::vector<std::string>& overrides) {
     const double a = 0.146, g = 9.81;
     const double T_scale = std::sqrt(2.0 * g / a);
-    std::vector<std::string> all = {"domain.dr0=0.0060833333", "time.t_end=0.22"};
+    std::vector<std::string> all = {"domain.dr0=0.0060833333", "time.t_end=0.22", "viscosity.alpha_wall=0.1"};
     all.insert(all.end(), overrides.begin(), overrides.end());
     Simulation sim(test::load("dambreak_dry.toml", all));
     World& w = sim.world();
