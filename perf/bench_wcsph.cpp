@@ -71,6 +71,7 @@ void option_costs(const std::string& case_file, double dr0, int threads, long st
         {"case as it is", {}},
         {"corrections.kernel_gradient", {"corrections.kernel_gradient=true"}},
         {"corrections.tensile", {"corrections.tensile=true"}},
+        {"viscosity.alpha_wall=0", {"viscosity.alpha_wall=0"}},
         {"viscosity.model=laminar", {"viscosity.model=laminar"}},
         {"laminar + smagorinsky", {"viscosity.model=laminar", "viscosity.turbulence=smagorinsky"}},
         {"laminar + surface viscosity", {"viscosity.model=laminar", "viscosity.surface=true"}},
@@ -80,10 +81,12 @@ void option_costs(const std::string& case_file, double dr0, int threads, long st
         variants.push_back({"isph.variant=di", {"isph.variant=di"}});
         variants.push_back({"isph.surface_correction=false", {"isph.surface_correction=false"}});
         variants.push_back({"isph.negative_pressure=keep", {"isph.negative_pressure=keep"}});
+        variants.push_back({"isph.shifting=none", {"isph.shifting=none"}});
+        variants.push_back({"viscosity.alpha_wall=0.1", {"viscosity.alpha_wall=0.1"}});
     } else {
         // Density diffusion is a term of the continuity equation: compare with that row.
         const std::vector<std::pair<std::string, std::vector<std::string>>> continuity = {
-            {"method.density=continuity", {"method.density=continuity"}},
+            {"method.density=continuity", {"method.density=continuity", "wcsph.density_diffusion=none"}},
             {"continuity + molteni", {"method.density=continuity", "wcsph.density_diffusion=molteni"}},
             {"continuity + antuono", {"method.density=continuity", "wcsph.density_diffusion=antuono"}},
             {"continuity + fourtakas", {"method.density=continuity", "wcsph.density_diffusion=fourtakas"}},
