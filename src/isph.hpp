@@ -68,19 +68,13 @@ public:
     }
 
     void prepare(World& w) override {
-        // Positions do not change inside an ISPH step: the list needs no skin, but for the
-        // shift (a small fraction of dr0) if shifting is on.
+        // Positions do not change inside an ISPH step (the shift at its end uses the list
+        // as it stands): the list needs no skin.
         w.sort();
-        w.find_neighbours(shifting_ ? w.max_skin() : 1e-9 * kernel_.h);
+        w.find_neighbours(1e-9 * kernel_.h);
         const double t0 = omp_get_wtime();
         ParticleStore& ps = w.ps;
         density_pass(w);
-        if (shifting_) {   // shift, then the density pass again at the shifted positions
-            const double shift = shifting_->apply(w, pair_F_, w.last_dt);
-            largest_shift_ = std::max(largest_shift_, shift);
-            w.refresh_images();
-            density_pass(w);
-        }
         if constexpr (repulsive_walls)
             for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) { ps.p[i] = 0.0, ps.surface[i] = 1; });
         copy_to_dummies(w);
@@ -120,6 +114,12 @@ public:
 
         t0 = omp_get_wtime();
         correct(w, dt);
+        if (shifting_) {   // with the step's list, kernel values and surface flags (particle_shifting.hpp)
+            const double t_shift = omp_get_wtime();
+            largest_shift_ = std::max(largest_shift_, shifting_->apply(w, pair_F_, pair_W_, dt));
+            w.times.density += omp_get_wtime() - t_shift;
+            t0 += omp_get_wtime() - t_shift;
+        }
         w.end_step(dt, repulsive_walls);
         w.times.integration += omp_get_wtime() - t0;
         return dt;
@@ -170,7 +170,7 @@ private:
         summation_density(w, kernel_, pair_F_, [&](std::uint32_t i, double sum) {
             ps.rho[i] = sum;
             ps.surface[i] = surface_test_(ps, i, sum);
-        }, tensile ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
+        }, tensile || shifting_ ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
     }
 
     // g plus the viscous term at u^n into ax, az: laminar (Eq. 17 with rho = rho0, nu plus
@@ -306,7 +306,7 @@ private:
     LinearSystem system_;
     SolveReport report_;
     std::vector<double> pair_F_, density_source_;
-    std::vector<double> pair_W_;   // W per entry, kept only for the tensile correction
+    std::vector<double> pair_W_;   // W per entry, kept only for the tensile correction and shifting
     double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction
     double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2
     double last_accel_ = 0.0;

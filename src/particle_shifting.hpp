@@ -1,6 +1,6 @@
 #pragma once
 // Fickian particle shifting for ISPH (Lind et al. 2012; coefficient of Skillen et al.
-// 2013; METHOD.md section 11). Once per step, after the density pass at the step's start:
+// 2013; METHOD.md section 11). Once per step, at its end, after the move:
 //   grad C_i = sum_j V_j [1 + R (W_ij / W(dr0))^n] grad_i W_ij,  R = 0.2, n = 4, V_j = m_j / rho0,
 //   delta r_i = -D grad C_i,  D = A h |u_i| dt  (dt of the last step; A = isph.shifting_a),
 // over every neighbour (wall and dummy particles too, so that the fluid is not drawn
@@ -11,10 +11,10 @@
 // carried to the new position by a first-order Taylor step, u_i += (grad u)_i . delta r_i,
 // with the kernel-corrected (Eq. 19) gradient (grad u)_i = sum_j V_j (u_j - u_i) (x) L_i
 // grad_i W_ij, exact for a linear field (the identity for L_i where its determinant is
-// below kernel_correction_min_det). The step's other fields (the
-// summation density, the surface flags, the kernel gradients) stay those of the
-// unshifted positions: delta r_i is a small fraction of dr0 (the case's figures in
-// README), as in DualSPHysics, which also shifts with the gradients of the step's start.
+// below kernel_correction_min_det). W and F per pair, and the surface flags, are the
+// step's (from its start, before the move of at most C_t h): as DualSPHysics shifts with
+// the step's interactions. So no pass is added but this one, and the next step's sort,
+// list and density pass see the shifted positions.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -31,12 +31,12 @@ template <class Kernel>
 class ParticleShifting {
 public:
     ParticleShifting(const Settings& s, const Kernel& kernel)
-        : kernel_(kernel), a_h_(s.isph.shifting_a * s.h()), cap_(s.isph.shifting_cap * s.domain.dr0),
+        : a_h_(s.isph.shifting_a * s.h()), cap_(s.isph.shifting_cap * s.domain.dr0),
           inv_W_dr0_(1.0 / kernel.W(s.domain.dr0)), inv_rho0_(1.0 / s.physics.rho0) {}
 
-    // Shifts every fluid particle; pair_F holds (1/r) dW/dr per entry of the current list.
-    // Returns the largest |delta r| of the step, m.
-    double apply(World& w, const std::vector<double>& pair_F, double dt) {
+    // Shifts every fluid particle; pair_F and pair_W hold (1/r) dW/dr and W per entry of
+    // the current list. Returns the largest |delta r| of the step, m.
+    double apply(World& w, const std::vector<double>& pair_F, const std::vector<double>& pair_W, double dt) {
         ParticleStore& ps = w.ps;
         const std::size_t n = ps.size();
         shift_x_.assign(n, 0.0), shift_z_.assign(n, 0.0), new_ux_.assign(n, 0.0), new_uz_.assign(n, 0.0);
@@ -52,7 +52,7 @@ public:
                 const std::uint32_t j = nbr[k];
                 if (j == i || ps.kind[j] == spilled) continue;
                 const double dx = xi - ps.x[j], dz = zi - ps.z[j];
-                const double W_ratio = kernel_.W(std::sqrt(dx * dx + dz * dz)) * inv_W_dr0_;
+                const double W_ratio = pair_W[k] * inv_W_dr0_;
                 const double w2 = W_ratio * W_ratio;
                 const double vf = ps.mass[j] * inv_rho0_ * pair_F[k];   // V_j F: grad_i W_ij = F r_ij
                 const double c = vf * (1.0 + 0.2 * w2 * w2);
@@ -93,7 +93,6 @@ public:
     }
 
 private:
-    Kernel kernel_;
     double a_h_, cap_, inv_W_dr0_, inv_rho0_;
     std::vector<double> shift_x_, shift_z_, new_ux_, new_uz_;
 };

@@ -23,14 +23,16 @@ using namespace wisp;
 
 namespace {
 
-// Sort, list, F per pair and the density test's surface flags, as Isph::prepare does.
+std::vector<double> pair_W;   // W per entry of the list, beside the tests' pair_F
+
+// Sort, list, W and F per pair and the density test's surface flags, as Isph::prepare does.
 void prepare(World& w, std::vector<double>& pair_F) {
     ParticleStore& ps = w.ps;
     w.sort();
-    w.find_neighbours(w.max_skin());
+    w.find_neighbours(0.0);
     const FreeSurfaceTest surface(w.settings);
     summation_density(w, CubicSpline(w.settings.h()), pair_F,
-                      [&](std::uint32_t i, double sum) { ps.surface[i] = surface(ps, i, sum); });
+                      [&](std::uint32_t i, double sum) { ps.surface[i] = surface(ps, i, sum); }, &pair_W);
 }
 
 // |grad C_i| h without the tensile term: sum_j V_j grad_i W_ij.
@@ -72,7 +74,7 @@ TEST_CASE("a perfect lattice in uniform flow does not shift inside; the top row 
     prepare(w, pair_F);
     const std::vector<double> x0 = ps.x, z0 = ps.z;
     ParticleShifting<CubicSpline> shifting(w.settings, CubicSpline(w.settings.h()));
-    const double largest = shifting.apply(w, pair_F, 1e-3);
+    const double largest = shifting.apply(w, pair_F, pair_W, 1e-3);
     const double h = w.settings.h();
     double inside = 0, top_dz = 0, top_unprojected = 0;
     for (std::uint32_t i = 0; i < ps.size(); ++i) {
@@ -105,7 +107,7 @@ TEST_CASE("a jittered lattice becomes more regular; a linear velocity field is c
         for (std::size_t i = 0; i < ps.size(); ++i)
             if (ps.kind[i] == fluid) ps.ux[i] = 0.3 + G[0][0] * ps.x[i] + G[0][1] * ps.z[i], ps.uz[i] = G[1][0] * ps.x[i] + G[1][1] * ps.z[i];
         const std::vector<double> x0 = ps.x, z0 = ps.z;
-        shifting.apply(w, pair_F, 5e-3);   // |u| dt ~ 0.2 h, as at Courant 0.2
+        shifting.apply(w, pair_F, pair_W, 5e-3);   // |u| dt ~ 0.2 h, as at Courant 0.2
         const double h = w.settings.h();
         for (std::uint32_t i = 0; i < ps.size(); ++i) {
             if (ps.kind[i] != fluid || ps.z[i] > 0.3 - 2 * h || ps.z[i] < 2 * h || ps.x[i] < 2 * h || ps.x[i] > 0.4 - 2 * h) continue;
