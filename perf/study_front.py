@@ -9,7 +9,11 @@ against its surge-front error from Martin & Moyce (1952) Table 2 over 0.8 <= T <
 --n lists the resolutions as particles across the column (dr0 = a / n, a = 0.146 m).
 Prints one row per run: scheme, n, dr0, fluid particles, steps, wall s, mean dt, the
 largest and the RMS relative front error, and each scheme's wall time against WCSPH's
-at the same n. Needs Debian's python3-h5py and python3-numpy.
+at the same n. Then, with two or more resolutions, self-convergence: each run's RMS
+relative difference from the finest run of the same scheme over the same times, with the
+observed order between successive resolutions (the experiment is slowed by its gate and
+friction, so its error alone cannot show convergence). Needs Debian's python3-h5py and
+python3-numpy.
 """
 import argparse
 import os
@@ -48,12 +52,29 @@ def run(wisp, n, scheme, threads, outdir):
     return Result(out)
 
 
-def front_errors(result, T_ref, Z_ref):
+def front_at(result, T_ref):
+    """The run's front x / a at the times T_ref."""
     t, x = result.probes["front"]
-    T = t * np.sqrt(2 * 9.81 / A)
-    Z = np.interp(T_ref, T, x / A)
-    rel = (Z - Z_ref) / Z_ref
+    return np.interp(T_ref, t * np.sqrt(2 * 9.81 / A), x / A)
+
+
+def front_errors(result, T_ref, Z_ref):
+    rel = (front_at(result, T_ref) - Z_ref) / Z_ref
     return np.abs(rel).max(), np.sqrt(np.mean(rel ** 2))
+
+
+def self_convergence(fronts, resolutions, schemes):
+    """Each run's RMS relative difference from the finest run of its scheme, and the order."""
+    finest = max(resolutions)
+    print(f"# self-convergence: RMS relative front difference from n = {finest} of the same scheme")
+    print(f"{'scheme':8} {'n':>3} {'diff':>8} {'order':>6}")
+    for scheme in schemes:
+        last = None
+        for n in sorted(resolutions)[:-1]:
+            diff = np.sqrt(np.mean(((fronts[scheme, n] - fronts[scheme, finest]) / fronts[scheme, finest]) ** 2))
+            order = f"{np.log(last[1] / diff) / np.log(n / last[0]):6.2f}" if last and diff > 0 else f"{'':6}"
+            print(f"{scheme:8} {n:3d} {100 * diff:7.2f}% {order}")
+            last = (n, diff)
 
 
 def main():
@@ -72,10 +93,13 @@ def main():
           f"{args.threads} threads; wall s of the whole run")
     print(f"{'scheme':8} {'n':>3} {'dr0':>9} {'fluid':>6} {'steps':>6} {'wall s':>8} {'mean dt':>9} "
           f"{'max err':>8} {'rms err':>8} {'x WCSPH':>8}")
-    for n in [int(v) for v in args.n.split(",")]:
+    resolutions = [int(v) for v in args.n.split(",")]
+    fronts = {}
+    for n in resolutions:
         wcsph_wall = None
         for scheme in schemes:
             r = run(args.wisp, n, scheme, args.threads, outdir)
+            fronts[scheme, n] = front_at(r, T_ref)
             s = r.summary
             worst, rms = front_errors(r, T_ref, Z_ref)
             if scheme == "wcsph":
@@ -83,6 +107,8 @@ def main():
             speed = f"{wcsph_wall / s['wall_s']:8.2f}" if wcsph_wall else f"{'':8}"
             print(f"{scheme:8} {n:3d} {A / n:9.5f} {int(s['particles']):6d} {int(s['steps']):6d} {s['wall_s']:8.2f} "
                   f"{s['mean_dt']:9.3g} {100 * worst:7.1f}% {100 * rms:7.1f}% {speed}", flush=True)
+    if len(resolutions) > 1:
+        self_convergence(fronts, resolutions, schemes)
 
 
 if __name__ == "__main__":
