@@ -61,7 +61,7 @@ inline double artificial_viscosity(double m_j, double alpha_cs_h, double rho_i, 
     return m_j * pi_ij * F;
 }
 
-// Density diffusion (METHOD.md section 11): D rho_i/Dt += delta h c_s V_j psi_ij . grad_i W_ij.
+// Density diffusion (docs/accuracy.md): D rho_i/Dt += delta h c_s V_j psi_ij . grad_i W_ij.
 // psi_over_F is psi_ij . grad_i W_ij / F: -2 (rho_j - rho_i) for Molteni & Colagrossi, with
 // the hydrostatic part taken off the difference (Fourtakas) or (<grad rho>_i + <grad rho>_j)
 // . r_ij subtracted (Antuono). Returns V_j psi . grad W.

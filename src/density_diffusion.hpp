@@ -1,5 +1,5 @@
 #pragma once
-// Density diffusion for WCSPH with the continuity density (METHOD.md section 11): a term
+// Density diffusion for WCSPH with the continuity density (docs/accuracy.md): a term
 // added to Eq. 14,
 //   D rho_i / Dt += delta h c_s sum_j V_j psi_ij . grad_i W_ij,   V_j = m_j / rho_j,
 // that damps the high-frequency pressure noise of weakly compressible SPH.

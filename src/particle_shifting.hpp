@@ -1,6 +1,6 @@
 #pragma once
 // Fickian particle shifting for ISPH (Lind et al. 2012; coefficient of Skillen et al.
-// 2013; METHOD.md section 11). Once per step, at its end, after the move:
+// 2013; docs/accuracy.md). Once per step, at its end, after the move:
 //   grad C_i = sum_j V_j [1 + R (W_ij / W(dr0))^n] grad_i W_ij,  R = 0.2, n = 4, V_j = m_j / rho0,
 //   delta r_i = -D grad C_i,  D = A h |u_i| dt  (dt of the last step; A = isph.shifting_a),
 // over every neighbour (wall and dummy particles too, so that the fluid is not drawn

@@ -16,7 +16,7 @@ enum class SurfaceDetection { density, divergence };   // Eq. 24, or div r (Lee 
 enum class ProbeKind { pressure, front, height };
 enum class Preconditioner { jacobi, boomeramg };
 enum class PpeBackendKind { hypre_bicgstab, eigen_bicgstab };
-// WCSPH density diffusion added to Eq. 14 (METHOD.md section 11).
+// WCSPH density diffusion added to Eq. 14 (docs/accuracy.md).
 enum class DensityDiffusionKind { none, molteni, antuono, fourtakas };
 enum class IsphVariant { dv, di };   // source term: div(u*) / dt, or (rho0 - rho*) / (rho0 dt^2)
 

@@ -5,9 +5,9 @@
 // the free surface (Eq. 24), fixed dummy-particle walls (section 9).
 // The kernel, density mode, viscosity model, kernel gradient correction (Eq. 19),
 // the turbulent / surface viscosity (section 1, Eq. 22), the tensile correction
-// (Monaghan 2000) and repulsive walls (Eq. 25) are template parameters, chosen once in
-// scheme_dispatch.cpp, so a term that is off costs nothing per pair; so is density diffusion
-// (continuity only, METHOD.md section 11, density_diffusion.hpp).
+// (Monaghan 2000), repulsive walls (Eq. 25) and density diffusion (continuity only;
+// density_diffusion.hpp) are template parameters, chosen once in wcsph_dispatch.hpp, so a
+// term that is off costs nothing per pair.
 #include <omp.h>
 
 #include <algorithm>
@@ -230,7 +230,7 @@ private:
         w.times.forces += omp_get_wtime() - t0;
     }
 
-    // V_j psi_ij . grad_i W_ij of density diffusion (METHOD.md section 11); (dx, dz) = r_ij,
+    // V_j psi_ij . grad_i W_ij of density diffusion (docs/accuracy.md); (dx, dz) = r_ij,
     // (gx, gz) = <grad rho>_i + <grad rho>_j (antuono only).
     double diffusion_term(double dx, double dz, double rhoi, double rhoj, double mj, double F, double gx, double gz) const {
         double difference = rhoj - rhoi;

@@ -1,4 +1,4 @@
-// WCSPH density diffusion (METHOD.md section 11) against its exact answers: a sine density
+// WCSPH density diffusion (docs/accuracy.md) against its exact answers: a sine density
 // perturbation decays at the rate delta h c_s k^2; the antuono variant is zero on a linear
 // field to round-off (on a jittered lattice, at walls and the free surface too); the
 // fourtakas variant is nearly zero on the hydrostatic field, where molteni is not.

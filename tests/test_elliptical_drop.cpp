@@ -93,7 +93,7 @@ void check_convergence(const std::string& scheme, const std::vector<std::string>
 
 }  // namespace
 
-TEST_CASE("exact semi-axes at t = 0.0076 s: 0.5143 and 1.9445 (METHOD.md)") {
+TEST_CASE("exact semi-axes at t = 0.0076 s: 0.5143 and 1.9445 (Monaghan 1994)") {
     const Axes e = exact_axes(0.0076);
     CHECK(e.X == doctest::Approx(0.5143).epsilon(2e-4));
     CHECK(e.Z == doctest::Approx(1.9445).epsilon(2e-4));

@@ -1,4 +1,4 @@
-// ISPH particle shifting (Lind et al. 2012, METHOD.md section 11) on the still tank's
+// ISPH particle shifting (Lind et al. 2012, docs/accuracy.md) on the still tank's
 // lattice, through ParticleShifting::apply (what Isph::prepare calls):
 // - a perfect lattice moving uniformly does not shift inside (grad C = 0 by symmetry);
 // - a jittered lattice becomes more regular: the RMS of grad C inside falls;
