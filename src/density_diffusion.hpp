@@ -17,11 +17,13 @@
 // fluid, and wall particles get no diffusion of their own.
 // The pair term lives in the WCSPH force pass (wcsph.hpp), where the variant is a
 // template parameter; this file holds its constants and antuono's gradient pass.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include "cell_grid.hpp"
+#include "density_pass.hpp"
 #include "kernel_correction.hpp"
 #include "settings.hpp"
 #include "world.hpp"
@@ -52,22 +54,29 @@ inline void renormalised_density_gradient(const World& w, const std::vector<doub
     grad_z.assign(ps.size(), 0.0);
     const std::uint32_t* nbr = w.neighbours.data();
     for_each_particle(w.grid, fluid, fluid, [&](std::uint32_t i) {
-        Moments a;
-        double gx = 0.0, gz = 0.0;
         const double xi = ps.x[i], zi = ps.z[i], rhoi = ps.rho[i];
-        for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
-            const std::uint32_t j = nbr[k];
-            const double vf = ps.kind[j] == fluid ? ps.mass[j] / ps.rho[j] * pair_F[k] : 0.0;
-            const double dx = xi - ps.x[j], dz = zi - ps.z[j];
-            a.xx -= vf * dx * dx, a.xz -= vf * dx * dz, a.zz -= vf * dz * dz;
-            const double d = ps.rho[j] - rhoi;
-            gx += vf * d * dx, gz += vf * d * dz;
+        double mxx = 0.0, mxz = 0.0, mzz = 0.0, gx = 0.0, gz = 0.0;
+        // Gathered into small buffers, then summed in a loop that vectorises (in order:
+        // the same sums for any thread count).
+        constexpr std::uint32_t chunk = neighbour_chunk;
+        double dx[chunk], dz[chunk], vf[chunk], d[chunk];
+        for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += chunk) {
+            const std::uint32_t count = std::min<std::uint32_t>(chunk, e - k0);
+            for (std::uint32_t c = 0; c < count; ++c) {
+                const std::uint32_t j = nbr[k0 + c];
+                dx[c] = xi - ps.x[j], dz[c] = zi - ps.z[j];
+                vf[c] = ps.kind[j] == fluid ? ps.mass[j] / ps.rho[j] * pair_F[k0 + c] : 0.0;   // V_j F, fluid only
+                d[c] = ps.rho[j] - rhoi;
+            }
+            for (std::uint32_t c = 0; c < count; ++c) {
+                mxx -= vf[c] * dx[c] * dx[c], mxz -= vf[c] * dx[c] * dz[c], mzz -= vf[c] * dz[c] * dz[c];
+                gx += vf[c] * d[c] * dx[c], gz += vf[c] * d[c] * dz[c];
+            }
         }
-        a.zx = a.xz;
-        const double det = a.det();
+        const double det = mxx * mzz - mxz * mxz;
         if (det >= kernel_correction_min_det) {
-            grad_x[i] = (a.zz * gx - a.xz * gz) / det;
-            grad_z[i] = (a.xx * gz - a.zx * gx) / det;
+            grad_x[i] = (mzz * gx - mxz * gz) / det;
+            grad_z[i] = (mxx * gz - mxz * gx) / det;
         } else {
             grad_x[i] = gx, grad_z[i] = gz;
         }
