@@ -56,7 +56,8 @@ public:
     explicit Isph(const Settings& s)
         : kernel_(s.h()), rho0_(s.physics.rho0), surface_test_(s), nu_(s.physics.nu),
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
-          wall_av_ratio_(s.viscosity.alpha > 0 ? s.viscosity.alpha_wall / s.viscosity.alpha : 0.0), gx_(s.physics.gx),
+          wall_av_ratio_(s.viscosity.alpha > 0 ? s.viscosity.alpha_wall / s.viscosity.alpha : 0.0),
+          no_slip_images_(s.boundary.treatment == BoundaryTreatment::mirror && s.boundary.no_slip), gx_(s.physics.gx),
           gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max),
           di_relaxation_(s.isph.di_relaxation), density_invariant_(s.isph.variant == IsphVariant::di),
           clamp_negative_(s.isph.zero_negative_pressure), surface_correction_(s.isph.surface_correction),
@@ -186,12 +187,16 @@ private:
                 const std::uint32_t j = nbr[k];
                 const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j], r2 = dx * dx + dz * dz;
                 const double dux = ps.ux[i] - ps.ux[j], duz = ps.uz[i] - ps.uz[j];
+                // The viscous terms' velocity difference: with no-slip mirror images, their
+                // tangential velocity reversed too (mirror_walls.cpp).
+                const double vdux = no_slip_images_ ? dux - ps.noslip_ux[j] : dux;
+                const double vduz = no_slip_images_ ? duz - ps.noslip_uz[j] : duz;
                 // r_ij . grad W of the laminar terms (unused, and so not computed, without them).
                 const double r_dot_gradW = kernel_corrected ? pair_F_[k] * corrected_dot(ps, i, dx, dz) : pair_F_[k] * r2;
                 if constexpr (viscosity_model == ViscosityModel::laminar) {
                     const double mu_j = rho0_ * (variable_viscosity ? nu_ + ps.nu_extra[j] : nu_);
                     const double v = pair::laminar_viscosity(ps.mass[j], mu_i, mu_j, rho0_, rho0_, r_dot_gradW, r2, eta2_);
-                    ax += v * dux, az += v * duz;
+                    ax += v * vdux, az += v * vduz;
                 } else {
                     const double scale = ps.kind[j] == fluid ? 1.0 : wall_av_ratio_;   // viscosity.alpha_wall
                     const double v = scale * pair::artificial_viscosity(ps.mass[j], alpha_cs_h_, rho0_, rho0_, pair_F_[k],
@@ -200,7 +205,7 @@ private:
                     if constexpr (variable_viscosity) {
                         const double l = pair::laminar_viscosity(ps.mass[j], rho0_ * ps.nu_extra[i], rho0_ * ps.nu_extra[j],
                                                                  rho0_, rho0_, r_dot_gradW, r2, eta2_);
-                        ax += l * dux, az += l * duz;
+                        ax += l * vdux, az += l * vduz;
                     }
                 }
                 if constexpr (repulsive_walls) {
@@ -299,6 +304,7 @@ private:
     FreeSurfaceTest surface_test_;
     double nu_, eta2_, alpha_cs_h_;
     double wall_av_ratio_;   // viscosity.alpha_wall / alpha
+    bool no_slip_images_;    // mirror walls with no slip: the viscous terms add ps.noslip_u*
     double gx_, gz_, courant_, dt_max_, di_relaxation_;
     bool density_invariant_, clamp_negative_, surface_correction_, fail_on_no_converge_;
     std::unique_ptr<PpeSolver> solver_;

@@ -1,5 +1,6 @@
 #include "mirror_walls.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -17,13 +18,21 @@ struct Across {
 
 Across across_of(double x, double z, double length) { return {x < 0.0, x > length, z < 0.0}; }
 
-// The image of fluid particle a across `c`, written into slot i.
+// The image of fluid particle a across `c`, written into slot i. Its velocity is the
+// free-slip mirror (normal component reversed), which the continuity equation, the PPE's
+// divergence and artificial viscosity see; with no slip, the tangential component's
+// reversal goes to ps.noslip_ux / noslip_uz, which only the laminar viscous terms add
+// (Adami, Hu & Adams 2012 use the no-slip wall velocity in the viscous term alone).
 void place_image(ParticleStore& ps, std::size_t i, std::size_t a, Across c, double length, bool no_slip) {
     ps.x[i] = c.left ? -ps.x[a] : c.right ? 2.0 * length - ps.x[a] : ps.x[a];
     ps.z[i] = c.floor ? -ps.z[a] : ps.z[a];
-    const bool flip_x = no_slip || c.left || c.right, flip_z = no_slip || c.floor;
+    const bool flip_x = c.left || c.right, flip_z = c.floor;
     ps.ux[i] = flip_x ? -ps.ux[a] : ps.ux[a];
     ps.uz[i] = flip_z ? -ps.uz[a] : ps.uz[a];
+    if (no_slip) {   // no-slip velocity minus free-slip velocity: the unflipped components reversed
+        ps.noslip_ux[i] = flip_x ? 0.0 : -2.0 * ps.ux[a];
+        ps.noslip_uz[i] = flip_z ? 0.0 : -2.0 * ps.uz[a];
+    }
 }
 
 }  // namespace
@@ -71,13 +80,14 @@ void regenerate_mirror_images(World& w) {
     for (std::size_t k = 0; k < images.size(); ++k) {
         const std::size_t i = kept + k, a = images[k].first;
         ps.for_each_state_field([&](auto& field) { field[i] = field[a]; });   // mass, rho, p, surface
-        place_image(ps, i, a, images[k].second, length, no_slip);
+        place_image(ps, i, a, images[k].second, length, false);   // no-slip parts: after the reorder (World::sort)
         ps.kind[i] = dummy;
         ps.id[i] = static_cast<std::uint32_t>(w.persistent_count + k);
         ps.anchor[i] = ps.id[a];
     }
     ps.resize(n);
     ps.rebuild_index_of_id();
+    if (no_slip) std::fill(ps.noslip_ux.begin(), ps.noslip_ux.end(), 0.0), std::fill(ps.noslip_uz.begin(), ps.noslip_uz.end(), 0.0);
 }
 
 void refresh_mirror_images(World& w) {

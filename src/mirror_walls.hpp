@@ -6,8 +6,9 @@
 // corner). An image is a dummy particle anchored to its fluid particle: it has the same
 // mass, and copies its density and pressure whenever dummies copy their anchor
 // (copy_to_dummies), so in ISPH it folds into that particle's PPE column (the
-// homogeneous Neumann condition). Its velocity is the mirrored one: the normal component
-// reversed (slip = "free") or both (slip = "no-slip"). A free-surface particle (P = 0)
+// homogeneous Neumann condition). Its velocity is the mirrored one with the normal
+// component reversed; with slip = "no-slip" the laminar viscous terms see the tangential
+// component reversed too (ps.noslip_ux / uz), the rest of the scheme does not. A free-surface particle (P = 0)
 // next to a wall has a P = 0 image that does not push it away, so the toe of a surge can
 // cross a wall plane within a step: it is reflected back at the start of the next one,
 // and the run counts these bounces.

@@ -36,6 +36,7 @@ struct ParticleStore {
     std::vector<double> div_r;         // divergence of position (method.surface_detection = "divergence")
     std::vector<double> L_xx, L_xz, L_zx, L_zz;   // kernel gradient correction matrix (Eq. 19)
     std::vector<double> nu_extra;      // turbulent + surface viscosity added to nu, m^2/s
+    std::vector<double> noslip_ux, noslip_uz;   // no-slip mirror images: what the viscous terms add to u (else 0)
     std::vector<std::uint32_t> index_of_id;  // inverse of id, rebuilt after each reorder
 
     template <class F>
@@ -47,7 +48,7 @@ struct ParticleStore {
 
     void resize(std::size_t n) {
         for_each_state_field([n](auto& v) { v.resize(n); });
-        for (auto* v : {&ax, &az, &drho, &x_n, &z_n, &ux_n, &uz_n, &rho_n, &p_rho2, &rho_sum, &div_r, &L_xx, &L_xz, &L_zx, &L_zz, &nu_extra})
+        for (auto* v : {&ax, &az, &drho, &x_n, &z_n, &ux_n, &uz_n, &rho_n, &p_rho2, &rho_sum, &div_r, &L_xx, &L_xz, &L_zx, &L_zz, &nu_extra, &noslip_ux, &noslip_uz})
             v->resize(n);
         index_of_id.resize(n);
     }

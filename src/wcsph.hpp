@@ -40,7 +40,7 @@ public:
           surface_test_(s), nu_(s.physics.nu),
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
           wall_av_ratio_(s.viscosity.alpha > 0 ? s.viscosity.alpha_wall / s.viscosity.alpha : 0.0),
-          gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max), diffusion_(s) {
+          no_slip_images_(s.boundary.treatment == BoundaryTreatment::mirror && s.boundary.no_slip), gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max), diffusion_(s) {
         if (gamma_ == std::round(gamma_) && gamma_ <= 16) gamma_whole_ = static_cast<int>(gamma_);
         inv_W_dr0_ = 1.0 / kernel_.W(s.domain.dr0);
         repulsive_D_ = s.boundary.D;
@@ -157,6 +157,7 @@ private:
             constexpr std::uint32_t chunk = neighbour_chunk;
             double dx[chunk], dz[chunk], dux[chunk], duz[chunk], rhoj[chunk], pr2j[chunk], mj[chunk], nuj[chunk], nuj_extra[chunk];
             double tx[chunk], tz[chunk], tr[chunk], is_wall[chunk], is_fluid[chunk], gjx[chunk], gjz[chunk], av_scale[chunk];
+            double ox[chunk], oz[chunk];   // no-slip mirror images: the viscous terms' extra velocity
             for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += chunk) {
                 const std::uint32_t count = std::min<std::uint32_t>(chunk, e - k0);
                 for (std::uint32_t c = 0; c < count; ++c) {
@@ -167,6 +168,7 @@ private:
                     if constexpr (variable_viscosity) nuj_extra[c] = ps.nu_extra[j], nuj[c] = nu_ + nuj_extra[c];
                     if constexpr (repulsive_walls) is_wall[c] = ps.kind[j] == wall ? 1.0 : 0.0;
                     if constexpr (diffusive) is_fluid[c] = ps.kind[j] == fluid ? 1.0 : 0.0;
+                    if (no_slip_images_) ox[c] = ps.noslip_ux[j], oz[c] = ps.noslip_uz[j];
                     if constexpr (viscosity_model == ViscosityModel::artificial)   // viscosity.alpha_wall against walls
                         av_scale[c] = ps.kind[j] == fluid ? 1.0 : wall_av_ratio_;
                     if constexpr (diffusion == DensityDiffusionKind::antuono) gjx[c] = grad_rho_x_[j], gjz[c] = grad_rho_z_[j];
@@ -185,8 +187,8 @@ private:
                         const double r_dot_grad = F[c] * (dx[c] * cx + dz[c] * cz);
                         const double muj = rhoj[c] * (variable_viscosity ? nuj[c] : nu_);
                         const double v = pair::laminar_viscosity(mj[c], mui, muj, rhoi, rhoj[c], r_dot_grad, r2, eta2_);
-                        fx += v * dux[c];
-                        fz += v * duz[c];
+                        fx += v * (dux[c] - (no_slip_images_ ? ox[c] : 0.0));
+                        fz += v * (duz[c] - (no_slip_images_ ? oz[c] : 0.0));
                     } else {
                         // mu_ij keeps u_ij . r_ij (Eq. 21); only grad W is corrected.
                         const double u_dot_r = dux[c] * dx[c] + duz[c] * dz[c];
@@ -198,8 +200,8 @@ private:
                             const double r_dot_grad = F[c] * (dx[c] * cx + dz[c] * cz);
                             const double l = pair::laminar_viscosity(mj[c], mui_extra, rhoj[c] * nuj_extra[c], rhoi, rhoj[c],
                                                                      r_dot_grad, r2, eta2_);
-                            fx += l * dux[c];
-                            fz += l * duz[c];
+                            fx += l * (dux[c] - (no_slip_images_ ? ox[c] : 0.0));
+                            fz += l * (duz[c] - (no_slip_images_ ? oz[c] : 0.0));
                         }
                     }
                     if constexpr (repulsive_walls) {
@@ -282,6 +284,7 @@ private:
     FreeSurfaceTest surface_test_;
     double nu_, eta2_, alpha_cs_h_;
     double wall_av_ratio_;         // viscosity.alpha_wall / alpha: artificial viscosity against wall, dummy and image particles
+    bool no_slip_images_;          // mirror walls with no slip: the viscous terms add ps.noslip_u* (mirror_walls.cpp)
     double gx_, gz_, courant_, dt_max_;
     DensityDiffusionConstants diffusion_;
     std::vector<double> grad_rho_x_, grad_rho_z_;   // antuono's renormalised density gradient

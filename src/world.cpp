@@ -46,6 +46,8 @@ void World::sort() {
     if (!settings.has_walls()) follow_particles();
     grid.sort(ps, order);
     reorder(ps, order, reorder_buffers);
+    // The images' no-slip velocities are scratch, not reordered: made again in the new order.
+    if (mirror_walls && settings.boundary.no_slip) refresh_mirror_images(*this);
     times.sort += omp_get_wtime() - t0;
     times.neighbours += omp_get_wtime() - t0;
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <type_traits>
 
+#include "scheme.hpp"
 #include "simulation.hpp"
 #include "test_support.hpp"
 
@@ -175,4 +176,46 @@ TEST_CASE("still water from P = 0, 2 s: ISPH settles to rho0 g (H - z); WCSPH's 
                                      << max_speed(sim.world().ps) / sqrt_gH << " sqrt(g H)");
     }
     CHECK(rms[1] < 0.25 * rms[0]);
+}
+
+// Mirror walls with no slip: the images' tangential velocity is reversed for the laminar
+// viscous terms only (Adami, Hu & Adams 2012); the continuity equation and artificial
+// viscosity see the free-slip mirror. A uniform stream over the floor: with free slip the
+// viscous term is zero everywhere; with no slip it brakes the rows within 2h of a wall and
+// nothing else (away from the side walls, which stop the stream), and D rho/Dt is the
+// same as with free slip.
+TEST_CASE("no-slip mirror walls brake a uniform stream in the viscous term only") {
+    std::vector<double> ax[2], drho[2], x[2], z[2];
+    const char* slips[2] = {"boundary.slip=free", "boundary.slip=no-slip"};
+    for (int k = 0; k < 2; ++k) {
+        World w(test::load("hydrostatic.toml", {"boundary.treatment=mirror", slips[k], "viscosity.model=laminar",
+                                                "physics.nu=1e-2", "physics.gravity=[0.0, 0.0]", "wcsph.c_s=20.0", "domain.initial_pressure=zero",
+                                                "domain.tank=[2.0, 0.4]", "domain.fluid=[[0.0, 0.0, 2.0, 0.3]]"}));
+        ParticleStore& ps = w.ps;
+        for (std::size_t i = 0; i < ps.size(); ++i)
+            if (ps.kind[i] == fluid) ps.ux[i] = 1.0;
+        const auto scheme = make_scheme(w.settings);
+        scheme->prepare(w);
+        scheme->compute_rates(w);
+        for (auto* v : {&ax[k], &drho[k], &x[k], &z[k]}) v->assign(w.fluid_count, 0.0);
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            if (ps.kind[i] != fluid) continue;
+            const std::uint32_t id = ps.id[i];
+            ax[k][id] = ps.ax[i], drho[k][id] = ps.drho[i], x[k][id] = ps.x[i], z[k][id] = ps.z[i];
+        }
+    }
+    const double reach = 2.0 * 1.2 * 0.01;
+    double free_worst = 0, braked = 0, drho_diff = 0, far_diff = 0;
+    for (std::size_t id = 0; id < ax[0].size(); ++id) {
+        drho_diff = std::max(drho_diff, std::fabs(drho[1][id] - drho[0][id]));
+        if (x[1][id] < reach || x[1][id] > 2.0 - reach) continue;   // the side walls stop the stream: not a shear
+        free_worst = std::max(free_worst, std::fabs(ax[0][id]));
+        if (z[1][id] < 0.01) braked = std::min(braked, ax[1][id]);   // the bottom row
+        if (z[1][id] > reach) far_diff = std::max(far_diff, std::fabs(ax[1][id] - ax[0][id]));
+    }
+    MESSAGE("free slip: largest |ax| " << free_worst << " m/s^2; no slip: bottom row's " << braked << " m/s^2");
+    CHECK(free_worst < 1e-9);
+    CHECK(braked < -1.0);
+    CHECK(drho_diff < 1e-9);
+    CHECK(far_diff < 1e-9);
 }
