@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 #include "cell_grid.hpp"
@@ -55,7 +56,8 @@ inline void renormalised_density_gradient(const World& w, const std::vector<doub
     const std::uint32_t* nbr = w.neighbours.data();
     for_each_particle(w.grid, fluid, fluid, [&](std::uint32_t i) {
         const double xi = ps.x[i], zi = ps.z[i], rhoi = ps.rho[i];
-        double mxx = 0.0, mxz = 0.0, mzz = 0.0, gx = 0.0, gz = 0.0;
+        Moments a;   // over fluid neighbours only
+        double gx = 0.0, gz = 0.0;
         // Gathered into small buffers, then summed in a loop that vectorises (in order:
         // the same sums for any thread count).
         constexpr std::uint32_t chunk = neighbour_chunk;
@@ -69,17 +71,12 @@ inline void renormalised_density_gradient(const World& w, const std::vector<doub
                 d[c] = ps.rho[j] - rhoi;
             }
             for (std::uint32_t c = 0; c < count; ++c) {
-                mxx -= vf[c] * dx[c] * dx[c], mxz -= vf[c] * dx[c] * dz[c], mzz -= vf[c] * dz[c] * dz[c];
+                a.xx -= vf[c] * dx[c] * dx[c], a.xz -= vf[c] * dx[c] * dz[c], a.zz -= vf[c] * dz[c] * dz[c];
                 gx += vf[c] * d[c] * dx[c], gz += vf[c] * d[c] * dz[c];
             }
         }
-        const double det = mxx * mzz - mxz * mxz;
-        if (det >= kernel_correction_min_det) {
-            grad_x[i] = (mzz * gx - mxz * gz) / det;
-            grad_z[i] = (mxx * gz - mxz * gx) / det;
-        } else {
-            grad_x[i] = gx, grad_z[i] = gz;
-        }
+        a.zx = a.xz;
+        std::tie(grad_x[i], grad_z[i]) = a.corrected(gx, gz);
     });
 }
 

@@ -117,7 +117,7 @@ public:
         correct(w, dt);
         if (shifting_) {   // with the step's list, kernel values and surface flags (particle_shifting.hpp)
             const double t_shift = omp_get_wtime();
-            largest_shift_ = std::max(largest_shift_, shifting_->apply(w, pair_F_, pair_W_, dt));
+            shifting_->apply(w, pair_F_, pair_W_, dt);
             w.times.density += omp_get_wtime() - t_shift;
             t0 += omp_get_wtime() - t_shift;
         }
@@ -154,15 +154,10 @@ public:
         } else if (surface_correction_ && ps.surface[i]) {
             // Eq. 19 on the free surface only: there P_i = 0 and the one-sided support
             // would hold the particle up with too little of the gradient.
-            const Moments a = moment_matrix(w, i, pair_F_, [&](std::uint32_t j) { return ps.mass[j] / rho0_; });
-            const double det = a.det();
-            if (det >= kernel_correction_min_det) return {(a.zz * gx - a.xz * gz) / det, (a.xx * gz - a.zx * gx) / det};
+            return moment_matrix(w, i, pair_F_, [&](std::uint32_t j) { return ps.mass[j] / rho0_; }).corrected(gx, gz);
         }
         return {gx, gz};
     }
-
-    // The largest particle shift of the run so far, m (0 without shifting).
-    double largest_shift() const { return largest_shift_; }
 
 private:
     // Summation density (Eq. 13, the result files' rho) and the free-surface flags.
@@ -318,7 +313,6 @@ private:
     double last_accel_ = 0.0;
     int warnings_ = 0;
     std::unique_ptr<ParticleShifting<Kernel>> shifting_;   // isph.shifting = "lind", else null
-    double largest_shift_ = 0.0;
 };
 
 }  // namespace wisp

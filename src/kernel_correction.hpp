@@ -7,6 +7,7 @@
 // identity. For scale: det = 0.98 inside a lattice at h = 1.2 dr0, about 0.45 on a
 // flat free surface.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "cell_grid.hpp"
@@ -21,6 +22,13 @@ inline constexpr double kernel_correction_min_det = 0.1;
 struct Moments {
     double xx = 0, xz = 0, zx = 0, zz = 0;
     double det() const { return xx * zz - xz * zx; }
+    // L_i v, the inverse of this matrix times v: the corrected gradient from the
+    // uncorrected sums v; v itself where det < kernel_correction_min_det.
+    std::pair<double, double> corrected(double vx, double vz) const {
+        const double d = det();
+        if (d < kernel_correction_min_det) return {vx, vz};
+        return {(zz * vx - xz * vz) / d, (xx * vz - zx * vx) / d};
+    }
 };
 
 template <class Volume>

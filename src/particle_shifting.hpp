@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 #include "cell_grid.hpp"
@@ -35,18 +36,18 @@ public:
           inv_W_dr0_(1.0 / kernel.W(s.domain.dr0)), inv_rho0_(1.0 / s.physics.rho0) {}
 
     // Shifts every fluid particle; pair_F and pair_W hold (1/r) dW/dr and W per entry of
-    // the current list. Returns the largest |delta r| of the step, m.
-    double apply(World& w, const std::vector<double>& pair_F, const std::vector<double>& pair_W, double dt) {
+    // the current list.
+    void apply(World& w, const std::vector<double>& pair_F, const std::vector<double>& pair_W, double dt) {
         ParticleStore& ps = w.ps;
         const std::size_t n = ps.size();
         shift_x_.assign(n, 0.0), shift_z_.assign(n, 0.0), new_ux_.assign(n, 0.0), new_uz_.assign(n, 0.0);
-        if (!(dt > 0)) return 0.0;
+        if (!(dt > 0)) return;
         const std::uint32_t* nbr = w.neighbours.data();
         for_each_particle(w.grid, fluid, fluid, [&](std::uint32_t i) {
             const double xi = ps.x[i], zi = ps.z[i], uxi = ps.ux[i], uzi = ps.uz[i];
             double cx = 0.0, cz = 0.0;                       // grad C_i
             double gxx = 0.0, gxz = 0.0, gzx = 0.0, gzz = 0.0;   // (grad u)_i: d u_a / d x_b, uncorrected
-            double mxx = 0.0, mxz = 0.0, mzz = 0.0;              // the moment matrix, the inverse of L_i
+            Moments m;                                           // the moment matrix, the inverse of L_i
             bool near_surface = ps.surface[i];
             for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
                 const std::uint32_t j = nbr[k];
@@ -59,7 +60,7 @@ public:
                 cx += c * dx, cz += c * dz;
                 const double dux = ps.ux[j] - uxi, duz = ps.uz[j] - uzi;
                 gxx += vf * dux * dx, gxz += vf * dux * dz, gzx += vf * duz * dx, gzz += vf * duz * dz;
-                mxx -= vf * dx * dx, mxz -= vf * dx * dz, mzz -= vf * dz * dz;
+                m.xx -= vf * dx * dx, m.xz -= vf * dx * dz, m.zz -= vf * dz * dz;
                 near_surface = near_surface || (ps.surface[j] && ps.kind[j] == fluid);
             }
             const double D = a_h_ * std::sqrt(uxi * uxi + uzi * uzi) * dt;
@@ -72,14 +73,11 @@ public:
             const double len = std::sqrt(sx * sx + sz * sz);
             if (cap_ > 0 && len > cap_) sx *= cap_ / len, sz *= cap_ / len;
             shift_x_[i] = sx, shift_z_[i] = sz;
-            // Corrected gradient: (grad u) M^-1 (M symmetric); for u = G r the sums give G M.
-            const double det = mxx * mzz - mxz * mxz;
-            if (det >= kernel_correction_min_det) {
-                const double ixx = mzz / det, ixz = -mxz / det, izz = mxx / det;
-                const double cxx = gxx * ixx + gxz * ixz, cxz = gxx * ixz + gxz * izz;
-                const double czx = gzx * ixx + gzz * ixz, czz = gzx * ixz + gzz * izz;
-                gxx = cxx, gxz = cxz, gzx = czx, gzz = czz;
-            }
+            // Corrected gradient: each row of (grad u) times M^-1 (M symmetric, so M^-1 times
+            // the row); for u = G r the sums give G M.
+            m.zx = m.xz;
+            std::tie(gxx, gxz) = m.corrected(gxx, gxz);
+            std::tie(gzx, gzz) = m.corrected(gzx, gzz);
             new_ux_[i] = uxi + gxx * sx + gxz * sz;
             new_uz_[i] = uzi + gzx * sx + gzz * sz;
         });
@@ -88,8 +86,6 @@ public:
             ps.x[i] += shift_x_[i], ps.z[i] += shift_z_[i];
             ps.ux[i] = new_ux_[i], ps.uz[i] = new_uz_[i];
         });
-        return std::sqrt(reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); },
-                                          [&](std::uint32_t i) { return shift_x_[i] * shift_x_[i] + shift_z_[i] * shift_z_[i]; }));
     }
 
 private:

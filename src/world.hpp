@@ -47,7 +47,6 @@ struct World {
     // speed of a free fall from the tank's top (infinite without gravity).
     double speed_limit = 0.0;
 
-
     explicit World(const Settings& s);
 
     // The pressure a dummy particle (or mirror image) i carries beyond its anchor a's:

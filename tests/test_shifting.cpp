@@ -74,12 +74,13 @@ TEST_CASE("a perfect lattice in uniform flow does not shift inside; the top row 
     prepare(w, pair_F);
     const std::vector<double> x0 = ps.x, z0 = ps.z;
     ParticleShifting<CubicSpline> shifting(w.settings, CubicSpline(w.settings.h()));
-    const double largest = shifting.apply(w, pair_F, pair_W, 1e-3);
+    shifting.apply(w, pair_F, pair_W, 1e-3);
     const double h = w.settings.h();
-    double inside = 0, top_dz = 0, top_unprojected = 0;
+    double largest = 0, inside = 0, top_dz = 0, top_unprojected = 0;
     for (std::uint32_t i = 0; i < ps.size(); ++i) {
         if (ps.kind[i] != fluid) continue;
         const double d = std::hypot(ps.x[i] - x0[i], ps.z[i] - z0[i]);
+        largest = std::max(largest, d);
         if (z0[i] < 0.3 - 2 * h && z0[i] > 2 * h && x0[i] > 2 * h && x0[i] < 0.4 - 2 * h) inside = std::max(inside, d);
         if (z0[i] > 0.29) {   // -D grad C would lift the top row: grad C points down into the fluid
             top_dz = std::max(top_dz, std::fabs(ps.z[i] - z0[i]));
