@@ -1,0 +1,89 @@
+#!/usr/bin/python3
+"""The measures behind the accuracy figures of README ("Defaults, and why") and
+perf/README.md, read from wisp result files:
+
+    perf/measure.py still RESULT.h5 ...   still water 0.3 m deep (cases/hydrostatic.toml):
+                                          RMS of P - rho0 g (H - z) more than 3 dr0 below the
+                                          surface over rho0 g H, largest speed over sqrt(g H)
+    perf/measure.py front RESULT.h5 ...   dry dam break (cases/dambreak_dry.toml): the front
+                                          x / a at T = t sqrt(2 g / a) = 1, 1.5, 2, 2.5, 3
+    perf/measure.py noise RESULT.h5 ...   case A (cases/dambreak_wet.toml): the floor probe's
+                                          noise (RMS of the signal minus its 5 ms running
+                                          mean) and mean, over 0.3 < t <= 1 s
+    perf/measure.py front-at RESULT.h5 --t 0.5 ...   the front probe's value at time t, m
+
+Each reads the last frame or the probes of the run. Needs Debian's python3-h5py and numpy.
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "io", "python"))
+from wisp_reader import FLUID, Result  # noqa: E402
+
+G, RHO0 = 9.81, 1000.0
+
+
+def dr0_of(result):
+    line = next(l for l in result.case_toml.splitlines() if l.startswith("dr0"))
+    return float(line.split("=")[1])
+
+
+def still(result, H=0.3):
+    f = result.frame(len(result.times) - 1)
+    fluid = f["kind"] == FLUID
+    deep = fluid & (f["z"] < H - 3 * dr0_of(result))
+    err = f["p"][deep] - RHO0 * G * (H - f["z"][deep])
+    speed = np.hypot(f["ux"][fluid], f["uz"][fluid]).max()
+    return "t = %.3f s: RMS %.4f of rho0 g H, largest speed %.4f sqrt(g H)" % (
+        f["t"], np.sqrt(np.mean(err ** 2)) / (RHO0 * G * H), speed / np.sqrt(G * H))
+
+
+def front(result, a=0.146):
+    t, x = result.probes["front"]
+    T = t * np.sqrt(2 * G / a)
+    return "x/a at T = 1, 1.5, 2, 2.5, 3: " + " ".join("%.3f" % (np.interp(v, T, x) / a) for v in (1.0, 1.5, 2.0, 2.5, 3.0))
+
+
+def running_mean(t, v, window):
+    c = np.concatenate([[0.0], np.cumsum(0.5 * (v[1:] + v[:-1]) * np.diff(t))])
+    start = np.searchsorted(t, t - window)
+    span = t - t[start]
+    out = v.copy()
+    ok = span > 0
+    out[ok] = (c[ok] - c[start[ok]]) / span[ok]
+    return out
+
+
+def noise(result, probe="floor_x0.4"):
+    t, p = result.probes[probe]
+    sel = (t > 0.3) & (t <= 1.0)
+    smooth = running_mean(t, p, 0.005)
+    return "noise RMS %.1f Pa, mean %.1f Pa over 0.3 < t <= 1 s" % (np.sqrt(np.mean((p[sel] - smooth[sel]) ** 2)), p[sel].mean())
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("what", choices=["still", "front", "noise", "front-at"])
+    ap.add_argument("results", nargs="+")
+    ap.add_argument("--t", type=float, default=0.5, help="front-at: the time, s")
+    args = ap.parse_args()
+    for path in args.results:
+        r = Result(path)
+        if args.what == "still":
+            text = still(r)
+        elif args.what == "front":
+            text = front(r)
+        elif args.what == "noise":
+            text = noise(r)
+        else:
+            t, x = r.probes["front"]
+            text = "front at t = %g s: %.3f m" % (args.t, np.interp(args.t, t, x))
+        print(f"{os.path.basename(path)}: {text}")
+
+
+if __name__ == "__main__":
+    main()
