@@ -11,6 +11,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# The installed wisp keeps the run path to Debian's HDF5 (serial) and Open MPI libraries.
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -56,6 +58,33 @@ add_executable(wisp src/main.cpp)
 target_link_libraries(wisp PRIVATE wisp_core)
 
 add_subdirectory(perf)
+
+# cmake --install build --prefix DIR: the engine, the Python reader and plotter (and their
+# commands wisp-read, wisp-plot), and the case files. The package goes where Debian's
+# python3 looks under /usr/local; under another prefix, PYTHONPATH=DIR/${WISP_PYTHON_DIR}
+# lets a script import it (the two commands find it on their own).
+find_program(WISP_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(WISP_DEBIAN_PYTHON)
+  execute_process(COMMAND ${WISP_DEBIAN_PYTHON} -c "import sys; print(f'python3.{sys.version_info.minor}')"
+                  OUTPUT_VARIABLE WISP_PYTHON_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE)
+else()
+  set(WISP_PYTHON_VERSION python3)
+endif()
+set(WISP_PYTHON_DIR lib/${WISP_PYTHON_VERSION}/dist-packages CACHE STRING "where the Python package installs, under the prefix")
+install(TARGETS wisp RUNTIME DESTINATION bin)
+install(DIRECTORY io/python/wisp_reader DESTINATION ${WISP_PYTHON_DIR} PATTERN "__pycache__" EXCLUDE)
+install(DIRECTORY cases/reference/ DESTINATION ${WISP_PYTHON_DIR}/wisp_reader/reference)
+install(DIRECTORY cases/ DESTINATION share/wisp/cases)
+foreach(command wisp-read wisp-plot)
+  if(command STREQUAL wisp-read)
+    set(WISP_MODULE wisp_reader.__main__)
+  else()
+    set(WISP_MODULE wisp_reader.plot)
+  endif()
+  set(WISP_COMMAND ${command})
+  configure_file(io/python/bin/launcher.py.in ${CMAKE_CURRENT_BINARY_DIR}/${command} @ONLY)
+  install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/${command} DESTINATION bin)
+endforeach()
 
 include(CTest)
 if(BUILD_TESTING)

@@ -88,4 +88,28 @@ void append(hid_t group, const char* name, const std::vector<T>& rows) {
     H5Dclose(d);
 }
 
+// An (n, 2) virtual dataset whose columns are two 1D datasets of the same file: the
+// XY geometry that XDMF readers want, without storing the positions twice.
+inline void joined_columns(hid_t group, const char* name, const std::string& first, const std::string& second,
+                           hsize_t n) {
+    const hsize_t dims[2] = {n, 2};
+    const hid_t joined = H5Screate_simple(2, dims, nullptr);
+    const hid_t column = H5Screate_simple(1, &n, nullptr);
+    const hid_t props = H5Pcreate(H5P_DATASET_CREATE);
+    const std::string* sources[2] = {&first, &second};
+    for (hsize_t c = 0; c < 2; ++c) {
+        const hsize_t start[2] = {0, c}, count[2] = {n, 1};
+        const hid_t target = H5Scopy(joined);
+        H5Sselect_hyperslab(target, H5S_SELECT_SET, start, nullptr, count, nullptr);
+        check(H5Pset_virtual(props, target, ".", sources[c]->c_str(), column), "mapping a joined dataset");
+        H5Sclose(target);
+    }
+    const hid_t d = H5Dcreate2(group, name, H5T_NATIVE_DOUBLE, joined, H5P_DEFAULT, props, H5P_DEFAULT);
+    if (d < 0) throw RunFailure(std::string("HDF5 error while creating dataset ") + name);
+    H5Dclose(d);
+    H5Pclose(props);
+    H5Sclose(column);
+    H5Sclose(joined);
+}
+
 }  // namespace wisp::h5

@@ -46,7 +46,9 @@ ResultFile::ResultFile(const std::string& path, const World& w, const std::strin
     : path_(path), fields_(w.settings.output.fields), particles_(w.persistent_count) {
     const std::filesystem::path p(path);
     xdmf_path_ = std::filesystem::path(p).replace_extension(".xdmf").string();
-    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+    // A folder that is not there is a typo more often than a wish: say so, create nothing.
+    if (p.has_parent_path() && !std::filesystem::is_directory(p.parent_path()))
+        throw InputError(path + ": the folder " + p.parent_path().string() + " does not exist (create it first)");
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (file_ < 0) throw InputError(path + ": cannot create the result file");
@@ -55,6 +57,10 @@ ResultFile::ResultFile(const std::string& path, const World& w, const std::strin
     h5::attr(file_, "case_toml", case_toml);
     h5::attr(file_, "created", now_iso8601());
     H5Gclose(H5Gcreate2(file_, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    // The XDMF's point-set topology: vertex k is particle id k in every frame.
+    std::vector<std::uint32_t> vertices(particles_);
+    for (std::size_t k = 0; k < particles_; ++k) vertices[k] = static_cast<std::uint32_t>(k);
+    h5::dataset(file_, "vertices", vertices);
 
     const hid_t series = H5Gcreate2(file_, "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     for (const char* name : series_names) {
@@ -109,6 +115,7 @@ void ResultFile::write_frame(const World& w) {
         else if (f == "id") h5::dataset(g, "id", by_id(ps.id, ps, particles_));
         else if (f == "surface") h5::dataset(g, "surface", by_id(ps.surface, ps, particles_));
     }
+    h5::joined_columns(g, "xz", name + "/x", name + "/z", particles_);
     H5Gclose(g);
     frame_times_.push_back(w.t);
     flush();
@@ -194,11 +201,14 @@ void ResultFile::write_xdmf() const {
         const std::string frame = frame_name(k);
         out << "   <Grid Name=\"" << frame << "\" GridType=\"Uniform\">\n"
             << "    <Time Value=\"" << frame_times_[k] << "\"/>\n"
-            << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << particles_ << "\" NodesPerElement=\"1\"/>\n"
-            << "    <Geometry GeometryType=\"X_Y\">\n";
-        item(frame, "x", "Float", 8);
-        item(frame, "z", "Float", 8);
-        out << "    </Geometry>\n";
+            << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << particles_ << "\" NodesPerElement=\"1\">\n"
+            << "     <DataItem Dimensions=\"" << particles_ << "\" NumberType=\"UInt\" Precision=\"4\" Format=\"HDF\">"
+            << h5_name << ":/vertices</DataItem>\n"
+            << "    </Topology>\n"
+            << "    <Geometry GeometryType=\"XY\">\n"
+            << "     <DataItem Dimensions=\"" << particles_ << " 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+            << h5_name << ":/frames/" << frame << "/xz</DataItem>\n"
+            << "    </Geometry>\n";
         for (const std::string& f : fields_) {
             if (f == "x" || f == "z") continue;
             const bool small = f == "kind" || f == "surface";

@@ -1,3 +1,7 @@
+# Tests write only here, inside the build folder, never to /tmp.
+set(WISP_TEST_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+file(MAKE_DIRECTORY ${WISP_TEST_SCRATCH})
+
 # Each file is one doctest executable, registered with CTest.
 set(WISP_TESTS test_kernels test_operators test_neighbours test_threads test_case_file
                test_output test_hydrostatic test_dambreak_dry test_isph_ppe test_kernel_correction test_effective_viscosity test_tensile test_repulsive
@@ -5,13 +9,17 @@ set(WISP_TESTS test_kernels test_operators test_neighbours test_threads test_cas
 foreach(name ${WISP_TESTS})
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${DOCTEST_INCLUDE_DIR})
-  target_compile_definitions(${name} PRIVATE WISP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE WISP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               WISP_TEST_SCRATCH="${WISP_TEST_SCRATCH}")
   target_link_libraries(${name} PRIVATE wisp_core)
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
 set_tests_properties(test_threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
 
 # The command line as users meet it: exit codes, messages, files written or not.
-add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
 # The Python reader and the plotting script on a short run (Debian's python3).
-add_test(NAME python_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR})
+add_test(NAME python_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
+# cmake --install into a fresh prefix, and the installed commands and package at work.
+add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                              ${WISP_PYTHON_DIR} ${WISP_TEST_SCRATCH})

@@ -4,7 +4,7 @@
 set -u
 wisp=$1
 src=$2
-dir=$(mktemp -d)
+dir=$(mktemp -d -p "$3")
 trap 'rm -rf "$dir"' EXIT
 cd "$dir"
 failures=0
@@ -36,6 +36,10 @@ expect 2 "unknown option" -- run "$src/cases/dambreak_wet.toml" --fast
 expect 0 "scheme = \"wcsph\"" -- check "$src/cases/dambreak_wet.toml" --set method.density=continuity
 grep -q 'density = "continuity"' out.txt || fail "check does not print the resolved override"
 
+# --out into a folder that is not there: an error naming it, and no folder made.
+expect 2 "the folder missing/deeper does not exist" -- run "$src/cases/dambreak_wet.toml" --out missing/deeper/run.h5
+[ -e missing ] && fail "a folder was created for --out"
+mkdir ok
 expect 0 "wisp: scheme=wcsph particles=820 steps=" -- run "$src/cases/dambreak_wet.toml" --set domain.dr0=0.01 --set time.t_end=0.01 --out ok/run.h5 --threads 2 --quiet
 [ -s ok/run.h5 ] && [ -s ok/run.xdmf ] || fail "run did not write its HDF5 and XDMF"
 expect 0 "frames:      2" -- info ok/run.h5

@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
-# The Python reader and the plotting script on a short run, with Debian's python3.
+# The Python reader (as a module and as a command), the plots, the XDMF through meshio and the
+# study script, on short runs, with Debian's python3. Writes only under SCRATCH.
 set -eu
 wisp=$1
 src=$2
-dir=$(mktemp -d)
+dir=$(mktemp -d -p "$3")
 trap 'rm -rf "$dir"' EXIT
+py=/usr/bin/python3
+export PYTHONPATH="$src/io/python"
 "$wisp" run "$src/cases/dambreak_wet.toml" --set domain.dr0=0.01 --set time.t_end=0.04 --set output.every=0.02 \
     --out "$dir/short.h5" --quiet > /dev/null
-/usr/bin/python3 - "$src" "$dir/short.h5" <<'PY'
+$py - "$dir/short.h5" <<'PY'
 import sys
-sys.path.insert(0, sys.argv[1] + "/io/python")
 from wisp_reader import Result, FLUID
-r = Result(sys.argv[2])
+from wisp_reader.shallow_water import stoker, DamBreak
+r = Result(sys.argv[1])
 assert r.scheme == "wcsph", r.scheme
 assert list(r.times) == [0.0, 0.02, 0.04], r.times
 f = r.frame_at(0.04)
@@ -20,12 +23,48 @@ assert (f["kind"] == FLUID).sum() == 820
 t, p = r.probe("floor_x0.4")
 assert len(t) == len(r.series["t"]) + 1 and p.max() > 0
 assert r.summary["status"] == "completed"
+# Stoker's wet-bed state for case A's column (the values of the shallow-water literature).
+h_m, u_m, c_m, S = stoker(0.25, 0.02)
+assert abs(h_m - 0.091545) < 1e-6 and abs(u_m - 1.236776) < 1e-6 and abs(S - 1.582510) < 1e-6, (h_m, u_m, S)
+dam = DamBreak.of(r.case_toml)
+assert (dam.a, dam.h0, dam.h1, dam.dry) == (0.28, 0.25, 0.02, False)
 print("reader ok")
 PY
-/usr/bin/python3 "$src/perf/plot_result.py" "$dir/short.h5" --times 0 0.04 --outdir "$dir/png" > "$dir/list.txt"
-[ "$(grep -c png "$dir/list.txt")" -eq 4 ] || { echo "expected 4 PNGs:"; cat "$dir/list.txt"; exit 1; }
+# The command: a summary, and CSV exports equal to the frame and the probe.
+$py -m wisp_reader "$dir/short.h5" | grep -q "^frames:    3 (t = 0 .. 0.04 s)" || { echo "wisp-read summary wrong"; exit 1; }
+$py -m wisp_reader "$dir/short.h5" --frame -1 --csv "$dir/frame.csv"
+$py -m wisp_reader "$dir/short.h5" --probe front --csv "$dir/front.csv"
+$py - "$dir" <<'PY'
+import sys
+import numpy as np
+from wisp_reader import Result
+d = sys.argv[1]
+r = Result(d + "/short.h5")
+frame = np.genfromtxt(d + "/frame.csv", delimiter=",", names=True)
+last = r.frame(-1)
+assert np.array_equal(frame["x"], last["x"]) and np.array_equal(frame["p"], last["p"]) and np.array_equal(frame["id"], last["id"])
+front = np.loadtxt(d + "/front.csv", delimiter=",", skiprows=1)
+assert np.array_equal(front[:, 1], r.probe("front")[1])
+print("wisp-read exports ok")
+PY
+# A user's mistake is one line and exit 2, no traceback.
+if $py -m wisp_reader "$dir/none.h5" 2> "$dir/err.txt"; then echo "missing file accepted"; exit 1; fi
+[ "$(wc -l < "$dir/err.txt")" -eq 1 ] && grep -q "none.h5: no such file" "$dir/err.txt" || { cat "$dir/err.txt"; exit 1; }
+# Wet bed: particles at two times, the floor probe, the bore against Stoker (no dry-bed front).
+mkdir "$dir/png"
+$py "$src/perf/plot_result.py" "$dir/short.h5" --times 0 0.04 --outdir "$dir/png" > "$dir/list.txt"
+[ "$(grep -c png "$dir/list.txt")" -eq 4 ] && grep -q "short_bore.png" "$dir/list.txt" && ! grep -q front "$dir/list.txt" \
+    || { echo "expected 4 PNGs, the bore's among them:"; cat "$dir/list.txt"; exit 1; }
 for f in $(cat "$dir/list.txt"); do [ -s "$f" ] || { echo "empty $f"; exit 1; }; done
+if $py "$src/perf/plot_result.py" "$dir/short.h5" --outdir "$dir/nowhere" 2> "$dir/err.txt"; then exit 1; fi
+[ "$(wc -l < "$dir/err.txt")" -eq 1 ] || { cat "$dir/err.txt"; exit 1; }
+# Dry bed: the front against Ritter and the experiments.
+"$wisp" run "$src/cases/dambreak_box.toml" --set domain.dr0=0.01 --set time.t_end=0.02 --out "$dir/dry.h5" --quiet > /dev/null
+$py "$src/perf/plot_result.py" "$dir/dry.h5" --times 0.02 --outdir "$dir/png" | grep -q "dry_front_front.png" \
+    || { echo "no front plot for the dry bed"; exit 1; }
+# ParaView's file, through an independent reader.
+$py "$src/tests/xdmf_check.py" "$dir/short.xdmf" "$dir/short.h5"
 # The run-time-against-error study on its coarsest setting: one row per scheme.
-/usr/bin/python3 "$src/perf/study_front.py" --wisp "$wisp" --n 12 --schemes wcsph,isph-dv > "$dir/study.txt"
+$py "$src/perf/study_front.py" --wisp "$wisp" --n 12 --schemes wcsph,isph-dv --keep "$dir/study" > "$dir/study.txt"
 [ "$(grep -c '^wcsph \|^isph-dv ' "$dir/study.txt")" -eq 2 ] || { echo "study rows missing:"; cat "$dir/study.txt"; exit 1; }
-echo "python: reader, plots and study ok"
+echo "python: reader, command, plots, xdmf and study ok"

@@ -25,7 +25,7 @@ std::string error_of(const std::vector<std::string>& overrides, const std::strin
 }
 
 std::string write_temp(const std::string& text) {
-    const auto path = std::filesystem::temp_directory_path() / "wisp_test_case.toml";
+    const auto path = std::filesystem::path(test::scratch_path("wisp_test_case.toml"));
     std::ofstream(path) << text;
     return path.string();
 }

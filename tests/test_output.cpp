@@ -43,7 +43,7 @@ double attr(hid_t obj, const char* name) {
 }  // namespace
 
 TEST_CASE("a short dam break writes frames, series, probes and summary as DESIGN.md lays them out") {
-    const std::string path = (std::filesystem::temp_directory_path() / "wisp_test_output.h5").string();
+    const std::string path = test::scratch_path("wisp_test_output.h5");
     const Settings s = test::load("dambreak_wet.toml", {"domain.dr0=0.01", "time.t_end=0.02", "output.every=0.01"});
     Simulation sim(s);
     long steps = 0;
@@ -100,7 +100,7 @@ TEST_CASE("a short dam break writes frames, series, probes and summary as DESIGN
 }
 
 TEST_CASE("a diverging run stops with step, time and particle, and keeps the frames written before it") {
-    const std::string path = (std::filesystem::temp_directory_path() / "wisp_test_diverge.h5").string();
+    const std::string path = test::scratch_path("wisp_test_diverge.h5");
     // A sound speed far too low for the column: the water falls through the floor.
     const Settings s = test::load("hydrostatic.toml", {"wcsph.c_s=0.3", "output.every=0.02", "method.density=summation",
                                                        "domain.initial_pressure=zero"});

@@ -16,6 +16,9 @@ namespace wisp::test {
 
 inline std::string case_path(const std::string& name) { return std::string(WISP_SOURCE_DIR) + "/cases/" + name; }
 
+// A file in the build folder's scratch directory: tests leave nothing in /tmp.
+inline std::string scratch_path(const std::string& name) { return std::string(WISP_TEST_SCRATCH) + "/" + name; }
+
 inline Settings load(const std::string& name, const std::vector<std::string>& overrides = {}) {
     return load_case(case_path(name), overrides);
 }
