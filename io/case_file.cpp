@@ -1,5 +1,5 @@
 // Case-file reader: TOML -> Settings, with --set overrides and a clear error for
-// every bad key (DESIGN.md "Case files"). Each error names the file, the key and
+// every bad key (docs/design.md "Case files"). Each error names the file, the key and
 // what was expected; nothing is written before the whole case has been checked.
 #include "case_file.hpp"
 

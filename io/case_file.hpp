@@ -1,5 +1,5 @@
 #pragma once
-// Case files (TOML, DESIGN.md "Case files"): read, override with --set, validate, print.
+// Case files (TOML, docs/design.md "Case files"): read, override with --set, validate, print.
 #include <string>
 #include <vector>
 

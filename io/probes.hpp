@@ -1,5 +1,5 @@
 #pragma once
-// Probes (DESIGN.md [[probes]]), evaluated on the particles at every step:
+// Probes (docs/design.md [[probes]]), evaluated on the particles at every step:
 // - pressure: kernel-weighted, Shepard-normalised pressure of the fluid particles
 //   around a point, sum_j P_j W_j V_j / sum_j W_j V_j (0 Pa where no fluid is near);
 // - front: the largest x of fluid particles within 2 dr0 of the floor (m);

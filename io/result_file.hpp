@@ -1,5 +1,5 @@
 #pragma once
-// HDF5 result file, laid out as DESIGN.md "Result files" says, with an XDMF file
+// HDF5 result file, laid out as docs/design.md "Result files" says, with an XDMF file
 // beside it. Every frame is flushed to disk with the series and probe rows before it,
 // so a run that fails keeps everything it wrote.
 #include <hdf5.h>

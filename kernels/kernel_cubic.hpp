@@ -1,5 +1,5 @@
 #pragma once
-// Cubic B-spline kernel of Monaghan (1992), 2D: METHOD.md section 2.
+// Cubic B-spline kernel of Monaghan (1992), 2D: docs/method.md section 2.
 // sigma = 10 / (7 pi h^2); support radius 2h.
 #include <algorithm>
 #include <cmath>

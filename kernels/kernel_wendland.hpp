@@ -1,5 +1,5 @@
 #pragma once
-// Wendland C2 kernel, 2D (Dehnen & Aly 2012): METHOD.md section 2.
+// Wendland C2 kernel, 2D (Dehnen & Aly 2012): docs/method.md section 2.
 // W = 7 / (4 pi h^2) (1 - q/2)^4 (2q + 1), 0 <= q <= 2.
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// What one pair (i, j) contributes to each SPH operator: METHOD.md sections 3 and 6.
+// What one pair (i, j) contributes to each SPH operator: docs/method.md sections 3 and 6.
 // Every function takes F = (1/r) dW/dr, so that grad_i W_ij = F r_ij, and returns a
 // scalar; the caller multiplies by the vector it belongs to. Pure and inline, so
 // that each can be tested on its own and the neighbour loop stays generic.
@@ -20,7 +20,7 @@ inline double pressure_gradient(double m_j, double p_rho2_i, double p_rho2_j, do
     return m_j * (p_rho2_i + p_rho2_j) * F;
 }
 
-// Tensile instability correction (Monaghan 2000; METHOD.md section 6): the term added to
+// Tensile instability correction (Monaghan 2000; docs/method.md section 6): the term added to
 // the (P_i/rho_i^2 + P_j/rho_j^2) factor of Eq. 15, R_ij f^n with f = W(r) / W(dr0), n = 4.
 // R_i = 0.2 |P_i| / rho_i^2 where P_i < 0, else 0; R_ij = R_i + R_j, but 0.01 (P_i/rho_i^2 +
 // P_j/rho_j^2) when both pressures are positive. p_rho2 is P / rho^2.

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Run time against error: the dry dam break (cases/dambreak_dry.toml, Koshizuka & Oka
 geometry) by WCSPH and by ISPH (DV and DI) at several resolutions, each run's wall time
 against its surge-front error from Martin & Moyce (1952) Table 2 over 0.8 <= T <= 2.5.

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The paper's Table 1: case A (cases/dambreak_wet.toml) by ISPH and by WCSPH at the
 paper's five resolutions, wall time and mean dt of each run, beside the paper's figures
 (a Core2 Duo T7500 laptop).
@@ -19,7 +19,7 @@ sys.path.insert(0, os.path.join(ROOT, "io", "python"))
 from wisp_reader import Result  # noqa: E402
 from wisp_runs import add_common_arguments, output_dir, run_case  # noqa: E402
 
-# dr0: (particles, ISPH s, WCSPH s, ISPH mean dt, WCSPH mean dt), METHOD.md section 10.
+# dr0: (particles, ISPH s, WCSPH s, ISPH mean dt, WCSPH mean dt), docs/method.md section 10.
 PAPER = {
     0.0025: (11861, 15520, 77102, 1.8e-4, 1.6e-5),
     0.005: (3280, 1867, 11322, 3.8e-4, 3.4e-5),

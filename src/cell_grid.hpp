@@ -1,5 +1,5 @@
 #pragma once
-// Cell grid and counting sort (DESIGN.md "Data"; count, scan, permute as in Cabana's
+// Cell grid and counting sort (docs/design.md "Data"; count, scan, permute as in Cabana's
 // LinkedCellList). Cells have the kernel support 2h as size. Particles are binned by
 // (cell, kind), so inside each cell fluid comes first, then wall, then dummy: a pass
 // over fluid targets is a range per cell, and once sorted, the three cells x-1..x+1 of

@@ -80,7 +80,7 @@ struct FreeSurfaceTest {
     }
 };
 
-// Dummy particles copy density and pressure from their wall particle (METHOD.md section 9),
+// Dummy particles copy density and pressure from their wall particle (docs/method.md section 9),
 // the pressure plus the hydrostatic offset with boundary.dummy_pressure = "hydrostatic".
 inline void copy_to_dummies(World& w) {
     ParticleStore& ps = w.ps;

@@ -1,6 +1,6 @@
 #pragma once
 // The viscosity that adds to the physical nu in the laminar term (Eq. 17), per particle:
-// - Smagorinsky sub-particle-scale turbulence (METHOD.md section 1):
+// - Smagorinsky sub-particle-scale turbulence (docs/method.md section 1):
 //   nu_T = (cs dr0)^2 |S|, |S| = sqrt(2 S_ab S_ab), S = (grad u + grad u^T) / 2;
 // - modified surface viscosity (Eq. 22, Akbari 2017), on free-surface fluid particles only:
 //   nu_sart = alpha_s dr0^2 (|u_i| / U_max) |div u_i|, U_max the largest fluid speed.

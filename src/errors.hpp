@@ -1,5 +1,5 @@
 #pragma once
-// The two kinds of failure a user meets, each with its exit status (DESIGN.md):
+// The two kinds of failure a user meets, each with its exit status (docs/design.md):
 // bad input exits 2 before anything is written; a failed run exits 1 and keeps
 // every frame written before it.
 #include <stdexcept>

@@ -1,5 +1,5 @@
 #pragma once
-// Truly incompressible SPH by projection (METHOD.md section 5; Shao & Lo 2003): predict
+// Truly incompressible SPH by projection (docs/method.md section 5; Shao & Lo 2003): predict
 // u* with gravity and viscosity (Eqs. 6, 8), solve the pressure Poisson equation (Eq. 9
 // with Eqs. 18 and 16) with BiCGSTAB (hypre or Eigen), correct with the symmetric pressure
 // gradient (Eqs. 10, 15), move with the averaged velocity (Eq. 11). The density in the

@@ -1,5 +1,5 @@
 #pragma once
-// Kernel gradient correction (METHOD.md section 3, Eq. 19; Bonet & Lok 1999, Khayyer
+// Kernel gradient correction (docs/method.md section 3, Eq. 19; Bonet & Lok 1999, Khayyer
 // et al. 2008): L_i = [sum_j V_j (r_j - r_i) (x) grad_i W_ij]^(-1), V_j = m_j / rho_j,
 // and the corrected gradient L_i grad_i W_ij, with which the gradient of any linear
 // field is exact. Where the matrix is near singular (det < kernel_correction_min_det:

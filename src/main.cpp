@@ -1,4 +1,4 @@
-// wisp command line (DESIGN.md "Command line"): run, check, info.
+// wisp command line (docs/design.md "Command line"): run, check, info.
 // Exit status: 0 success, 1 the run failed, 2 bad input.
 #include <omp.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Mirror-particle walls (METHOD.md section 9, Colagrossi & Landrini 2003). The tank's
+// Mirror-particle walls (docs/method.md section 9, Colagrossi & Landrini 2003). The tank's
 // walls are the planes x = 0, x = L and z = 0, with no particles of their own. Each step,
 // before the cell sort, every fluid particle within 2h plus the list's largest skin of a
 // wall gets an image across it (two single images and a double one within reach of a

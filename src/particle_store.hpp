@@ -1,5 +1,5 @@
 #pragma once
-// Structure-of-arrays particle store (DESIGN.md "Data"). One flat array per field.
+// Structure-of-arrays particle store (docs/design.md "Data"). One flat array per field.
 // The state fields - everything that lives from one step to the next - are listed
 // once, in for_each_state_field(); the reorder walks that list, so a field added
 // to it can never be left unsorted. Scratch fields are recomputed inside a step

@@ -1,5 +1,5 @@
 #pragma once
-// Pressure Poisson equation of ISPH (METHOD.md section 5, Eq. 9, Shao & Lo 2003):
+// Pressure Poisson equation of ISPH (docs/method.md section 5, Eq. 9, Shao & Lo 2003):
 // div(grad P / rho0) = div(u*) / dt, the left side by Eq. 18 and the right by Eq. 16,
 // assembled in CSR with one row per fluid and wall particle.
 //

@@ -1,6 +1,6 @@
 #pragma once
 // Builds the initial particles of a case: fluid on a square lattice of spacing dr0,
-// and the fixed-dummy-particle walls (METHOD.md section 9, Shao & Lo 2003).
+// and the fixed-dummy-particle walls (docs/method.md section 9, Shao & Lo 2003).
 #include "particle_store.hpp"
 #include "settings.hpp"
 

@@ -140,7 +140,7 @@ struct Settings {
     int dummy_layers = 0;        // the number actually used
 };
 
-// Every per-frame field a result file can hold (DESIGN.md, /frames).
+// Every per-frame field a result file can hold (docs/design.md, /frames).
 inline const std::vector<std::string>& all_frame_fields() {
     static const std::vector<std::string> names = {"x", "z", "ux", "uz", "rho", "p", "kind", "id", "surface"};
     return names;

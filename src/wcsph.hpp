@@ -1,5 +1,5 @@
 #pragma once
-// Weakly compressible SPH (METHOD.md section 4): Tait equation of state (Eq. 4),
+// Weakly compressible SPH (docs/method.md section 4): Tait equation of state (Eq. 4),
 // predictor-corrector in time (Monaghan 1989), density by summation (Eq. 13) or
 // continuity (Eq. 14), laminar (Eq. 17) or artificial (Eq. 21) viscosity, P = 0 on
 // the free surface (Eq. 24), fixed dummy-particle walls (section 9).

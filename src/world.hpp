@@ -12,7 +12,7 @@
 
 namespace wisp {
 
-// Seconds spent in each phase, summed over the run (DESIGN.md /summary).
+// Seconds spent in each phase, summed over the run (docs/design.md /summary).
 struct PhaseTimes {
     double neighbours = 0;    // cell sort, reorder, neighbour list
     double sort = 0;          // the cell sort and reorder alone (part of neighbours)

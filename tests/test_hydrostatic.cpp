@@ -1,4 +1,4 @@
-// Hydrostatic tank after 1 s (METHOD.md "How to know it is right"): P(z) = rho0 g (H - z)
+// Hydrostatic tank after 1 s (docs/method.md section 12): P(z) = rho0 g (H - z)
 // (RMS) more than 3 dr0 below the surface within 5 % of rho0 g H with WCSPH, within 2 %
 // with ISPH (both variants, at dr0 = 0.005 m: the P = 0 surface row sits dr0 / 2 below the
 // water line, which alone is 1.7 % at the case's 0.01 m); no particle leaves the tank; the

@@ -1,4 +1,4 @@
-// ISPH's pressure Poisson equation (METHOD.md section 5) through the production
+// ISPH's pressure Poisson equation (docs/method.md section 5) through the production
 // assembly (CSR, one row per fluid and wall particle) and hypre BiCGSTAB:
 // - the assembled Eq. 18 Laplacian of x^2 + z^2 is 4 inside a lattice;
 // - a manufactured Poisson problem, P = sin(pi x') sin(pi z') with Dirichlet walls, is

@@ -1,5 +1,5 @@
 // Kernel properties over a lattice (STYLE.md, after SPlisHSPlasH's KernelTests) and
-// exact values: METHOD.md section 2 and "How to know it is right".
+// exact values: docs/method.md sections 2 and 12.
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
@@ -49,7 +49,7 @@ TEST_CASE_TEMPLATE("kernel: non-negative, compact, zero gradient sum, unit integ
     }
 }
 
-TEST_CASE("cubic spline: exact values at q = 0, 1, 2 and the lattice sum of METHOD.md") {
+TEST_CASE("cubic spline: exact values at q = 0, 1, 2 and the lattice sum of docs/method.md") {
     const double dr0 = 0.01, h = 1.2 * dr0;
     const CubicSpline k(h);
     const double sigma = 10.0 / (7.0 * std::numbers::pi * h * h);
@@ -62,7 +62,7 @@ TEST_CASE("cubic spline: exact values at q = 0, 1, 2 and the lattice sum of METH
     CHECK(sum == doctest::Approx(0.99976).epsilon(1e-5));
 }
 
-TEST_CASE("Wendland C2: exact values at q = 0, 1, 2 and the lattice sum of METHOD.md") {
+TEST_CASE("Wendland C2: exact values at q = 0, 1, 2 and the lattice sum of docs/method.md") {
     const double dr0 = 0.01, h = 1.2 * dr0;
     const WendlandC2 k(h);
     const double sigma = 7.0 / (4.0 * std::numbers::pi * h * h);

@@ -1,4 +1,4 @@
-// The result file's layout (DESIGN.md "Result files"), read back through the HDF5 C API.
+// The result file's layout (docs/design.md "Result files"), read back through the HDF5 C API.
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
@@ -42,7 +42,7 @@ double attr(hid_t obj, const char* name) {
 }
 }  // namespace
 
-TEST_CASE("a short dam break writes frames, series, probes and summary as DESIGN.md lays them out") {
+TEST_CASE("a short dam break writes frames, series, probes and summary as docs/design.md lays them out") {
     const std::string path = test::scratch_path("wisp_test_output.h5");
     const Settings s = test::load("dambreak_wet.toml", {"domain.dr0=0.01", "time.t_end=0.02", "output.every=0.01"});
     Simulation sim(s);
