@@ -22,47 +22,24 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "io", "python"))
-from wisp_reader import FLUID, Result  # noqa: E402
+sys.path.insert(0, HERE)
+from wisp_reader import Result  # noqa: E402
 
-G, RHO0 = 9.81, 1000.0
-
-
-def dr0_of(result):
-    line = next(l for l in result.case_toml.splitlines() if l.startswith("dr0"))
-    return float(line.split("=")[1])
+from measures import front_at, probe_noise, still_water  # noqa: E402
 
 
-def still(result, H=0.3):
-    f = result.frame(len(result.times) - 1)
-    fluid = f["kind"] == FLUID
-    deep = fluid & (f["z"] < H - 3 * dr0_of(result))
-    err = f["p"][deep] - RHO0 * G * (H - f["z"][deep])
-    speed = np.hypot(f["ux"][fluid], f["uz"][fluid]).max()
-    return "t = %.3f s: RMS %.4f of rho0 g H, largest speed %.4f sqrt(g H)" % (
-        f["t"], np.sqrt(np.mean(err ** 2)) / (RHO0 * G * H), speed / np.sqrt(G * H))
+def still(result):
+    err, speed = still_water(result)
+    return "t = %.3f s: RMS %.4f of rho0 g H, largest speed %.4f sqrt(g H)" % (result.times[-1], err, speed)
 
 
-def front(result, a=0.146):
-    t, x = result.probes["front"]
-    T = t * np.sqrt(2 * G / a)
-    return "x/a at T = 1, 1.5, 2, 2.5, 3: " + " ".join("%.3f" % (np.interp(v, T, x) / a) for v in (1.0, 1.5, 2.0, 2.5, 3.0))
+def front(result):
+    return "x/a at T = 1, 1.5, 2, 2.5, 3: " + " ".join("%.3f" % v for v in front_at(result, np.array([1.0, 1.5, 2.0, 2.5, 3.0])))
 
 
-def running_mean(t, v, window):
-    c = np.concatenate([[0.0], np.cumsum(0.5 * (v[1:] + v[:-1]) * np.diff(t))])
-    start = np.searchsorted(t, t - window)
-    span = t - t[start]
-    out = v.copy()
-    ok = span > 0
-    out[ok] = (c[ok] - c[start[ok]]) / span[ok]
-    return out
-
-
-def noise(result, probe="floor_x0.4"):
-    t, p = result.probes[probe]
-    sel = (t > 0.3) & (t <= 1.0)
-    smooth = running_mean(t, p, 0.005)
-    return "noise RMS %.1f Pa, mean %.1f Pa over 0.3 < t <= 1 s" % (np.sqrt(np.mean((p[sel] - smooth[sel]) ** 2)), p[sel].mean())
+def noise(result):
+    rms, mean = probe_noise(result)
+    return "noise RMS %.1f Pa, mean %.1f Pa over 0.3 < t <= 1 s" % (rms, mean)
 
 
 def main():
