@@ -1,13 +1,15 @@
 """The measures the study commands and perf/measure.py take from wisp result files, as
 numbers. Each reads only what the result file holds (frames, probes, series)."""
 import os
+import sys
 
 import numpy as np
 
-from wisp_reader import FLUID
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "io", "python"))
+from wisp_reader import FLUID  # noqa: E402
 
 G, RHO0 = 9.81, 1000.0
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def dr0_of(result):

@@ -228,6 +228,7 @@ def main():
         row = {"name": name, "case": case, "scheme": scheme, "options": " ".join(sets[len(SCHEMES.get(scheme, [])):] + extra),
                "dr0": dr0, "axis": axis, "axis_value": value}
         row.update(run_columns(result))
+        row["threads"] = args.threads
         row.update(measure(case, result, quick))
         rows.append(row)
         results.append(result)

@@ -175,6 +175,7 @@ def main():
                "tensile": tensile, "stabiliser": stabiliser, "class": cls, "when": when, "closest_dr0": closest,
                "max_density_deviation": deviation}
         row.update(run_columns(result))
+        row["threads"] = args.threads
         rows.append(row)
     write_csv(os.path.join(args.out, "results.csv"), rows)
     plots = [draw_map(rows, s, args.out) for s in ("wcsph", "isph")]

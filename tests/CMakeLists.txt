@@ -23,3 +23,6 @@ add_test(NAME python_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_test
 # cmake --install into a fresh prefix, and the installed commands and package at work.
 add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                               ${WISP_PYTHON_DIR} ${WISP_TEST_SCRATCH})
+# The study commands (perf/run_vs_error.py, perf/stability.py) on their --quick corner.
+add_test(NAME study_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_quick_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR}
+                                   ${WISP_TEST_SCRATCH})
