@@ -29,12 +29,11 @@ run whose result file is complete is read, not run again.
 import os
 import sys
 
-import numpy as np
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from measures import (drop_axes_error, front_at, martin_moyce, probe_noise, rms_relative,  # noqa: E402
                       still_water, worst_mean_density_error)
-from study import Runner, arguments, fmt, observed_order, pyplot, run_columns, table, write_csv  # noqa: E402
+from study import (Runner, arguments, fmt, observed_order, pyplot, run_columns, short_status, table,  # noqa: E402
+                   write_csv)
 
 A = 0.146   # the dry dam break's column width, m
 
@@ -174,11 +173,11 @@ def report(rows, out, quick, plots):
     lines = ["# Run time against error" + (" (--quick: coarse, short)" if quick else ""), "",
              "Every number below comes from the runs in `runs/` of this folder, made or read by this "
              "invocation of `perf/run_vs_error.py`; `results.csv` has one row per run. Wall times are "
-             "whole runs on the threads stated in the CSV's command line (2 by default).", ""]
+             "whole runs, on the number of threads in the CSV's `threads` column.", ""]
     failed = [r for r in rows if r["status"] != "completed"]
     if failed:
         lines += ["Runs that did not complete (their error columns are empty):", ""]
-        lines += [f"- {r['name']}: {r['status']} at t = {fmt(r['t_reached'])} s" for r in failed]
+        lines += [f"- {r['name']}: {r['status']}" for r in failed]
         lines.append("")
     for key, title, converges in MEASURES:
         case = key.split("_")[0]
@@ -208,7 +207,7 @@ def report(rows, out, quick, plots):
         keys = [k for k, _, _ in MEASURES if any(r.get(k) not in (None, "") for r in ax_rows)]
         lines += [f"## The {label} axis", "",
                   table(["case", "scheme", "dr0", axis, "status", "steps", "wall s"] + keys,
-                        [[r["case"], r["scheme"], r["dr0"], r["axis_value"], r["status"], r["steps"], r["wall_s"]] +
+                        [[r["case"], r["scheme"], r["dr0"], r["axis_value"], short_status(r), r["steps"], r["wall_s"]] +
                          [r.get(k) for k in keys] for r in ax_rows]), ""]
     lines += ["Plots: " + ", ".join(os.path.basename(p) for p in plots) + "."]
     with open(os.path.join(out, "report.md"), "w") as f:

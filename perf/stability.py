@@ -24,14 +24,13 @@ this order, by stated criteria over its frames (every 0.1 s):
 Writes DIR/runs/*.h5, DIR/results.csv, DIR/stability_wcsph.png and stability_isph.png (one
 map per scheme) and DIR/report.md. Resumes: complete result files are read, not rerun.
 """
-import itertools
 import os
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study import Runner, arguments, fmt, pyplot, run_columns, table, write_csv  # noqa: E402
+from study import Runner, arguments, pyplot, run_columns, table, write_csv  # noqa: E402
 from wisp_reader import FLUID  # noqa: E402
 
 DR0, RHO0 = 0.01, 1000.0

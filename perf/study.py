@@ -75,6 +75,11 @@ def run_columns(result):
             "mean_dt": s["mean_dt"], "wall_s": s["wall_s"], "ppe_iters_mean": s["ppe_iters_mean"]}
 
 
+def short_status(row):
+    """'completed', or 'diverged at t = T s' (the full message is in the CSV and the run's /summary)."""
+    return "completed" if row["status"] == "completed" else f"stopped at t = {fmt(row['t_reached'])} s"
+
+
 def write_csv(path, rows):
     keys = []
     for r in rows:
