@@ -69,47 +69,54 @@ private:
     std::vector<int> block_cell_;           // blocks() + 1 cell offsets, set by sort()
 };
 
-// Runs body(i) for every particle of a kind in [first, last], each thread over its own
-// block of cells. Each call writes only particle i's outputs (gather form): no atomics,
-// and the result is the same for any thread count.
+// Runs body(b) for every block of cells b = 0 .. blocks - 1, spread over the team OpenMP
+// gives. Asked for one thread per block, it usually gets them, and each thread keeps its
+// block's particles in its cache from pass to pass; a smaller team (OMP_DYNAMIC, a thread
+// limit, a nested region) takes several blocks per thread. A block writes only its own
+// outputs, so the result is the same, bit for bit, for any team.
+template <class Body>
+void for_each_block_index(int blocks, Body&& body) {
+#pragma omp parallel num_threads(blocks)
+    {
+        const int team = omp_get_num_threads();
+        for (int b = omp_get_thread_num(); b < blocks; b += team) body(b);
+    }
+}
+
+// Runs body(i) for every particle of a kind in [first, last], block by block. Each call
+// writes only particle i's outputs (gather form): no atomics, and the result is the same
+// for any thread count.
 template <class Body>
 void for_each_particle(const CellGrid& grid, Kind first, Kind last, Body&& body) {
-#pragma omp parallel num_threads(grid.blocks())
-    {
-        const int b = omp_get_thread_num();
+    for_each_block_index(grid.blocks(), [&](int b) {
         for (int c = grid.block_first_cell(b); c < grid.block_first_cell(b + 1); ++c) {
             const IndexRange r = grid.range(c, first, last);
             for (std::uint32_t i = r.begin; i < r.end; ++i) body(i);
         }
-    }
+    });
 }
 
 // Combines value(i) over every particle with `combine` (an exact one such as max or
-// min, so the result does not depend on the thread count), each thread over its block.
+// min, so the result does not depend on the thread count), block by block.
 template <class T, class Combine, class Value>
 T reduce_particles(const CellGrid& grid, T init, Combine&& combine, Value&& value) {
     std::vector<T> partial(grid.blocks(), init);
-#pragma omp parallel num_threads(grid.blocks())
-    {
-        const int b = omp_get_thread_num();
+    for_each_block_index(grid.blocks(), [&](int b) {
         T acc = init;
         for (std::uint32_t i = grid.block_first_particle(b), e = grid.block_first_particle(b + 1); i < e; ++i)
             acc = combine(acc, value(i));
         partial[b] = acc;
-    }
+    });
     T result = init;
     for (const T& v : partial) result = combine(result, v);
     return result;
 }
 
-// Runs body(begin, end) once per thread over its block's particle index range.
+// Runs body(begin, end) once per block over its particle index range.
 template <class Body>
 void for_each_block(const CellGrid& grid, Body&& body) {
-#pragma omp parallel num_threads(grid.blocks())
-    {
-        const int b = omp_get_thread_num();
-        body(grid.block_first_particle(b), grid.block_first_particle(b + 1));
-    }
+    for_each_block_index(grid.blocks(),
+                         [&](int b) { body(grid.block_first_particle(b), grid.block_first_particle(b + 1)); });
 }
 
 // Reused buffers of reorder(), one per element type, so a warm run allocates nothing.

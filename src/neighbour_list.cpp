@@ -36,12 +36,10 @@ void NeighbourList::build(const ParticleStore& ps, const CellGrid& grid, double 
     offset_.resize(n + 1);
     offset_[0] = 0;
     block_nbr_.resize(grid.blocks());
-    // One sweep over the candidates: each block fills its own list (and, for now, block-local
-    // offsets); the blocks are contiguous in index, so their lists joined in block order are
-    // the CSR list, the same for any thread count.
-#pragma omp parallel num_threads(grid.blocks())
-    {
-        const int b = omp_get_thread_num();
+    // One sweep over the candidates: each block fills its own list (and block-local
+    // offsets); the blocks are contiguous in index, so their lists joined in block order
+    // are the CSR list, the same for any thread count.
+    for_each_block_index(grid.blocks(), [&](int b) {
         // Work on a vector of this thread's own: the vector headers of block_nbr_ share a
         // cache line, and writing them from two cores would bounce it on every append.
         std::vector<std::uint32_t> local;
@@ -52,20 +50,18 @@ void NeighbourList::build(const ParticleStore& ps, const CellGrid& grid, double 
             if (ps.kind[i] == fluid || ps.kind[i] == wall) gather_neighbours(ps, grid, i, radius2, local);
             offset_[i + 1] = static_cast<std::uint32_t>(local.size());
         }
-        const std::size_t local_size = local.size();
         local.swap(block_nbr_[b]);   // hand back, keeping the capacity for the next build
-#pragma omp barrier
-#pragma omp single
-        {
-            std::size_t total = 0;
-            for (const auto& l : block_nbr_) total += l.size();
-            nbr_.resize(total);
-        }
+    });
+    std::size_t total = 0;
+    for (const auto& l : block_nbr_) total += l.size();
+    nbr_.resize(total);
+    for_each_block_index(grid.blocks(), [&](int b) {
         std::uint32_t base = 0;
         for (int k = 0; k < b; ++k) base += static_cast<std::uint32_t>(block_nbr_[k].size());
-        std::copy_n(block_nbr_[b].begin(), local_size, nbr_.begin() + base);
-        for (std::uint32_t i = first; i < last; ++i) offset_[i + 1] += base;
-    }
+        std::copy(block_nbr_[b].begin(), block_nbr_[b].end(), nbr_.begin() + base);
+        for (std::uint32_t i = grid.block_first_particle(b), e = grid.block_first_particle(b + 1); i < e; ++i)
+            offset_[i + 1] += base;
+    });
 }
 
 }  // namespace wisp

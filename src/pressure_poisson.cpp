@@ -29,9 +29,7 @@ void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F
 
     // Each block builds its rows in a buffer of its own, then the blocks are joined in
     // order (rows are in particle order, blocks are contiguous in it).
-#pragma omp parallel num_threads(blocks)
-    {
-        const int b = omp_get_thread_num();
+    for_each_block_index(blocks, [&](int b) {
         std::vector<int> cols;
         std::vector<double> values;
         cols.swap(block_col_[b]);
@@ -95,21 +93,19 @@ void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F
         cols.swap(block_col_[b]);
         values.swap(block_value_[b]);
         entries.swap(block_entries_[b]);
-#pragma omp barrier
-#pragma omp single
-        {
-            std::size_t total = 0;
-            for (const auto& c : block_col_) total += c.size();
-            system.col.resize(total);
-            system.value.resize(total);
-        }
+    });
+    std::size_t total = 0;
+    for (const auto& c : block_col_) total += c.size();
+    system.col.resize(total);
+    system.value.resize(total);
+    for_each_block_index(blocks, [&](int b) {
         int base = 0;
         for (int k = 0; k < b; ++k) base += static_cast<int>(block_col_[k].size());
         std::copy(block_col_[b].begin(), block_col_[b].end(), system.col.begin() + base);
         std::copy(block_value_[b].begin(), block_value_[b].end(), system.value.begin() + base);
-        for (std::uint32_t i = first; i < last; ++i)
+        for (std::uint32_t i = w.grid.block_first_particle(b), e = w.grid.block_first_particle(b + 1); i < e; ++i)
             if (row_of_[i] >= 0) system.row_start[row_of_[i] + 1] += base;
-    }
+    });
 }
 
 template void PressurePoisson::assemble<false>(const World&, const std::vector<double>&, double, double, double,

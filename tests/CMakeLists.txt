@@ -15,6 +15,10 @@ foreach(name ${WISP_TESTS})
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
 set_tests_properties(test_threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+# The same comparisons when OpenMP gives a smaller team than asked for (a thread limit, dynamic
+# teams): every block of cells is still computed, and the particles are the same bit for bit.
+add_test(NAME test_threads_small_team COMMAND test_threads)
+set_tests_properties(test_threads_small_team PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_THREAD_LIMIT=1;OMP_DYNAMIC=true")
 
 # The command line as users meet it: exit codes, messages, files written or not.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
