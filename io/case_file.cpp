@@ -482,7 +482,12 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
 
     if (!r.has("time.t_end")) r.fail("time.t_end", "required: the simulated time in s");
     s.time.t_end = r.number_at_least("time.t_end", 0.0, 0.0, true);
-    s.time.courant = r.number_at_least("time.courant", s.time.courant, 0.0, true);
+    // WCSPH's default is 0.3: measured by perf/run_vs_error.py's time-step axis, its dry dam
+    // break front moves by under 1 % and case A's probe noise by under 15 % from 0.1 to 0.3,
+    // at a third of the steps; ISPH keeps 0.1 (at 0.2 its front moves 3.5-4.4 %, at 0.3 the
+    // dry dam break diverges). The paper's case files set 0.1 themselves.
+    const double default_courant = s.method.scheme == SchemeKind::wcsph ? 0.3 : 0.1;
+    s.time.courant = r.number_at_least("time.courant", default_courant, 0.0, true);
     if (s.time.courant > 1.0) r.fail("time.courant", "expected a number in (0, 1]");
     s.time.dt_max = r.number_at_least("time.dt_max", s.time.dt_max, 0.0, false);
     s.time.max_steps = r.integer("time.max_steps", 0, 0);

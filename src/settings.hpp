@@ -119,7 +119,7 @@ struct Settings {
 
     struct {
         double t_end = 0.0;      // s
-        double courant = 0.1;    // C_t of Eq. 23
+        double courant = 0.1;    // C_t of Eq. 23 (a case file's default: 0.3 for WCSPH, 0.1 for ISPH)
         double dt_max = 0.0;     // s; 0 = no cap
         long max_steps = 0;      // 0 = no cap (the run stops at t_end)
     } time;

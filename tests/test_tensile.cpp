@@ -1,7 +1,9 @@
 // Tensile instability correction (Monaghan 2000): water held at negative pressure, no
 // gravity, in a closed-bottom tank. Without the correction the particles pair up and
 // clump (the smallest pair distance collapses); with it the lattice stays regular.
-// Measured after 2000 steps from a 0.02 dr0 jitter: 0.021 dr0 without, 0.62 dr0 with.
+// Measured after 2000 steps from a 0.02 dr0 jitter: 0.021 dr0 without, 0.62 dr0 with, at the
+// paper's Courant number 0.1 (pinned: at WCSPH's default 0.3 the same 2000 steps cover three
+// times the time and end clumped with the correction too, 0.013 dr0).
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
@@ -18,7 +20,7 @@ namespace {
 double smallest_gap_after(bool tensile, int steps) {
     Simulation sim(test::load("hydrostatic.toml", {"domain.tank=[0.2, 0.2]", "domain.fluid=[[0.0, 0.0, 0.2, 0.2]]",
                                                    "domain.dr0=0.005", "domain.initial_pressure=zero", "physics.gravity=[0.0, 0.0]",
-                                                   "viscosity.model=laminar", "wcsph.c_s=10.0", "wcsph.density_diffusion=none",
+                                                   "viscosity.model=laminar", "wcsph.c_s=10.0", "wcsph.density_diffusion=none", "time.courant=0.1",
                                                    tensile ? "corrections.tensile=true" : "corrections.tensile=false"}));
     World& w = sim.world();
     ParticleStore& ps = w.ps;
