@@ -108,16 +108,18 @@ def draw_map(rows, scheme, out):
 
 
 def where_it_stops(rows, scheme):
-    """For each h / dr0: the largest Courant number at which every viscosity, tensile and
-    stabiliser setting of the scheme ran stable, and how many of its runs were stable."""
+    """For each h / dr0 and viscosity: how the scheme's runs were classified, and the largest
+    Courant number at which some setting did not diverge."""
     lines = []
     for h in sorted({r["h_factor"] for r in rows if r["scheme"] == scheme}):
-        mine = [r for r in rows if r["scheme"] == scheme and r["h_factor"] == h]
-        all_stable = [c for c in sorted({r["courant"] for r in mine})
-                      if all(r["class"] == "stable" for r in mine if r["courant"] == c)]
-        lines.append([h, len([r for r in mine if r["class"] == "stable"]), len(mine),
-                      max(all_stable) if all_stable else None])
-    return table(["h / dr0", "stable runs", "runs", "largest Courant with every setting stable"], lines)
+        for v in VISCOSITY:
+            mine = [r for r in rows if r["scheme"] == scheme and r["h_factor"] == h and r["viscosity"] == v]
+            if not mine:
+                continue
+            running = [r["courant"] for r in mine if r["class"] != "diverged"]
+            lines.append([h, v] + [sum(r["class"] == c for r in mine) for c in CLASSES] +
+                         [max(running) if running else None])
+    return table(["h / dr0", "viscosity"] + CLASSES + ["largest Courant not diverged"], lines)
 
 
 def report(rows, out, quick, plots):
@@ -134,20 +136,15 @@ def report(rows, out, quick, plots):
         counts = ", ".join(f"{c} {sum(r['class'] == c for r in mine)}" for c in CLASSES)
         lines += [f"## {scheme}", "", f"![{scheme}](stability_{scheme}.png)", "", f"{len(mine)} runs: {counts}.", "",
                   where_it_stops(rows, scheme), ""]
-        for v in VISCOSITY:
-            sub = [r for r in mine if r["viscosity"] == v]
-            if sub:
-                lines.append(f"- {v}: {sum(r['class'] == 'stable' for r in sub)} of {len(sub)} stable")
-        lines.append("")
     lines += ["## Against the paper's conclusions", "",
               "d) *ISPH is generally more stable than WCSPH; artificial viscosity stabilises WCSPH at a cost in "
               "accuracy.* Stable runs: " + ", ".join(
                   f"{s} {sum(r['class'] == 'stable' for r in rows if r['scheme'] == s)} of "
                   f"{sum(1 for r in rows if r['scheme'] == s)}" for s in ("wcsph", "isph")) +
-              "; the per-viscosity counts above say how much artificial viscosity buys each scheme.", "",
+              "; the tables above give the counts per h and viscosity: how much artificial viscosity buys each scheme.", "",
               "e) *Both are unstable with a small h (too few neighbours) and clump with a large one; h = 1.2 dr0 "
-              "is proposed.* The h / dr0 tables above give, per h, the stable runs and the largest Courant number "
-              "at which every setting held.", "",
+              "is proposed.* The tables above give, per h, how many runs diverged, clumped or compressed, and the "
+              "largest Courant number at which some setting still ran.", "",
               "## Every run", "",
               table(["scheme", "viscosity", "h/dr0", "Courant", "tensile", "stabiliser", "class", "when (s)",
                      "closest / dr0", "max |rho/rho0 - 1|", "wall s"],
