@@ -26,19 +26,11 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "io", "python"))
 from wisp_reader import Result  # noqa: E402
 
+sys.path.insert(0, HERE)
+from measures import running_mean  # noqa: E402
+
 H, G, RHO0 = 0.6, 9.81, 1000.0
 DATA = os.path.join(ROOT, "cases", "reference", "buchner_2002_pressure_P1_pysph.csv")
-
-
-def running_mean(t, v, window):
-    """Mean of v over the window (s) ending at each sample; t ascending."""
-    c = np.concatenate([[0.0], np.cumsum(0.5 * (v[1:] + v[:-1]) * np.diff(t))])
-    start = np.searchsorted(t, t - window)
-    span = t - t[start]
-    out = v.copy()
-    ok = span > 0
-    out[ok] = (c[ok] - c[start[ok]]) / span[ok]
-    return out
 
 
 def measures(T, p, dt_1ms=None):

@@ -33,8 +33,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from measures import probe_noise, worst_mean_density_error  # noqa: E402
-from study import (Runner, arguments, fmt, observed_order, pyplot, run_columns, short_status, table,  # noqa: E402
-                   write_csv)
+from study import (Runner, arguments, fmt, observed_order, pyplot, run_columns, save_figure,  # noqa: E402
+                   short_status, table, write_csv)
 from wisp_reader import FLUID  # noqa: E402
 
 RHO0, G = 1000.0, 9.81
@@ -142,10 +142,7 @@ def draw_panels(results, panels, t, name, title, out):
         ax.set_title(f"{label}, t = {f['t']:.2f} s" + ("" if status == "completed" else "\n(diverged)"), fontsize=8)
         ax.set_aspect("equal")
     fig.suptitle(title, fontsize=9)
-    path = os.path.join(out, f"{name}.png")
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save_figure(fig, out, name)
 
 
 def draw_series(runs, name, out, quantity):
@@ -160,10 +157,7 @@ def draw_series(runs, name, out, quantity):
     ax.set_xlabel("t, s")
     ax.set_ylabel("floor pressure at x = 0.4 m, Pa" if quantity == "probe" else "mean density error, %")
     ax.legend(fontsize=8)
-    path = os.path.join(out, f"{name}.png")
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save_figure(fig, out, name)
 
 
 def draw_cost(rows, out):
@@ -177,10 +171,7 @@ def draw_cost(rows, out):
     a.set(xlabel="fluid particles", ylabel="wall time, s")
     b.set(xlabel="fluid particles", ylabel="mean dt, s")
     a.legend()
-    path = os.path.join(out, "fig11.png")
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save_figure(fig, out, "fig11")
 
 
 def main():

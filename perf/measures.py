@@ -79,6 +79,7 @@ def rms_relative(values, reference):
 
 
 def running_mean(t, v, window):
+    """Mean of v over the window (s) ending at each sample; t ascending."""
     c = np.concatenate([[0.0], np.cumsum(0.5 * (v[1:] + v[:-1]) * np.diff(t))])
     start = np.searchsorted(t, t - window)
     span = t - t[start]

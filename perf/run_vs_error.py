@@ -32,8 +32,8 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from measures import (drop_axes_error, front_at, martin_moyce, probe_noise, rms_relative,  # noqa: E402
                       still_water, worst_mean_density_error)
-from study import (Runner, arguments, fmt, observed_order, pyplot, run_columns, short_status, table,  # noqa: E402
-                   write_csv)
+from study import (Runner, arguments, fmt, observed_order, pyplot, run_columns, save_figure,  # noqa: E402
+                   short_status, table, write_csv)
 
 A = 0.146   # the dry dam break's column width, m
 
@@ -149,10 +149,7 @@ def plot(rows, out, key, title):
     ax.set_title(title, fontsize=10)
     if drawn:
         ax.legend(fontsize=8)
-    path = os.path.join(out, f"run_vs_error_{key}.png")
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save_figure(fig, out, f"run_vs_error_{key}")
 
 
 def first_to_reach(rows, key):

@@ -30,7 +30,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study import Runner, arguments, pyplot, run_columns, table, write_csv  # noqa: E402
+from study import (Runner, arguments, pyplot, run_columns, save_figure, table,  # noqa: E402
+                   write_csv)
 from wisp_reader import FLUID  # noqa: E402
 
 DR0, RHO0 = 0.01, 1000.0
@@ -101,10 +102,7 @@ def draw_map(rows, scheme, out):
     handles = [plt.Rectangle((0, 0), 1, 1, color=colours(k)) for k in range(4)]
     ax.legend(handles, CLASSES, loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=7)
     ax.set_title(f"{scheme}: case A, dr0 = {DR0} m, t = 1 s", fontsize=9)
-    path = os.path.join(out, f"stability_{scheme}.png")
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save_figure(fig, out, f"stability_{scheme}")
 
 
 def where_it_stops(rows, scheme):

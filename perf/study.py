@@ -116,6 +116,14 @@ def table(header, rows):
     return "\n".join(lines)
 
 
+def save_figure(fig, out, name):
+    """Writes fig as DIR/NAME.png, closes it, returns the path."""
+    path = os.path.join(out, f"{name}.png")
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    pyplot().close(fig)
+    return path
+
+
 def pyplot():
     import matplotlib
     matplotlib.use("Agg")

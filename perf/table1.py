@@ -18,7 +18,8 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study import Runner, arguments, fmt, observed_order, pyplot, run_columns, table, write_csv  # noqa: E402
+from study import (Runner, arguments, fmt, observed_order, pyplot, run_columns, save_figure, table,  # noqa: E402
+                   write_csv)
 
 # dr0: (particles, ISPH s, WCSPH s, ISPH mean dt, WCSPH mean dt); docs/method.md section 10.
 PAPER = {
@@ -55,10 +56,7 @@ def plot(rows, out):
     b.set(xlabel="fluid particles", ylabel="mean dt, s", title="mean time step")
     a.legend(fontsize=7)
     b.legend(fontsize=7)
-    path = os.path.join(out, "table1_cost.png")
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return save_figure(fig, out, "table1_cost")
 
 
 def report(rows, out, t_end, quick):
