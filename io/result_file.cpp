@@ -170,6 +170,7 @@ void ResultFile::write_summary(const RunSummary& s) {
     h5::attr(g, "particles", static_cast<std::int64_t>(s.particles));
     h5::attr(g, "boundary_particles", static_cast<std::int64_t>(s.boundary_particles));
     h5::attr(g, "fluid_outside", static_cast<std::int64_t>(s.fluid_outside));
+    h5::attr(g, "fluid_in_walls", static_cast<std::int64_t>(s.fluid_in_walls));
     h5::attr(g, "mirror_bounces", static_cast<std::int64_t>(s.mirror_bounces));
     h5::attr(g, "spilled", static_cast<std::int64_t>(s.spilled));
     h5::attr(g, "mean_dt", s.mean_dt);

@@ -24,6 +24,7 @@ struct RunSummary {
     long steps = 0;
     std::size_t particles = 0, boundary_particles = 0;
     std::size_t fluid_outside = 0;   // fluid particles through the walls at the end (repulsive walls can leak)
+    std::size_t fluid_in_walls = 0;  // fluid particles in a wall at the end, being pushed back (World::wall_side)
     long mirror_bounces = 0;         // mirror walls: fluid particles reflected back into the tank
     long spilled = 0;                // fluid particles that went over a side wall's top
     double ppe_iters_mean = 0;

@@ -118,7 +118,8 @@ void print_result_info(const std::string& path, std::ostream& os) {
            << ", forces " << number_attr(g, "forces") << ", integration " << number_attr(g, "integration")
            << ", output " << number_attr(g, "output") << ", ppe_assemble " << number_attr(g, "ppe_assemble")
            << ", ppe_solve " << number_attr(g, "ppe_solve") << "\n"
-           << "walls:       fluid_outside " << number_attr(g, "fluid_outside") << ", mirror_bounces "
+           << "walls:       fluid_outside " << number_attr(g, "fluid_outside") << ", fluid_in_walls "
+           << number_attr(g, "fluid_in_walls") << ", mirror_bounces "
            << number_attr(g, "mirror_bounces") << ", spilled " << number_attr(g, "spilled") << "\n";
         if (number_attr(g, "ppe_iters_mean") > 0)
             os << "PPE:         " << number_attr(g, "ppe_iters_mean") << " BiCGSTAB iterations a step, "

@@ -96,7 +96,8 @@ def verdict(name, rows):
         return (f"fewer isolated surface particles with the surface viscosity {what} ({visc['isolated']} against "
                 f"{base['isolated']}, or the other diverged): {yes(visc['isolated'] < base['isolated'] or base['status'] != 'completed')}.")
     if name == "fig09":
-        return f"no particle through a dummy wall: {yes(all(r['through_wall'] == 0 for r in rows))}."
+        return (f"no particle through a dummy wall, nor in one: "
+                f"{yes(all(r['through_wall'] == 0 and r['in_walls'] == 0 for r in rows))}.")
     if name == "fig10":
         t = [r["through_wall"] for r in rows]
         return f"10a none through: {yes(t[0] == 0)} ({t[0]}); 10b and 10c let particles through: {yes(t[1] > 0 and t[2] > 0)} ({t[1]}, {t[2]})."
@@ -125,7 +126,7 @@ def snapshot_numbers(result, t, dr0, h_factor, H):
     d, _ = cKDTree(np.column_stack([x, z])).query(np.column_stack([x, z]), k=2)
     return {"frame_t": f["t"], "closest_dr0": float(d[:, 1].min() / dr0), "isolated": int((d[:, 1] > 1.5 * dr0).sum()),
             "p_roughness": neighbours_mean_difference(x, z, p, 2 * h_factor * dr0) / (RHO0 * G * H),
-            "through_wall": int(result.summary["fluid_outside"])}
+            "through_wall": int(result.summary["fluid_outside"]), "in_walls": int(result.summary.get("fluid_in_walls", 0))}
 
 
 def draw_panels(results, panels, t, name, title, out):
@@ -203,9 +204,9 @@ def main():
         draw_panels(results, panels, t, name, f"{name}: {case}", args.out)
         mine = [r for r in rows if r["figure"] == name]
         lines += [f"## {name} ({case})", "", f"The paper: {finding}.", "", f"![{name}]({name}.png)", "",
-                  table(["panel", "status", "frame t", "through a wall", "closest / dr0", "isolated", "roughness",
+                  table(["panel", "status", "frame t", "through a wall", "in a wall", "closest / dr0", "isolated", "roughness",
                          "wall s"],
-                        [[r["panel"], short_status(r), r["frame_t"], r["through_wall"], r["closest_dr0"], r["isolated"],
+                        [[r["panel"], short_status(r), r["frame_t"], r["through_wall"], r["in_walls"], r["closest_dr0"], r["isolated"],
                           r["p_roughness"], r["wall_s"]] for r in mine]), "", "Reproduced? " + verdict(name, mine), ""]
     # Figs. 3 and 4: case A by both schemes.
     pair = []

@@ -94,8 +94,8 @@ int run(const Args& a) {
     try {
         const wisp::RunSummary r = sim.run(&out, !a.quiet);
         std::printf("wisp: scheme=%s particles=%zu steps=%ld t=%.6g wall_s=%.3f mean_dt=%.4g ppe_iters_mean=%.3g "
-                    "boundary=%zu outside=%zu bounces=%ld spilled=%ld threads=%d frames=%d status=\"%s\" out=%s\n",
-                    scheme, r.particles, r.steps, r.t, r.wall_s, r.mean_dt, r.ppe_iters_mean, r.boundary_particles, r.fluid_outside,
+                    "boundary=%zu outside=%zu in_walls=%zu bounces=%ld spilled=%ld threads=%d frames=%d status=\"%s\" out=%s\n",
+                    scheme, r.particles, r.steps, r.t, r.wall_s, r.mean_dt, r.ppe_iters_mean, r.boundary_particles, r.fluid_outside, r.fluid_in_walls,
                     r.mirror_bounces, r.spilled, omp_get_max_threads(), out.frames(), r.status.c_str(), out.path().c_str());
         return 0;
     } catch (const wisp::RunFailure& e) {

@@ -75,6 +75,7 @@ RunSummary Simulation::summary(const std::string& status, double wall_s) const {
     s.particles = world_.fluid_count;
     s.boundary_particles = world_.ps.size() - world_.fluid_count;
     s.fluid_outside = world_.fluid_outside();
+    s.fluid_in_walls = world_.fluid_in_walls();
     s.mirror_bounces = world_.mirror_bounces;
     s.spilled = world_.spilled_count;
     s.times = world_.times;

@@ -52,11 +52,22 @@ void World::sort() {
     times.neighbours += omp_get_wtime() - t0;
 }
 
+World::WallSide World::wall_side(std::uint32_t i) const {
+    if (!settings.has_walls()) return WallSide::inside;
+    const double x = ps.x[i], z = ps.z[i], length = extent.tank_length;
+    const double thickness = extent.xmax - length;   // wall particles, or the room for images
+    const bool beside = x < 0.0 || x > length;       // beyond a side wall's inner face
+    if (beside && z > extent.tank_height - thickness) return WallSide::over;
+    const auto past = [&](double d) { return x < -d || x > length + d || z < -d; };
+    const double half = 0.5 * settings.domain.dr0;
+    if (mirror_walls) return past(half) ? WallSide::through : past(0.0) ? WallSide::in_wall : WallSide::inside;
+    return past(thickness) ? WallSide::through : past(half) ? WallSide::in_wall : WallSide::inside;
+}
+
 void World::spill_over_walls() {
     if (!settings.has_walls()) return;
-    const double top = extent.tank_height, length = extent.tank_length;
     for (std::size_t i = 0; i < ps.size(); ++i) {   // serial: cheap beside a step, and rarely true
-        if (ps.kind[i] != fluid || ps.z[i] <= top || (ps.x[i] >= 0.0 && ps.x[i] <= length)) continue;
+        if (ps.kind[i] != fluid || wall_side(static_cast<std::uint32_t>(i)) != WallSide::over) continue;
         ps.kind[i] = spilled;
         ps.mass[i] = 0.0;
         ps.ux[i] = ps.uz[i] = ps.p[i] = 0.0;
@@ -80,22 +91,11 @@ double World::max_fluid_norm(const std::vector<double>& a, const std::vector<dou
     }));
 }
 
-std::size_t World::fluid_outside() const {
+std::size_t World::count_fluid(WallSide where) const {
     if (!settings.has_walls()) return 0;
     return reduce_particles(grid, std::size_t{0}, [](std::size_t a, std::size_t b) { return a + b; }, [&](std::uint32_t i) {
-        const double line = mirror_walls ? 0.0 : 0.5 * settings.domain.dr0;   // the wall particles' line, or plane
-        return std::size_t{ps.kind[i] == fluid &&
-                           (ps.x[i] < -line || ps.x[i] > extent.tank_length + line || ps.z[i] < -line)};
+        return std::size_t{ps.kind[i] == fluid && wall_side(i) == where};
     });
-}
-
-// Inside the outermost wall particles, or with mirror walls no more than dr0 / 2 past a
-// wall plane (further, and its image would be inside the fluid).
-bool World::inside_walls(std::uint32_t i) const {
-    if (!settings.has_walls()) return true;
-    const double slack = 0.5 * settings.domain.dr0;
-    if (mirror_walls) return ps.x[i] > -slack && ps.x[i] < extent.tank_length + slack && ps.z[i] > -slack;
-    return ps.x[i] > extent.xmin && ps.x[i] < extent.xmax && ps.z[i] > extent.zmin;
 }
 
 void World::check_health(bool walls_may_leak) const {
@@ -105,17 +105,17 @@ void World::check_health(bool walls_may_leak) const {
         if (ps.kind[i] != fluid) return none;
         const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]) && std::isfinite(ps.ux[i]) &&
                             std::isfinite(ps.uz[i]) && std::isfinite(ps.p[i]);
-        const bool inside = walls_may_leak || inside_walls(i);
+        const bool inside = walls_may_leak || wall_side(i) != WallSide::through;
         const bool plausible = ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i] <= speed_limit * speed_limit;
         return finite && inside && plausible ? none : ps.id[i];
     });
     if (bad == none) return;
     const std::uint32_t i = ps.index_of_id[bad];
     const bool finite = std::isfinite(ps.x[i] + ps.z[i] + ps.ux[i] + ps.uz[i] + ps.p[i]);
-    const bool inside = walls_may_leak || inside_walls(i);
+    const bool inside = walls_may_leak || wall_side(i) != WallSide::through;
     char what[96];
     if (!finite) std::snprintf(what, sizeof what, "has a non-finite value");
-    else if (!inside) std::snprintf(what, sizeof what, "left the tank");
+    else if (!inside) std::snprintf(what, sizeof what, "went through a wall");
     else std::snprintf(what, sizeof what, "is faster than %.3g m/s (10 x free fall from the tank top)", speed_limit);
     char msg[400];
     std::snprintf(msg, sizeof msg,

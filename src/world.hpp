@@ -77,22 +77,40 @@ struct World {
         check_health(walls_may_leak);
     }
 
-    // A fluid particle above the tank's top and beyond a side wall has left the tank: it
-    // becomes `spilled` (massless, at rest, counted in spilled_count) and the run goes on.
+    // Where a fluid particle stands against the walls: the one definition used by spilling,
+    // the health check, fluid_outside and fluid_in_walls (docs/design.md, "Inside, in a
+    // wall, over, through").
+    //  - over: beyond a side wall's inner face and higher than its top less the wall's
+    //    thickness (the top corner region, where a run-up jet rounds the corner): it went
+    //    over the wall, or is going over it.
+    //  - through: beyond the outermost wall particles (left, right, floor), where nothing
+    //    pushes it back; with mirror walls more than dr0 / 2 past a wall plane, where its
+    //    image would lie inside the fluid.
+    //  - in_wall: short of that, but past the line of the first wall particles (dr0 / 2
+    //    outside the tank), or past a mirror wall's plane: the walls push it back.
+    //  - inside: everything else, a splash above the tank included.
+    enum class WallSide { inside, in_wall, over, through };
+    WallSide wall_side(std::uint32_t i) const;
+
+    // A fluid particle over a side wall has left the tank: it becomes `spilled` (massless,
+    // at rest, counted in spilled_count) and the run goes on.
     void spill_over_walls();
 
     // Throws RunFailure naming the step, time and particle if a fluid particle holds a
     // non-finite value, is faster than speed_limit or, unless walls may leak (repulsive
-    // walls), has left the tank (the lowest such id, for any thread count).
+    // walls), went through a wall (the lowest such id, for any thread count).
     void check_health(bool walls_may_leak) const;
-    bool inside_walls(std::uint32_t i) const;
 
     // The largest |(a_i, b_i)| over fluid particles: max speed with (ux, uz), max
     // acceleration with (ax, az). An exact reduction: the same for any thread count.
     double max_fluid_norm(const std::vector<double>& a, const std::vector<double>& b) const;
 
-    // Fluid particles that have crossed a wall's particle line (dr0 / 2 outside the tank).
-    std::size_t fluid_outside() const;
+    // Fluid particles through a wall (wall_side); nonzero in a run that goes on only with
+    // repulsive walls, which may leak.
+    std::size_t fluid_outside() const { return count_fluid(WallSide::through); }
+    // Fluid particles in a wall (wall_side), pushed back by it.
+    std::size_t fluid_in_walls() const { return count_fluid(WallSide::in_wall); }
+    std::size_t count_fluid(WallSide where) const;
 
     // Neighbour list of radius 2h + skin (skin <= max_skin()) over the sorted particles.
     void find_neighbours(double skin);

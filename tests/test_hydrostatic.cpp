@@ -62,6 +62,7 @@ TEST_CASE("hydrostatic tank with mirror walls, WCSPH and ISPH, 1 s: the bounds o
         CHECK(p.rms <= (isph ? 0.02 : 0.05));
         CHECK(p.outside == 0);
         CHECK(r.fluid_outside == 0);
+        CHECK(r.fluid_in_walls == 0);
         CHECK(std::fabs(fluid_mass(ps) - mass0) <= 1e-12 * mass0);
     }
 }
@@ -103,6 +104,7 @@ TEST_CASE("fluid thrown over a side wall is spilled and counted, and the run goe
         CHECK(r.t == 0.3);
         CHECK(r.spilled == 4);
         CHECK(r.fluid_outside == 0);
+        CHECK(r.fluid_in_walls == 0);
         for (const std::uint32_t id : blob) {
             const std::uint32_t i = ps.index_of_id[id];
             CHECK(ps.kind[i] == spilled);

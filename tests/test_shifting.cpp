@@ -132,4 +132,5 @@ TEST_CASE("ISPH with laminar viscosity alone: shifting keeps the dry dam break i
     const RunSummary r = sim.run(nullptr, false);
     CHECK(r.status == "completed");
     CHECK(r.fluid_outside == 0);
+        CHECK(r.fluid_in_walls == 0);
 }
