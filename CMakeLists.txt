@@ -40,7 +40,8 @@ add_library(wisp_core STATIC
   io/case_file.cpp
   io/probes.cpp
   io/result_file.cpp
-  io/result_info.cpp)
+  io/result_info.cpp
+  io/restart.cpp)
 target_include_directories(wisp_core PUBLIC src kernels io ${HDF5_INCLUDE_DIRS} ${HYPRE_INCLUDE_DIR})
 target_link_libraries(wisp_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus
                       ${HYPRE_LIBRARY} MPI::MPI_CXX MPI::MPI_C)

@@ -7,12 +7,13 @@
 #include <charconv>
 #include <cstdio>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
-#include <toml++/toml.h>
+#include "toml_parser.hpp"
 
 #include "errors.hpp"
 
@@ -142,6 +143,43 @@ private:
     std::set<std::string> used_;
 };
 
+// toml::parse, made safe for any input. toml++ 3.3.0's test for Unicode whitespace reaches
+// __builtin_unreachable for most of U+00A1..U+0499 (Latin-1 to Cyrillic), which is
+// undefined behaviour, and it makes that test on a character beyond ASCII wherever it
+// reads one outside a string or comment (an e acute starting a line is enough), in the
+// token of a syntax error, and after a backslash in a string (found by tests/fuzz). So the
+// text is first parsed with every such character replaced by '?', which TOML allows only in
+// strings and comments: if that fails, its error is reported (same line and column); if
+// not, every one of them sits in a string or comment, where toml++ reads it safely.
+toml::table parse_toml(const std::string& text, const std::string& origin) {
+    std::string ascii;
+    ascii.reserve(text.size());
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        if (c < 0x80) {
+            ascii += text[i];
+            if (c != '\\') continue;
+            std::size_t k = i + 1;   // a backslash, then maybe whitespace: toml++ tests what follows
+            while (k < text.size() && std::strchr(" \t\r\n", text[k]) && text[k] != '\0') ++k;
+            if (k < text.size() && static_cast<unsigned char>(text[k]) >= 0x80)
+                throw InputError(origin + ":" + std::to_string(1 + std::count(text.begin(), text.begin() + i, '\n')) +
+                                 ": a backslash before a character beyond ASCII (write it as \\uXXXX)");
+        } else if ((c & 0xC0) != 0x80) {
+            ascii += '?';   // one per character: columns stay where they were
+        }
+    }
+    const bool beyond_ascii = ascii.size() != text.size() || ascii != text;
+    try {
+        if (beyond_ascii) static_cast<void>(toml::parse(ascii, origin));
+        return toml::parse(text, origin);
+    } catch (const toml::parse_error& e) {
+        std::ostringstream os;
+        os << origin << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
+        if (beyond_ascii) os << " (characters beyond ASCII shown as ?)";
+        throw InputError(os.str());
+    }
+}
+
 // --set KEY=VALUE: VALUE is read as a TOML value; if it is not one, as a string
 // (so that --set method.scheme=isph needs no quotes).
 void apply_override(toml::table& root, const std::string& file, const std::string& assignment) {
@@ -152,9 +190,9 @@ void apply_override(toml::table& root, const std::string& file, const std::strin
     const std::string text = assignment.substr(eq + 1);
     toml::table parsed;
     try {
-        parsed = toml::parse("v = " + text);
-    } catch (const toml::parse_error&) {
-        parsed = toml::table{{"v", text}};
+        parsed = parse_toml("v = " + text, "--set " + key);
+    } catch (const InputError&) {
+        parsed = toml::table{{"v", text}};   // not a TOML value: a string, as above
     }
     toml::table* cur = &root;
     std::size_t start = 0;
@@ -326,6 +364,26 @@ void check_probe_positions(const KeyReader& r, const Settings& s) {
     }
 }
 
+// About how many particles a case makes (its fluid lattice and wall particles), against
+// domain.max_particles: a dr0 typed a digit short must not start a run that fills the
+// memory. The sizes per particle are those measured at 92 k particles (perf/README.md).
+void check_particle_count(KeyReader& r, const Settings& s) {
+    const double dr0 = s.domain.dr0, cell = dr0 * dr0;
+    double fluid = 0.0;
+    for (const Rect& f : s.domain.fluid) fluid += f.width * f.height / cell;
+    for (const Circle& c : s.domain.circles) fluid += 3.141592653589793 * c.radius * c.radius / cell;
+    const double lines = s.dummy_layers + 1.0;
+    const double walls = s.has_walls() ? lines * ((s.domain.tank_length + 2.0 * s.domain.tank_height) / dr0 + 2.0 * lines) : 0.0;
+    if (fluid + walls <= s.domain.max_particles) return;
+    const double kb = s.method.scheme == SchemeKind::isph ? 1.9 : 0.8;
+    std::ostringstream os;
+    os.precision(3);
+    os << "dr0 = " << dr0 << " m makes about " << fluid + walls << " particles (" << fluid << " fluid, " << walls
+       << " wall), more than domain.max_particles = " << s.domain.max_particles << " (about " << (fluid + walls) * kb / 1e6
+       << " GB for this scheme); raise domain.max_particles to run it";
+    r.fail("domain.dr0", os.str());
+}
+
 void resolve_derived(Settings& s) {
     double top = 0.0;
     for (const Rect& f : s.domain.fluid) top = std::max(top, f.z0 + f.height);
@@ -341,16 +399,26 @@ void resolve_derived(Settings& s) {
 
 }  // namespace
 
+namespace {
+Settings settings_from(toml::table root, const std::string& path, const std::vector<std::string>& overrides);
+}
+
 Settings load_case(const std::string& path, const std::vector<std::string>& overrides) {
     if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such case file");
-    toml::table root;
-    try {
-        root = toml::parse_file(path);
-    } catch (const toml::parse_error& e) {
-        std::ostringstream os;
-        os << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
-        throw InputError(os.str());
-    }
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in) throw InputError(path + ": cannot be read");
+    return load_case_text(text.str(), path, overrides);
+}
+
+Settings load_case_text(const std::string& text, const std::string& origin, const std::vector<std::string>& overrides) {
+    return settings_from(parse_toml(text, origin), origin, overrides);
+}
+
+namespace {
+// The one reader behind both: overrides, then every key checked and the derived values filled.
+Settings settings_from(toml::table root, const std::string& path, const std::vector<std::string>& overrides) {
     for (const std::string& o : overrides) apply_override(root, path, o);
 
     KeyReader r(root, path);
@@ -519,16 +587,18 @@ Settings load_case(const std::string& path, const std::vector<std::string>& over
         r.fail("domain.initial_pressure", "\"hydrostatic\" needs method.density = \"continuity\": density summation "
                                           "recomputes the density from the positions, so a start pressure would be lost");
     read_probes(r, root, s);
+    s.domain.max_particles = r.number_at_least("domain.max_particles", s.domain.max_particles, 1.0, false);
     check_probe_positions(r, s);
     r.reject_unknown(root, "");
     resolve_derived(s);
+    check_particle_count(r, s);
     const bool needs_c_s = s.method.scheme == SchemeKind::wcsph || s.viscosity.model == ViscosityModel::artificial;
     if (needs_c_s && !(s.sound_speed > 0))
         r.fail(s.wcsph.c_s > 0 ? "wcsph.c_s" : "wcsph.u_ref",
                "the sound speed resolves to 0 (u_ref = sqrt(2 g H) is 0 without gravity): set wcsph.c_s, or wcsph.u_ref");
     return s;
 }
-
+}  // namespace
 
 namespace {
 // Shortest text that reads back as the same double.
@@ -585,7 +655,7 @@ std::string settings_to_toml(const Settings& s) {
     os << "]\ninitial_velocity_gradient = [[" << num(s.domain.gxx) << ", " << num(s.domain.gxz) << "], [" << num(s.domain.gzx)
        << ", " << num(s.domain.gzz) << "]]";
     os << "\ndr0 = " << num(s.domain.dr0) << "\ninitial_pressure = \"" << (s.domain.hydrostatic_start ? "hydrostatic" : "zero")
-       << "\"\n\n";
+       << "\"\nmax_particles = " << num(s.domain.max_particles) << "\n\n";
     os << "[physics]\nrho0 = " << num(s.physics.rho0) << "\nnu = " << num(s.physics.nu) << "\ngravity = ["
        << num(s.physics.gx) << ", " << num(s.physics.gz) << "]\n\n";
     os << "[method]\nscheme = \"" << scheme << "\"\nkernel = \"" << kernel << "\"\nh_factor = " << num(s.method.h_factor)

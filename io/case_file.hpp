@@ -10,6 +10,8 @@ namespace wisp {
 // Reads `path`, applies each "dotted.key=value" override, checks every key and
 // value, and fills the derived values. Throws InputError naming the file and key.
 Settings load_case(const std::string& path, const std::vector<std::string>& overrides = {});
+// The same from a case file's text (a result file's case_toml); `origin` names it in errors.
+Settings load_case_text(const std::string& text, const std::string& origin, const std::vector<std::string>& overrides = {});
 
 // The resolved settings as a complete TOML case file (every key, defaults filled in).
 std::string settings_to_toml(const Settings& s);

@@ -1,6 +1,6 @@
 #pragma once
-// Small helpers over the HDF5 C API: attributes, whole datasets, and 1D datasets
-// that grow by appending (chunked, unlimited).
+// Small helpers over the HDF5 C API: attributes, whole datasets, 1D datasets that grow
+// by appending (chunked, unlimited), and reading them back.
 #include <hdf5.h>
 
 #include <cstdint>
@@ -110,6 +110,84 @@ inline void joined_columns(hid_t group, const char* name, const std::string& fir
     H5Pclose(props);
     H5Sclose(column);
     H5Sclose(joined);
+}
+
+// Reading. A missing attribute reads as empty or 0; callers that need it check has_attr.
+inline bool has_attr(hid_t obj, const char* name) { return H5Aexists(obj, name) > 0; }
+
+inline std::string string_attr(hid_t obj, const char* name) {
+    if (!has_attr(obj, name)) return "";
+    const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
+    const hid_t type = H5Aget_type(a);
+    std::string out(H5Tget_size(type), '\0');
+    H5Aread(a, type, out.data());
+    H5Tclose(type);
+    H5Aclose(a);
+    while (!out.empty() && out.back() == '\0') out.pop_back();
+    return out;
+}
+
+inline double number_attr(hid_t obj, const char* name) {
+    double v = 0.0;
+    if (!has_attr(obj, name)) return v;
+    const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
+    H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+    H5Aclose(a);
+    return v;
+}
+
+inline std::int64_t integer_attr(hid_t obj, const char* name) {
+    std::int64_t v = 0;
+    if (!has_attr(obj, name)) return v;
+    const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
+    H5Aread(a, H5T_NATIVE_INT64, &v);
+    H5Aclose(a);
+    return v;
+}
+
+inline bool exists(hid_t loc, const std::string& name) { return H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0; }
+
+inline hsize_t dataset_length(hid_t loc, const char* name) {
+    if (!exists(loc, name)) return 0;
+    const hid_t d = H5Dopen2(loc, name, H5P_DEFAULT);
+    const hid_t space = H5Dget_space(d);
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(space, &n, nullptr);
+    H5Sclose(space);
+    H5Dclose(d);
+    return n;
+}
+
+// A whole 1D dataset; throws InputError (naming `what`) if it cannot be read.
+template <class T>
+std::vector<T> read(hid_t loc, const char* name, const std::string& what) {
+    std::vector<T> out(dataset_length(loc, name));
+    const hid_t d = exists(loc, name) ? H5Dopen2(loc, name, H5P_DEFAULT) : -1;
+    const bool ok = d >= 0 && (out.empty() || H5Dread(d, type_of<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) >= 0);
+    if (d >= 0) H5Dclose(d);
+    if (!ok) throw InputError(what + ": cannot read " + name);
+    return out;
+}
+
+// Shortens a growing dataset to its first n rows.
+inline void truncate(hid_t loc, const char* name, hsize_t n) {
+    const hid_t d = H5Dopen2(loc, name, H5P_DEFAULT);
+    check(d >= 0 ? H5Dset_extent(d, &n) : -1, "shortening a series");
+    H5Dclose(d);
+}
+
+// The names of a group's links, in name order.
+inline std::vector<std::string> children(hid_t group) {
+    std::vector<std::string> names;
+    H5G_info_t info;
+    H5Gget_info(group, &info);
+    for (hsize_t k = 0; k < info.nlinks; ++k) {
+        const ssize_t len = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+        std::string name(static_cast<std::size_t>(len), '\0');
+        H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, name.data(), len + 1, H5P_DEFAULT);
+        names.push_back(name);
+    }
+    return names;
 }
 
 }  // namespace wisp::h5

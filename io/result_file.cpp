@@ -1,5 +1,7 @@
 #include "result_file.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -87,6 +89,74 @@ ResultFile::ResultFile(const std::string& path, const World& w, const std::strin
     flush();
 }
 
+ResultFile::ResultFile(const std::string& path, const World& w, const Continuation& c)
+    : path_(path), fields_(w.settings.output.fields), particles_(w.persistent_count) {
+    xdmf_path_ = std::filesystem::path(path).replace_extension(".xdmf").string();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    if (file_ < 0) throw InputError(path + ": cannot open the result file for writing");
+    const hid_t frames = H5Gopen2(file_, "frames", H5P_DEFAULT);
+    double t_frame = 0.0;
+    for (const std::string& name : h5::children(frames)) {
+        if (std::stoi(name) > c.frame) {   // later frames, complete or not, are replaced by the continued run
+            H5Ldelete(frames, name.c_str(), H5P_DEFAULT);
+            continue;
+        }
+        const hid_t g = H5Gopen2(frames, name.c_str(), H5P_DEFAULT);
+        frame_times_.push_back(h5::number_attr(g, "t"));
+        std::vector<std::string> present;
+        for (const char* f : {"x", "z", "ux", "uz", "rho", "p", "kind", "id", "surface"})
+            if (h5::exists(g, f)) present.push_back(f);
+        frame_fields_.push_back(present);
+        H5Gclose(g);
+    }
+    H5Gclose(frames);
+    t_frame = frame_times_.back();
+    const double after = t_frame + 1e-12 * std::max(1.0, std::fabs(t_frame));   // rows up to the frame's time stay
+    auto keep_until_frame = [&](hid_t g, const std::vector<const char*>& columns) {
+        const std::vector<double> t = h5::read<double>(g, "t", path);
+        const hsize_t keep = std::upper_bound(t.begin(), t.end(), after) - t.begin();
+        for (const char* column : columns) h5::truncate(g, column, keep);
+    };
+    const hid_t series = H5Gopen2(file_, "series", H5P_DEFAULT);
+    keep_until_frame(series, std::vector<const char*>(std::begin(series_names), std::end(series_names)));
+    H5Gclose(series);
+    const hid_t probes = H5Gopen2(file_, "probes", H5P_DEFAULT);
+    for (const ProbeSpec& spec : w.settings.probes) {
+        if (!h5::exists(probes, spec.name)) {   // a probe added with --force: its rows start here
+            const hid_t g = H5Gcreate2(probes, spec.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+            h5::create_growing<double>(g, "t");
+            h5::create_growing<double>(g, "value");
+            H5Gclose(g);
+        }
+        const hid_t g = H5Gopen2(probes, spec.name.c_str(), H5P_DEFAULT);
+        keep_until_frame(g, {"t", "value"});
+        H5Gclose(g);
+        probe_names_.push_back(spec.name);
+    }
+    H5Gclose(probes);
+    probe_values_.resize(probe_names_.size());
+    if (h5::exists(file_, "summary")) H5Ldelete(file_, "summary", H5P_DEFAULT);
+
+    if (!h5::exists(file_, "restarts")) H5Gclose(H5Gcreate2(file_, "restarts", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    const hid_t restarts = H5Gopen2(file_, "restarts", H5P_DEFAULT);
+    const hid_t r = H5Gcreate2(restarts, frame_name(static_cast<int>(h5::children(restarts).size())).c_str(), H5P_DEFAULT,
+                               H5P_DEFAULT, H5P_DEFAULT);
+    h5::attr(r, "from_file", c.from_file);
+    h5::attr(r, "from_frame", static_cast<std::int64_t>(c.frame));
+    h5::attr(r, "t", t_frame);
+    h5::attr(r, "created", now_iso8601());
+    h5::attr(r, "wisp_version", std::string(wisp_version));
+    h5::attr(r, "changes", c.changes);
+    h5::attr(r, "forced", static_cast<std::int64_t>(c.forced));
+    h5::attr(r, "previous_case_toml", h5::string_attr(file_, "case_toml"));
+    H5Gclose(r);
+    H5Gclose(restarts);
+    h5::attr(file_, "case_toml", c.case_toml);
+    flush();
+    write_xdmf();
+}
+
 ResultFile::~ResultFile() {
     if (file_ < 0) return;
     try {
@@ -102,8 +172,6 @@ void ResultFile::write_frame(const World& w) {
     const std::string name = "frames/" + frame_name(frames());
     const hid_t g = H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     if (g < 0) throw RunFailure(path_ + ": cannot write " + name);
-    h5::attr(g, "t", w.t);
-    h5::attr(g, "step", static_cast<std::int64_t>(w.step));
     for (const std::string& f : fields_) {
         if (f == "x") h5::dataset(g, "x", by_id(ps.x, ps, particles_));
         else if (f == "z") h5::dataset(g, "z", by_id(ps.z, ps, particles_));
@@ -116,8 +184,24 @@ void ResultFile::write_frame(const World& w) {
         else if (f == "surface") h5::dataset(g, "surface", by_id(ps.surface, ps, particles_));
     }
     h5::joined_columns(g, "xz", name + "/x", name + "/z", particles_);
+    // What a restart needs beyond the fields (io/restart.hpp): the arrays' order, on which
+    // the order of every sum depends, and the counters.
+    std::vector<std::uint32_t> order;
+    order.reserve(particles_);
+    for (std::size_t i = 0; i < ps.size(); ++i)
+        if (ps.id[i] < particles_) order.push_back(ps.id[i]);
+    h5::dataset(g, "sort_order", order);
+    h5::attr(g, "last_dt", w.last_dt);
+    h5::attr(g, "spilled", static_cast<std::int64_t>(w.spilled_count));
+    h5::attr(g, "mirror_bounces", static_cast<std::int64_t>(w.mirror_bounces));
+    h5::attr(g, "ppe_iterations", static_cast<std::int64_t>(w.ppe_iterations));
+    h5::attr(g, "ppe_unconverged", static_cast<std::int64_t>(w.ppe_unconverged));
+    // Written last: a frame with its time and step is complete.
+    h5::attr(g, "step", static_cast<std::int64_t>(w.step));
+    h5::attr(g, "t", w.t);
     H5Gclose(g);
     frame_times_.push_back(w.t);
+    frame_fields_.push_back(fields_);
     flush();
     write_xdmf();
 }
@@ -210,7 +294,7 @@ void ResultFile::write_xdmf() const {
             << "     <DataItem Dimensions=\"" << particles_ << " 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
             << h5_name << ":/frames/" << frame << "/xz</DataItem>\n"
             << "    </Geometry>\n";
-        for (const std::string& f : fields_) {
+        for (const std::string& f : frame_fields_[k]) {
             if (f == "x" || f == "z") continue;
             const bool small = f == "kind" || f == "surface";
             out << "    <Attribute Name=\"" << f << "\" AttributeType=\"Scalar\" Center=\"Node\">\n";

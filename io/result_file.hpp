@@ -32,10 +32,22 @@ struct RunSummary {
     PhaseTimes times;
 };
 
+// Where a restart continues a file (io/restart.hpp), and what /restarts records of it.
+struct Continuation {
+    int frame = 0;               // the frame continued from: everything after it is dropped
+    std::string from_file;       // the file the frame was read from (this one, or its original)
+    std::string case_toml;       // the continued run's resolved settings (the new root case_toml)
+    std::string changes;         // "key: old -> new; ..." against the file's settings, "" if none
+    bool forced = false;         // some change needed --force
+};
+
 class ResultFile {
 public:
     // Creates (or replaces) the file and writes the root attributes.
     ResultFile(const std::string& path, const World& w, const std::string& scheme, const std::string& case_toml);
+    // Opens an existing result file to continue it after frame c.frame: drops the frames,
+    // series and probe rows after it and the summary, and records the restart in /restarts.
+    ResultFile(const std::string& path, const World& w, const Continuation& c);
     ~ResultFile();
     ResultFile(const ResultFile&) = delete;
     ResultFile& operator=(const ResultFile&) = delete;
@@ -61,6 +73,7 @@ private:
     std::vector<double> probe_t_;
     std::vector<std::vector<double>> probe_values_;   // [probe][row]
     std::vector<double> frame_times_;
+    std::vector<std::vector<std::string>> frame_fields_;   // per frame: a restart may change output.fields
     std::size_t particles_ = 0;
 };
 

@@ -7,59 +7,15 @@
 #include <vector>
 
 #include "errors.hpp"
+#include "hdf5_util.hpp"
 
 namespace wisp {
 
-namespace {
-
-bool has_attr(hid_t obj, const char* name) { return H5Aexists(obj, name) > 0; }
-
-std::string string_attr(hid_t obj, const char* name) {
-    if (!has_attr(obj, name)) return "";
-    const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
-    const hid_t type = H5Aget_type(a);
-    std::string out(H5Tget_size(type), '\0');
-    H5Aread(a, type, out.data());
-    H5Tclose(type);
-    H5Aclose(a);
-    while (!out.empty() && out.back() == '\0') out.pop_back();
-    return out;
-}
-
-double number_attr(hid_t obj, const char* name) {
-    double v = 0.0;
-    if (!has_attr(obj, name)) return v;
-    const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
-    H5Aread(a, H5T_NATIVE_DOUBLE, &v);
-    H5Aclose(a);
-    return v;
-}
-
-hsize_t dataset_length(hid_t loc, const char* name) {
-    if (H5Lexists(loc, name, H5P_DEFAULT) <= 0) return 0;
-    const hid_t d = H5Dopen2(loc, name, H5P_DEFAULT);
-    const hid_t space = H5Dget_space(d);
-    hsize_t n = 0;
-    H5Sget_simple_extent_dims(space, &n, nullptr);
-    H5Sclose(space);
-    H5Dclose(d);
-    return n;
-}
-
-std::vector<std::string> children(hid_t group) {
-    std::vector<std::string> names;
-    H5G_info_t info;
-    H5Gget_info(group, &info);
-    for (hsize_t k = 0; k < info.nlinks; ++k) {
-        const ssize_t len = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
-        std::string name(static_cast<std::size_t>(len), '\0');
-        H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, name.data(), len + 1, H5P_DEFAULT);
-        names.push_back(name);
-    }
-    return names;
-}
-
-}  // namespace
+using h5::children;
+using h5::dataset_length;
+using h5::has_attr;
+using h5::number_attr;
+using h5::string_attr;
 
 void print_result_info(const std::string& path, std::ostream& os) {
     if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
@@ -108,6 +64,21 @@ void print_result_info(const std::string& path, std::ostream& os) {
     }
     H5Gclose(probes);
 
+    if (h5::exists(f, "restarts")) {
+        const hid_t restarts = H5Gopen2(f, "restarts", H5P_DEFAULT);
+        const auto names = children(restarts);
+        os << "restarts:    " << names.size();
+        for (const auto& name : names) {
+            const hid_t r = H5Gopen2(restarts, name.c_str(), H5P_DEFAULT);
+            os << "; from frame " << number_attr(r, "from_frame") << " (t = " << number_attr(r, "t") << " s) on "
+               << string_attr(r, "created");
+            const std::string changes = string_attr(r, "changes");
+            if (!changes.empty()) os << (number_attr(r, "forced") > 0 ? ", forced: " : ", changed: ") << changes;
+            H5Gclose(r);
+        }
+        os << "\n";
+        H5Gclose(restarts);
+    }
     if (H5Lexists(f, "summary", H5P_DEFAULT) > 0) {
         const hid_t g = H5Gopen2(f, "summary", H5P_DEFAULT);
         os << "summary:     " << string_attr(g, "status") << "; t = " << number_attr(g, "t") << " s, steps = "

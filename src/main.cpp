@@ -12,6 +12,7 @@
 #include "case_file.hpp"
 #include "errors.hpp"
 #include "result_file.hpp"
+#include "restart.hpp"
 #include "result_info.hpp"
 #include "simulation.hpp"
 #include "version.hpp"
@@ -22,6 +23,8 @@ const char* usage = R"(wisp - WCSPH and ISPH for free-surface flows
 
 usage:
   wisp run CASE.toml [--set KEY=VALUE]... [--out FILE.h5] [--threads N] [--quiet]
+  wisp run --restart FILE.h5 [--from-frame N] [CASE.toml] [--set KEY=VALUE]... [--out NEW.h5]
+           [--force] [--threads N] [--quiet]
   wisp check CASE.toml [--set KEY=VALUE]...
   wisp info FILE.h5
   wisp --help | --version
@@ -38,16 +41,30 @@ options:
   --out FILE.h5     result file (default: output.file of the case, else CASE_NAME.h5)
   --threads N       OpenMP threads (default: OMP_NUM_THREADS, else every core)
   --quiet           no progress line
+  --restart FILE.h5 continues the run of FILE.h5 from its last complete frame, with the
+                    settings stored in it (or CASE.toml's, if given), appending to it
+                    (or to a copy, with --out); only time.t_end and [output] may change
+  --from-frame N    continues from frame N instead
+  --force           lets a restart change other settings (recorded in the file), or
+                    discard the frames after N of FILE.h5
 
 exit status: 0 success, 1 the run failed (diverged), 2 bad input
 )";
 
 struct Args {
-    std::string command, target, out;
+    std::string command, target, out, restart;
     std::vector<std::string> overrides;
-    int threads = 0;
-    bool quiet = false;
+    int threads = 0, from_frame = -1;
+    bool quiet = false, force = false;
 };
+
+long whole_number(const std::string& option, const std::string& v, long lowest) {
+    char* end = nullptr;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end || n < lowest || n > 1000000000)
+        throw wisp::InputError(option + ": expected a whole number >= " + std::to_string(lowest) + ", got '" + v + "'");
+    return n;
+}
 
 Args parse_args(int argc, char** argv) {
     Args a;
@@ -64,33 +81,28 @@ Args parse_args(int argc, char** argv) {
         else if (arg.rfind("--set=", 0) == 0) a.overrides.push_back(arg.substr(6));
         else if (arg == "--out") a.out = value();
         else if (arg == "--threads") {
-            const std::string& v = value();
-            char* end = nullptr;
-            const long n = std::strtol(v.c_str(), &end, 10);
-            if (*end || n < 1 || n > 4096) throw wisp::InputError("--threads: expected a whole number >= 1, got '" + v + "'");
-            a.threads = static_cast<int>(n);
-        } else if (arg == "--quiet") a.quiet = true;
+            a.threads = static_cast<int>(whole_number(arg, value(), 1));
+            if (a.threads > 4096) throw wisp::InputError("--threads: at most 4096");
+        } else if (arg == "--restart") a.restart = value();
+        else if (arg == "--from-frame") a.from_frame = static_cast<int>(whole_number(arg, value(), 0));
+        else if (arg == "--force") a.force = true;
+        else if (arg == "--quiet") a.quiet = true;
         else if (arg.rfind("--", 0) == 0) throw wisp::InputError("unknown option " + arg + "; try wisp --help");
         else if (a.target.empty()) a.target = arg;
         else throw wisp::InputError("unexpected argument '" + arg + "'");
     }
-    if (a.target.empty()) throw wisp::InputError(a.command + ": needs a file; try wisp --help");
-    if (a.command != "run" && (a.threads || a.quiet || !a.out.empty()))
-        throw wisp::InputError(a.command + ": --out, --threads and --quiet belong to 'wisp run'");
+    if (a.target.empty() && a.restart.empty()) throw wisp::InputError(a.command + ": needs a file; try wisp --help");
+    if (a.command != "run" && (a.threads || a.quiet || !a.out.empty() || !a.restart.empty() || a.force))
+        throw wisp::InputError(a.command + ": --out, --threads, --quiet, --restart and --force belong to 'wisp run'");
+    if (a.restart.empty() && (a.from_frame >= 0 || a.force))
+        throw wisp::InputError("--from-frame and --force belong to a restart (--restart FILE.h5)");
     if (a.command == "info" && !a.overrides.empty()) throw wisp::InputError("info: --set belongs to 'wisp run' and 'wisp check'");
     return a;
 }
 
-int run(const Args& a) {
-    wisp::Settings s = wisp::load_case(a.target, a.overrides);
-    if (!a.out.empty()) s.output.file = a.out;
-    if (a.threads) omp_set_num_threads(a.threads);
-    wisp::Simulation sim(s);   // any refusal comes before a file is written
-    for (const std::string& note : s.notes) std::fprintf(stderr, "wisp: note: %s\n", note.c_str());
-    if (std::filesystem::exists(s.output.file))   // said even with --quiet: it is data being replaced
-        std::fprintf(stderr, "wisp: replacing %s\n", s.output.file.c_str());
-    const char* scheme = s.method.scheme == wisp::SchemeKind::isph ? "isph" : "wcsph";
-    wisp::ResultFile out(s.output.file, sim.world(), scheme, wisp::settings_to_toml(s));
+// Runs to the end into `out`; prints the summary line, or the failure and what was kept.
+int run_into(wisp::Simulation& sim, wisp::ResultFile& out, const Args& a) {
+    const char* scheme = sim.world().settings.method.scheme == wisp::SchemeKind::isph ? "isph" : "wcsph";
     try {
         const wisp::RunSummary r = sim.run(&out, !a.quiet);
         std::printf("wisp: scheme=%s particles=%zu steps=%ld t=%.6g wall_s=%.3f mean_dt=%.4g ppe_iters_mean=%.3g "
@@ -103,6 +115,41 @@ int run(const Args& a) {
                      out.frames(), out.path().c_str());
         return 1;
     }
+}
+
+int run(const Args& a) {
+    wisp::Settings s = wisp::load_case(a.target, a.overrides);
+    if (!a.out.empty()) s.output.file = a.out;
+    if (a.threads) omp_set_num_threads(a.threads);
+    wisp::Simulation sim(s);   // any refusal comes before a file is written
+    for (const std::string& note : s.notes) std::fprintf(stderr, "wisp: note: %s\n", note.c_str());
+    if (std::filesystem::exists(s.output.file))   // said even with --quiet: it is data being replaced
+        std::fprintf(stderr, "wisp: replacing %s\n", s.output.file.c_str());
+    const char* scheme = s.method.scheme == wisp::SchemeKind::isph ? "isph" : "wcsph";
+    wisp::ResultFile out(s.output.file, sim.world(), scheme, wisp::settings_to_toml(s));
+    return run_into(sim, out, a);
+}
+
+// wisp run --restart FILE.h5: everything is checked before anything is written.
+int restart(const Args& a) {
+    const wisp::RestartPlan plan = wisp::plan_restart({a.restart, a.from_frame, a.target, a.overrides, a.out, a.force});
+    if (a.threads) omp_set_num_threads(a.threads);
+    wisp::Simulation sim(plan.settings);
+    for (const std::string& note : plan.settings.notes) std::fprintf(stderr, "wisp: note: %s\n", note.c_str());
+    std::string changes;
+    for (const std::string& c : plan.changes) changes += (changes.empty() ? "" : "; ") + c;
+    if (plan.forced) std::fprintf(stderr, "wisp: note: forced, and recorded in the file: %s\n", changes.c_str());
+    sim.resume_from(plan.source, plan.frame);
+    if (plan.target != plan.source) {
+        if (std::filesystem::exists(plan.target)) std::fprintf(stderr, "wisp: replacing %s\n", plan.target.c_str());
+        std::filesystem::copy_file(plan.source, plan.target, std::filesystem::copy_options::overwrite_existing);
+    }
+    if (!a.quiet)
+        std::fprintf(stderr, "wisp: continuing %s from frame %d (t = %.6g s, step %ld) into %s\n", plan.source.c_str(),
+                     plan.frame, plan.t, sim.world().step, plan.target.c_str());
+    const wisp::Continuation c{plan.frame, plan.source, wisp::settings_to_toml(plan.settings), changes, plan.forced};
+    wisp::ResultFile out(plan.target, sim.world(), c);
+    return run_into(sim, out, a);
 }
 
 }  // namespace
@@ -118,7 +165,7 @@ int main(int argc, char** argv) {
             return 0;
         }
         const Args a = parse_args(argc, argv);
-        if (a.command == "run") return run(a);
+        if (a.command == "run") return a.restart.empty() ? run(a) : restart(a);
         if (a.command == "check") {
             const wisp::Settings s = wisp::load_case(a.target, a.overrides);
             wisp::make_scheme(s);   // the same refusals as 'run'

@@ -65,8 +65,12 @@ void regenerate_mirror_images(World& w) {
 
     // Every fluid particle near a wall: one image per wall within reach, and the double
     // image where two are.
+    // In the order of the particles' ids, not of the arrays: a run restarted from a frame
+    // then makes the same images in the same order, and continues bit for bit.
     std::vector<std::pair<std::uint32_t, Across>> images;
-    for (std::uint32_t a = 0; a < kept; ++a) {
+    for (std::uint32_t i = 0; i < kept; ++i) ps.index_of_id[ps.id[i]] = i;
+    for (std::uint32_t id = 0; id < kept; ++id) {
+        const std::uint32_t a = ps.index_of_id[id];
         if (ps.kind[a] != fluid) continue;
         const bool left = ps.x[a] < reach, right = ps.x[a] > length - reach, floor = ps.z[a] < reach;
         if (left) images.push_back({a, {true, false, false}});

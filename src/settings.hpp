@@ -50,6 +50,7 @@ struct Settings {
         double gxx = 0.0, gxz = 0.0, gzx = 0.0, gzz = 0.0;
         double dr0 = 0.0;                              // m, initial particle spacing
         bool hydrostatic_start = false;                // initial_pressure = "hydrostatic" (continuity only)
+        double max_particles = 2e7;                    // a case making more is refused (domain.max_particles)
     } domain;
 
     struct {

@@ -8,6 +8,7 @@
 
 #include "errors.hpp"
 #include "probes.hpp"
+#include "restart.hpp"
 
 namespace wisp {
 
@@ -16,15 +17,17 @@ namespace {
 // One line on stderr, rewritten in place, at most twice a second.
 class ProgressLine {
 public:
-    ProgressLine(bool enabled, double t_end) : enabled_(enabled && isatty(STDERR_FILENO)), t_end_(t_end) {}
+    // From time t0 and step step0 (0, or where a restart continues).
+    ProgressLine(bool enabled, double t_end, double t0, long step0)
+        : enabled_(enabled && isatty(STDERR_FILENO)), t_end_(t_end), t0_(t0), step0_(step0) {}
 
     void update(double t, long step) {
         if (!enabled_) return;
         const double now = omp_get_wtime();
         if (now - last_ < 0.5) return;
         const double elapsed = now - start_;
-        const double rate = step / std::max(elapsed, 1e-9);
-        const double eta = t > 0 ? elapsed * (t_end_ - t) / t : 0.0;
+        const double rate = (step - step0_) / std::max(elapsed, 1e-9);
+        const double eta = t > t0_ ? elapsed * (t_end_ - t) / (t - t0_) : 0.0;
         std::fprintf(stderr, "\rwisp: t = %.4f s (%5.1f%%)  %7.0f steps/s  ETA %6.0f s ", t, 100.0 * t / t_end_, rate, eta);
         std::fflush(stderr);
         last_ = now;
@@ -37,7 +40,8 @@ public:
 
 private:
     bool enabled_;
-    double t_end_;
+    double t_end_, t0_;
+    long step0_;
     double start_ = omp_get_wtime(), last_ = 0.0;
     bool shown_ = false;
 };
@@ -45,6 +49,11 @@ private:
 }  // namespace
 
 Simulation::Simulation(const Settings& s) : world_(s), scheme_(make_scheme(s)) {}
+
+void Simulation::resume_from(const std::string& path, int frame) {
+    restore_frame(path, frame, world_);
+    resumed_ = true;
+}
 
 SeriesRow Simulation::series_row(double step_wall_s) const {
     const ParticleStore& ps = world_.ps;
@@ -79,8 +88,8 @@ RunSummary Simulation::summary(const std::string& status, double wall_s) const {
     s.mirror_bounces = world_.mirror_bounces;
     s.spilled = world_.spilled_count;
     s.times = world_.times;
-    s.ppe_iters_mean = world_.step ? static_cast<double>(ppe_iterations_) / world_.step : 0.0;
-    s.ppe_unconverged = ppe_unconverged_;
+    s.ppe_iters_mean = world_.step ? static_cast<double>(world_.ppe_iterations) / world_.step : 0.0;
+    s.ppe_unconverged = world_.ppe_unconverged;
     return s;
 }
 
@@ -91,10 +100,12 @@ RunSummary Simulation::run(ResultFile* out, bool progress) {
     const double t_end = s.time.t_end;
     const double every = s.output.every > 0 ? s.output.every : t_end;
     const double eps = 1e-9 * every;
-    int next_frame = 1;
-    double last_frame_t = -1.0;
+    // The next output time's index: 1 from the start; after a restart, the first one past
+    // the frame it continues from (which the file already holds, with its probe row).
+    int next_frame = static_cast<int>(std::floor(w.t / every + 1e-9)) + 1;
+    double last_frame_t = resumed_ ? w.t : -1.0;
     std::vector<double> probe_values;
-    ProgressLine line(progress, t_end);
+    ProgressLine line(progress, t_end, w.t, w.step);
 
     auto record = [&](double step_wall_s, bool first) {
         const double t0 = omp_get_wtime();
@@ -115,7 +126,7 @@ RunSummary Simulation::run(ResultFile* out, bool progress) {
     std::string status = "completed";
     try {
         scheme_->prepare(w);
-        record(0.0, true);
+        if (!resumed_) record(0.0, true);
         while (w.t < t_end - eps) {
             if (s.time.max_steps && w.step >= s.time.max_steps) {
                 status = "stopped at time.max_steps";
@@ -126,8 +137,8 @@ RunSummary Simulation::run(ResultFile* out, bool progress) {
             const double target = std::min(next_frame * every, t_end);
             scheme_->advance(w, target - w.t);
             const SolveReport solve = scheme_->last_solve();
-            ppe_iterations_ += solve.iterations;
-            ppe_unconverged_ += solve.iterations > 0 && !solve.converged;
+            w.ppe_iterations += solve.iterations;
+            w.ppe_unconverged += solve.iterations > 0 && !solve.converged;
             if (w.t >= target - eps) w.t = target;   // output times are hit exactly
             scheme_->prepare(w);
             record(omp_get_wtime() - step_start, false);

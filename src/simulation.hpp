@@ -16,6 +16,11 @@ public:
     World& world() { return world_; }
     Scheme& scheme() { return *scheme_; }
 
+    // Continues from frame `frame` of a result file instead of the start (io/restart.hpp):
+    // every particle's state, their order, the clock and the counters, as the run that
+    // wrote it had them.
+    void resume_from(const std::string& path, int frame);
+
     // Runs to t_end (or time.max_steps). With `out`, writes frames, series, probes and
     // the summary; a failure writes the summary with its reason and rethrows RunFailure.
     RunSummary run(ResultFile* out, bool progress);
@@ -26,8 +31,7 @@ private:
 
     World world_;
     std::unique_ptr<Scheme> scheme_;
-    long ppe_iterations_ = 0;   // summed over the steps, for ppe_iters_mean
-    long ppe_unconverged_ = 0;  // ISPH solves that stopped at isph.max_iter
+    bool resumed_ = false;
 };
 
 }  // namespace wisp

@@ -43,6 +43,8 @@ struct World {
     bool mirror_walls = false;
     long mirror_bounces = 0;   // fluid particles reflected back across a mirror wall
     long spilled_count = 0;    // fluid particles that went over a side wall's top
+    long ppe_iterations = 0;   // ISPH: solver iterations summed over the steps
+    long ppe_unconverged = 0;  // ISPH: solves that stopped at isph.max_iter
     // No particle of a gravity-driven flow in this tank can be this fast: ten times the
     // speed of a free fall from the tank's top (infinite without gravity).
     double speed_limit = 0.0;

@@ -30,3 +30,5 @@ add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh $
 # The study commands (perf/run_vs_error.py, perf/stability.py) on their --quick corner.
 add_test(NAME study_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_quick_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR}
                                    ${WISP_TEST_SCRATCH})
+# Restarts: N + N steps equal 2N bit for bit, both schemes, dummy and mirror walls; refusals.
+add_test(NAME restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})

@@ -19,7 +19,8 @@ with h5py.File(h5, "r") as f, meshio.xdmf.TimeSeriesReader(xdmf) as reader:
         assert t == g.attrs["t"], (t, g.attrs["t"])
         assert np.array_equal(points[:, 0], g["x"][()]) and np.array_equal(points[:, 1], g["z"][()]), name
         assert cells[0].type == "vertex" and len(cells[0].data) == len(points)
-        expected = sorted(set(g) - {"x", "z", "xz"})
+        # sort_order is the arrays' order for a restart, not a field of particle k.
+        expected = sorted(set(g) - {"x", "z", "xz", "sort_order"})
         assert sorted(fields) == expected, (sorted(fields), expected)
         for field in expected:
             assert np.array_equal(fields[field], g[field][()]), (name, field)
