@@ -20,12 +20,7 @@
 namespace wisp {
 namespace {
 
-std::string repr(const toml::node& n) {
-    std::ostringstream os;
-    if (auto s = n.value<std::string>()) os << '"' << *s << '"';
-    else n.visit([&](const auto& v) { os << v; });
-    return os.str();
-}
+std::string repr(const toml::node& n) { return toml_text(n); }
 
 // Walks the parsed table by dotted key, remembers which keys were read, and
 // turns every wrong type or value into an InputError that names file and key.

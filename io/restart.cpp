@@ -4,7 +4,6 @@
 #include "toml_parser.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -83,16 +82,7 @@ void flatten(const toml::table& t, const std::string& prefix, std::map<std::stri
         if (const toml::table* sub = node.as_table()) {
             flatten(*sub, key, out);
         } else {
-            std::ostringstream os;
-            node.visit([&](const auto& value) {
-                if constexpr (toml::is_floating_point<decltype(value)>) {   // shortest text that reads back the same
-                    char buf[32];
-                    os << std::string(buf, std::to_chars(buf, buf + sizeof buf, value.get()).ptr);
-                } else {
-                    os << value;
-                }
-            });
-            out[key] = os.str();
+            out[key] = toml_text(node);
         }
     }
 }

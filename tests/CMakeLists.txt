@@ -32,3 +32,5 @@ add_test(NAME study_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_quick_t
                                    ${WISP_TEST_SCRATCH})
 # Restarts: N + N steps equal 2N bit for bit, both schemes, dummy and mirror walls; refusals.
 add_test(NAME restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
+# SIGKILL at three moments: every complete frame readable and equal to a clean run's; a restart finishes it.
+add_test(NAME kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
