@@ -51,7 +51,7 @@ if(WISP_NATIVE)
   target_compile_options(wisp_core PUBLIC -march=native)
 endif()
 if(WISP_SANITIZE)
-  target_compile_options(wisp_core PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_compile_options(wisp_core PUBLIC -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(wisp_core PUBLIC -fsanitize=address,undefined)
 endif()
 

@@ -34,8 +34,15 @@ void print_result_info(const std::string& path, std::ostream& os) {
     if (name_at != std::string::npos) os << "case:        " << toml.substr(name_at + 7, toml.find('\n', name_at) - name_at - 7) << "\n";
 
     const hid_t frames = H5Gopen2(f, "frames", H5P_DEFAULT);
-    const auto names = children(frames);
+    std::vector<std::string> names;   // complete frames: t and step are written last
+    for (const auto& name : children(frames)) {
+        const hid_t g = H5Gopen2(frames, name.c_str(), H5P_DEFAULT);
+        if (g >= 0 && has_attr(g, "t") && has_attr(g, "step")) names.push_back(name);
+        if (g >= 0) H5Gclose(g);
+    }
+    const std::size_t cut_short = children(frames).size() - names.size();
     os << "frames:      " << names.size();
+    if (cut_short) os << " complete (and " << cut_short << " cut short by a kill, which readers skip)";
     if (!names.empty()) {
         const hid_t first = H5Gopen2(frames, names.front().c_str(), H5P_DEFAULT);
         const hid_t last = H5Gopen2(frames, names.back().c_str(), H5P_DEFAULT);

@@ -34,3 +34,6 @@ add_test(NAME study_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_quick_t
 add_test(NAME restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
 # SIGKILL at three moments: every complete frame readable and equal to a clean run's; a restart finishes it.
 add_test(NAME kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
+# Long-run health, about 6 minutes: not in CI's run (ctest -LE soak); run it with ctest -L soak.
+add_test(NAME soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
+set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 3600)

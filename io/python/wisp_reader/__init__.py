@@ -37,7 +37,8 @@ class Result:
             self.scheme = _text(f.attrs["scheme"])
             self.case_toml = _text(f.attrs["case_toml"])
             self.version = _text(f.attrs["wisp_version"])
-            self.frame_names = sorted(f["frames"])
+            # A frame gets its t and step last: one without them was cut short by a kill.
+            self.frame_names = sorted(n for n in f["frames"] if "t" in f["frames"][n].attrs)
             self.times = np.array([f["frames"][n].attrs["t"] for n in self.frame_names])
             self.series = {k: f["series"][k][()] for k in f["series"]}
             self.probes = {n: (f["probes"][n]["t"][()], f["probes"][n]["value"][()]) for n in f["probes"]}
@@ -46,12 +47,13 @@ class Result:
 
     def frame(self, index):
         """Frame `index` (0-based; negative counts from the last) as a dict of arrays, with t and step.
-        `xz` is left out: it is the XDMF's view of x and z (docs/design.md)."""
+        `xz` (the XDMF's view of x and z) and `sort_order` (the engine's array order, for a
+        restart) are left out (docs/design.md)."""
         if not -len(self.frame_names) <= index < len(self.frame_names):
             raise ReadError(f"{self.path}: no frame {index} (it has {len(self.frame_names)})")
         with h5py.File(self.path, "r") as f:
             g = f["frames"][self.frame_names[index]]
-            out = {k: g[k][()] for k in g if k != "xz"}
+            out = {k: g[k][()] for k in g if k not in ("xz", "sort_order")}
             out["t"] = float(g.attrs["t"])
             out["step"] = int(g.attrs["step"])
             return out

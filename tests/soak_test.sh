@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Long-run health (CTest label "soak", not in CI's run; ctest -L soak runs it, about
+# 6 minutes on 2 cores):
+#  - still water for 10 s by each scheme stays still once settled (the largest speed after
+#    t = 2 s below 1e-2 sqrt(g H)), keeps its mass and loses no particle;
+#  - case A (the wet-bed dam break) to 3.2 s by both schemes at dr0 = 0.005: completed,
+#    nothing spilled, bounced, in or through a wall, and nothing on stderr but the notes
+#    this script expects.
+set -u
+wisp=$1
+src=$2
+dir=$(mktemp -d -p "$3")
+trap 'rm -rf "$dir"' EXIT
+cd "$dir"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+py=/usr/bin/python3
+
+# check FILE MAX_SPEED_AFTER_2S(or -): the summary's counts, mass, and the settled speed.
+check() {
+    $py - "$@" <<'EOF' || fail "$1"
+import sys
+import numpy as np
+import h5py
+path, limit = sys.argv[1], sys.argv[2]
+with h5py.File(path, "r") as f:
+    s = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f["summary"].attrs.items()}
+    assert s["status"] == "completed", s["status"]
+    for key in ("spilled", "mirror_bounces", "fluid_outside", "fluid_in_walls"):
+        assert s[key] == 0, (key, s[key])
+    names = sorted(f["frames"])
+    first, last = f["frames"][names[0]], f["frames"][names[-1]]
+    fluid0, fluid1 = first["kind"][()] == 0, last["kind"][()] == 0
+    assert fluid0.sum() == fluid1.sum(), ("fluid particles", fluid0.sum(), fluid1.sum())
+    t, u = f["series/t"][()], f["series/max_speed"][()]
+    line = f"{path}: {fluid1.sum()} fluid particles kept, {len(t)} steps"
+    if limit != "-":
+        settled = u[t > 2.0].max()
+        line += f", largest speed after 2 s {settled:.3g} m/s (limit {float(limit):.3g})"
+        assert settled < float(limit), line
+    print(line)
+EOF
+}
+
+# Only the notes a case is known to give may reach stderr.
+quiet_stderr() {
+    grep -v -e "^wisp: note: .*is a WCSPH setting" -e "^wisp: replacing" "$1" > unexplained.txt
+    [ -s unexplained.txt ] && fail "unexplained output on stderr of $2: $(cat unexplained.txt)"
+}
+
+limit=$($py -c "print(1e-2 * (9.81 * 0.3) ** 0.5)")   # the still tank is 0.3 m deep
+for scheme in wcsph isph; do
+    "$wisp" run "$src/cases/hydrostatic.toml" --set method.scheme=$scheme --set time.t_end=10 --set output.every=1 \
+        --out still_$scheme.h5 --quiet >/dev/null 2>err_still_$scheme.txt || fail "still water by $scheme"
+    check still_$scheme.h5 "$limit"
+    quiet_stderr err_still_$scheme.txt "still water by $scheme"
+    "$wisp" run "$src/cases/dambreak_wet.toml" --set method.scheme=$scheme --set domain.dr0=0.005 --set output.every=0.4 \
+        --out caseA_$scheme.h5 --quiet >/dev/null 2>err_caseA_$scheme.txt || fail "case A by $scheme"
+    check caseA_$scheme.h5 -
+    quiet_stderr err_caseA_$scheme.txt "case A by $scheme"
+done
+[ "$failures" -eq 0 ] && echo "soak: all checks passed"
+exit "$failures"
