@@ -446,6 +446,9 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     s.method.kernel = r.choice("method.kernel", KernelKind::cubic,
                                {{"cubic", KernelKind::cubic}, {"wendland", KernelKind::wendland}});
     s.method.h_factor = r.number_at_least("method.h_factor", s.method.h_factor, 1.0, false);
+    // The paper uses 1 to 2.4; beyond 4 a particle has over 200 neighbours and the wall
+    // layers grow with it (a huge value once overflowed their count: tests/fuzz).
+    if (s.method.h_factor > 4.0) r.fail("method.h_factor", "expected a number in [1, 4], got " + repr(toml::value<double>(s.method.h_factor)));
     s.method.density = r.choice("method.density", DensityMode::continuity,
                                 {{"summation", DensityMode::summation}, {"continuity", DensityMode::continuity}});
     s.method.surface_detection = r.choice("method.surface_detection", SurfaceDetection::density,
@@ -492,7 +495,8 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     if (!s.has_walls())
         for (const char* key : {"boundary.layers", "boundary.dummy_pressure"})
             if (r.has(key)) r.fail(key, "boundary.treatment = \"none\" has no walls");
-    s.boundary.layers = static_cast<int>(r.integer("boundary.layers", 0, 0));
+    s.boundary.layers = static_cast<int>(std::min(r.integer("boundary.layers", 0, 0), 1000L));
+    if (s.boundary.layers > 20) r.fail("boundary.layers", "expected at most 20 lines of dummies (2h needs at most 8)");
     s.boundary.r_b = r.number_at_least("boundary.r_b", 1.2 * s.domain.dr0, 0.0, true);
     s.boundary.D = r.number_at_least("boundary.D", s.boundary.D, 0.0, false);
 

@@ -57,7 +57,13 @@ void Simulation::resume_from(const std::string& path, int frame) {
 
 SeriesRow Simulation::series_row(double step_wall_s) const {
     const ParticleStore& ps = world_.ps;
-    const double rho0 = world_.settings.physics.rho0;
+    const Settings& settings = world_.settings;
+    const double rho0 = settings.physics.rho0;
+    // An integrated density (WCSPH with continuity) is not cut short at the free surface, so
+    // every fluid particle counts, fluid that expands inside the tank included. A summation
+    // density is, so the surface is left out; there a particle below beta rho0 is taken for
+    // surface whether it is one or expanded fluid (docs/design.md).
+    const bool all_fluid = settings.method.scheme == SchemeKind::wcsph && settings.method.density == DensityMode::continuity;
     double err = 0.0, u2max = 0.0, ke = 0.0;
     long interior = 0;
     const std::size_t n = ps.size();
@@ -67,7 +73,7 @@ SeriesRow Simulation::series_row(double step_wall_s) const {
         const double u2 = ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i];
         u2max = std::max(u2max, u2);
         ke += 0.5 * ps.mass[i] * u2;
-        if (!ps.surface[i]) err += (ps.rho[i] - rho0) / rho0, ++interior;
+        if (all_fluid || !ps.surface[i]) err += (ps.rho[i] - rho0) / rho0, ++interior;
     }
     const SolveReport ppe = scheme_->last_solve();
     return {world_.t, world_.last_dt, interior ? err / interior : 0.0, std::sqrt(u2max), ke, ppe.iterations, ppe.residual,
