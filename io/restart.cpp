@@ -158,6 +158,7 @@ RestartPlan plan_restart(const RestartRequest& rq) {
                          "change is then recorded in the file)");
     plan.forced = !refused.empty();
     const bool same_file = std::filesystem::weakly_canonical(plan.target) == std::filesystem::weakly_canonical(plan.source);
+    plan.in_place = same_file;
     if (same_file && plan.frame != frames.back() && !rq.force)
         throw InputError(rq.file + ": continuing it from frame " + std::to_string(plan.frame) + " would discard frames " +
                          std::to_string(plan.frame + 1) + " to " + std::to_string(frames.back()) +

@@ -23,6 +23,7 @@ struct RestartRequest {
 struct RestartPlan {
     Settings settings;                 // the continued run's settings (output.file = target)
     std::string source, target;        // the file read, and the file written (the same, or a copy)
+    bool in_place = true;              // target is source (also when --out names it another way)
     int frame = 0;                     // the frame continued from
     double t = 0;                      // its time
     std::vector<std::string> changes;  // "key: old -> new" against the file's settings

@@ -140,7 +140,7 @@ int restart(const Args& a) {
     for (const std::string& c : plan.changes) changes += (changes.empty() ? "" : "; ") + c;
     if (plan.forced) std::fprintf(stderr, "wisp: note: forced, and recorded in the file: %s\n", changes.c_str());
     sim.resume_from(plan.source, plan.frame);
-    if (plan.target != plan.source) {
+    if (!plan.in_place) {
         if (std::filesystem::exists(plan.target)) std::fprintf(stderr, "wisp: replacing %s\n", plan.target.c_str());
         std::filesystem::copy_file(plan.source, plan.target, std::filesystem::copy_options::overwrite_existing);
     }

@@ -94,8 +94,12 @@ assert r["forced"] == 1 and "viscosity.alpha: 0.1 -> 0.2" in r["changes"], r
 assert "alpha = 0.1" in r["previous_case_toml"] and "alpha = 0.2" in text(f.attrs["case_toml"])
 assert len(f["frames"]) == 4 and text(f["summary"].attrs["status"]) == "completed"
 EOF
+# --out naming the file itself another way continues it in place (no copy onto itself).
+expect 0 "into ./base.h5" -- run --restart base.h5 --out ./base.h5 --set time.t_end=0.2 --set viscosity.alpha=0.2
+$py -c "import h5py; f=h5py.File('base.h5'); assert len(f['frames']) == 5 and len(f['restarts']) == 2" \
+    || fail "a restart with --out naming the same file"
 # wisp info and the reader see the restart.
-"$wisp" info base.h5 | grep -q "restarts:    1" || fail "wisp info does not list the restart: $("$wisp" info base.h5)"
+"$wisp" info base.h5 | grep -q "restarts:    2" || fail "wisp info does not list the restart: $("$wisp" info base.h5)"
 
 [ "$failures" -eq 0 ] && echo "restart: all checks passed"
 exit "$failures"
