@@ -38,6 +38,11 @@ grep -q 'density = "continuity"' out.txt || fail "check does not print the resol
 
 # --out into a folder that is not there: an error naming it, and no folder made.
 expect 2 "the folder missing/deeper does not exist" -- run "$src/cases/dambreak_wet.toml" --out missing/deeper/run.h5
+# An unwritable place (even for root): exit 2, naming the file.
+expect 2 "/proc/wisp-test.h5: cannot create the result file" -- run "$src/cases/dambreak_wet.toml" --out /proc/wisp-test.h5
+# A dr0 that would make a billion particles: refused with the count, before any allocation.
+expect 2 "makes about" -- run "$src/cases/dambreak_wet.toml" --set domain.dr0=0.00002 --out big.h5
+[ -e big.h5 ] && fail "a result file was written for a refused particle count"
 [ -e missing ] && fail "a folder was created for --out"
 mkdir ok
 expect 0 "wisp: scheme=wcsph particles=820 steps=" -- run "$src/cases/dambreak_wet.toml" --set domain.dr0=0.01 --set time.t_end=0.01 --out ok/run.h5 --threads 2 --quiet
