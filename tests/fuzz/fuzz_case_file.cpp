@@ -1,5 +1,5 @@
 // libFuzzer target for the case-file reader and validator (io/case_file.cpp): any input
-// either loads or is refused with an InputError that names the file; nothing else may
+// either loads or is refused with an InputError that names the file, on one line; nothing else may
 // happen (no crash, no other exception, no hang, nothing undefined under the sanitizers).
 // A case that loads must also read back from its resolved TOML (what `wisp check` prints
 // and result files store) to the same resolved TOML.
@@ -22,8 +22,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             std::abort();
         }
     } catch (const wisp::InputError& e) {
-        if (std::string(e.what()).find("fuzz.toml") == std::string::npos) {
-            std::fprintf(stderr, "an error that does not name the file: %s\n", e.what());
+        const std::string what = e.what();
+        if (what.find("fuzz.toml") == std::string::npos || what.find('\n') != std::string::npos) {
+            std::fprintf(stderr, "an error that does not name the file on one line: %s\n", e.what());
             std::abort();
         }
     }
