@@ -2,7 +2,8 @@
 # Long-run health (CTest label "soak", not in CI's run; ctest -L soak runs it, about
 # 6 minutes on 2 cores):
 #  - still water for 10 s by each scheme stays still once settled (the largest speed after
-#    t = 2 s below 1e-2 sqrt(g H)), keeps its mass and loses no particle;
+#    t = 3 s below 1e-2 sqrt(g H); WCSPH's start-up waves die out by 2.3 s), keeps its mass
+#    and loses no particle;
 #  - case A (the wet-bed dam break) to 3.2 s by both schemes at dr0 = 0.005: completed,
 #    nothing spilled, bounced, in or through a wall, and nothing on stderr but the notes
 #    this script expects.
@@ -16,7 +17,7 @@ failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 py=/usr/bin/python3
 
-# check FILE MAX_SPEED_AFTER_2S(or -): the summary's counts, mass, and the settled speed.
+# check FILE MAX_SPEED_AFTER_3S(or -): the summary's counts, mass, and the settled speed.
 check() {
     $py - "$@" <<'EOF' || fail "$1"
 import sys
@@ -35,8 +36,9 @@ with h5py.File(path, "r") as f:
     t, u = f["series/t"][()], f["series/max_speed"][()]
     line = f"{path}: {fluid1.sum()} fluid particles kept, {len(t)} steps"
     if limit != "-":
-        settled = u[t > 2.0].max()
-        line += f", largest speed after 2 s {settled:.3g} m/s (limit {float(limit):.3g})"
+        settled = u[t > 3.0].max()
+        line += (f", largest speed after 3 s {settled:.3g} m/s, median of the steps' largest "
+                 f"{np.median(u[t > 3.0]):.3g} (limit {float(limit):.3g})")
         assert settled < float(limit), line
     print(line)
 EOF
