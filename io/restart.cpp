@@ -65,11 +65,14 @@ private:
     hid_t id_;
 };
 
-std::vector<int> complete_frames(hid_t file) {
+// The frames that are complete (they have their time and step, written last), in order.
+std::vector<int> complete_frames(hid_t file, const std::string& path) {
     std::vector<int> out;
     const OpenGroup frames(file, "frames");
     for (const std::string& name : h5::children(frames.id())) {
         const OpenGroup g(frames.id(), name);
+        const bool numbered = !name.empty() && name.size() <= 9 && name.find_first_not_of("0123456789") == std::string::npos;
+        if (!numbered) throw InputError(path + ": /frames/" + name + " is not a frame wisp writes (they are numbered 000000, ...)");
         if (g.id() >= 0 && h5::has_attr(g.id(), "t") && h5::has_attr(g.id(), "step")) out.push_back(std::stoi(name));
     }
     return out;
@@ -113,11 +116,6 @@ bool free_to_change(const std::string& change) {
 
 }  // namespace
 
-std::vector<int> complete_frames(const std::string& path) {
-    const OpenFile f(path);
-    return complete_frames(f.id());
-}
-
 RestartPlan plan_restart(const RestartRequest& rq) {
     RestartPlan plan;
     plan.source = rq.file;
@@ -131,7 +129,7 @@ RestartPlan plan_restart(const RestartRequest& rq) {
     plan.changes = differences(before, plan.settings);
     plan.settings.output.file = plan.target;
 
-    const std::vector<int> frames = complete_frames(f.id());
+    const std::vector<int> frames = complete_frames(f.id(), rq.file);
     if (frames.empty()) throw InputError(rq.file + ": has no complete frame to continue from");
     plan.frame = rq.from_frame < 0 ? frames.back() : rq.from_frame;
     if (!std::binary_search(frames.begin(), frames.end(), plan.frame))

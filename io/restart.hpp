@@ -34,10 +34,6 @@ struct RestartPlan {
 // Throws InputError naming the file, the frame or the key.
 RestartPlan plan_restart(const RestartRequest& request);
 
-// The frames of a result file that are complete (they have their time and step, written
-// last), in order; empty if there are none.
-std::vector<int> complete_frames(const std::string& path);
-
 // Sets the world (freshly built from the same settings) to frame `frame` of the file.
 void restore_frame(const std::string& path, int frame, World& w);
 
