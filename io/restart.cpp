@@ -12,6 +12,7 @@
 #include "cell_grid.hpp"
 #include "errors.hpp"
 #include "hdf5_util.hpp"
+#include "result_file.hpp"
 
 namespace wisp {
 
@@ -20,16 +21,10 @@ namespace {
 // The fields a step needs from a frame; x, z, id are always written.
 const char* const state_fields[] = {"x", "z", "ux", "uz", "rho", "p", "kind", "sort_order"};
 
-std::string frame_name(int index) {
-    char buf[16];
-    std::snprintf(buf, sizeof buf, "%06d", index);
-    return buf;
-}
-
 // An open result file, closed on every path out.
 class OpenFile {
 public:
-    explicit OpenFile(const std::string& path) : path_(path) {
+    explicit OpenFile(const std::string& path) {
         if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such result file");
         H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
         if (H5Fis_hdf5(path.c_str()) <= 0)
@@ -47,7 +42,6 @@ public:
     hid_t id() const { return id_; }
 
 private:
-    std::string path_;
     hid_t id_ = -1;
 };
 
@@ -122,9 +116,9 @@ RestartPlan plan_restart(const RestartRequest& rq) {
     plan.target = rq.out.empty() ? rq.file : rq.out;
     const OpenFile f(rq.file);
     const std::string origin = rq.file + " (its case_toml)";
-    const Settings before = load_case_text(h5::string_attr(f.id(), "case_toml"), origin);
-    plan.settings = rq.case_path.empty() ? load_case_text(h5::string_attr(f.id(), "case_toml"), origin, rq.overrides)
-                                         : load_case(rq.case_path, rq.overrides);
+    const std::string stored = h5::string_attr(f.id(), "case_toml");
+    const Settings before = load_case_text(stored, origin);
+    plan.settings = rq.case_path.empty() ? load_case_text(stored, origin, rq.overrides) : load_case(rq.case_path, rq.overrides);
     plan.settings.output.file = before.output.file;   // the target is the file or --out, never the case's
     plan.changes = differences(before, plan.settings);
     plan.settings.output.file = plan.target;

@@ -22,12 +22,6 @@ std::string now_iso8601() {
     return buf;
 }
 
-std::string frame_name(int index) {
-    char buf[16];
-    std::snprintf(buf, sizeof buf, "%06d", index);
-    return buf;
-}
-
 // Fields in particle-id order, so that frames line up without a lookup.
 // Only the particles that live through the run (ids below `count`): mirror walls'
 // images are made anew each step.
@@ -37,6 +31,19 @@ std::vector<T> by_id(const std::vector<T>& field, const ParticleStore& ps, std::
     for (std::size_t i = 0; i < field.size(); ++i)
         if (ps.id[i] < count) out[ps.id[i]] = field[i];
     return out;
+}
+
+// /probes/NAME: its growing t and value, and what it measures, where.
+void create_probe_group(hid_t probes, const ProbeSpec& spec) {
+    const hid_t g = H5Gcreate2(probes, spec.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    h5::create_growing<double>(g, "t");
+    h5::create_growing<double>(g, "value");
+    const char* kind = spec.kind == ProbeKind::pressure ? "pressure" : spec.kind == ProbeKind::front ? "front" : "height";
+    h5::attr(g, "kind", std::string(kind));
+    h5::attr(g, "unit", std::string(spec.kind == ProbeKind::pressure ? "Pa" : "m"));
+    if (spec.kind == ProbeKind::pressure) h5::attr(g, "position", std::to_string(spec.x) + " " + std::to_string(spec.z));
+    if (spec.kind == ProbeKind::height) h5::attr(g, "position", std::to_string(spec.x));
+    H5Gclose(g);
 }
 
 const char* series_names[] = {"t", "dt", "mean_density_error", "max_speed", "kinetic_energy",
@@ -73,15 +80,7 @@ ResultFile::ResultFile(const std::string& path, const World& w, const std::strin
 
     const hid_t probes = H5Gcreate2(file_, "probes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     for (const ProbeSpec& spec : w.settings.probes) {
-        const hid_t g = H5Gcreate2(probes, spec.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-        h5::create_growing<double>(g, "t");
-        h5::create_growing<double>(g, "value");
-        const char* kind = spec.kind == ProbeKind::pressure ? "pressure" : spec.kind == ProbeKind::front ? "front" : "height";
-        h5::attr(g, "kind", std::string(kind));
-        h5::attr(g, "unit", std::string(spec.kind == ProbeKind::pressure ? "Pa" : "m"));
-        if (spec.kind == ProbeKind::pressure) h5::attr(g, "position", std::to_string(spec.x) + " " + std::to_string(spec.z));
-        if (spec.kind == ProbeKind::height) h5::attr(g, "position", std::to_string(spec.x));
-        H5Gclose(g);
+        create_probe_group(probes, spec);
         probe_names_.push_back(spec.name);
     }
     H5Gclose(probes);
@@ -105,7 +104,7 @@ ResultFile::ResultFile(const std::string& path, const World& w, const Continuati
         const hid_t g = H5Gopen2(frames, name.c_str(), H5P_DEFAULT);
         frame_times_.push_back(h5::number_attr(g, "t"));
         std::vector<std::string> present;
-        for (const char* f : {"x", "z", "ux", "uz", "rho", "p", "kind", "id", "surface"})
+        for (const std::string& f : all_frame_fields())
             if (h5::exists(g, f)) present.push_back(f);
         frame_fields_.push_back(present);
         H5Gclose(g);
@@ -123,12 +122,7 @@ ResultFile::ResultFile(const std::string& path, const World& w, const Continuati
     H5Gclose(series);
     const hid_t probes = H5Gopen2(file_, "probes", H5P_DEFAULT);
     for (const ProbeSpec& spec : w.settings.probes) {
-        if (!h5::exists(probes, spec.name)) {   // a probe added with --force: its rows start here
-            const hid_t g = H5Gcreate2(probes, spec.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-            h5::create_growing<double>(g, "t");
-            h5::create_growing<double>(g, "value");
-            H5Gclose(g);
-        }
+        if (!h5::exists(probes, spec.name)) create_probe_group(probes, spec);   // added with --force: rows start here
         const hid_t g = H5Gopen2(probes, spec.name.c_str(), H5P_DEFAULT);
         keep_until_frame(g, {"t", "value"});
         H5Gclose(g);

@@ -4,12 +4,20 @@
 // so a run that fails keeps everything it wrote.
 #include <hdf5.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "world.hpp"
 
 namespace wisp {
+
+// The name of frame `index` under /frames (and of restart `index` under /restarts): 000000, ...
+inline std::string frame_name(int index) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%06d", index);
+    return buf;
+}
 
 // One row of /series: the step that ended at t.
 struct SeriesRow {

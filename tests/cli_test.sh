@@ -1,22 +1,7 @@
 #!/usr/bin/env bash
 # The command line as a user meets it: exit codes 0/1/2, one-line errors that name
 # file and key, no result file on bad input, frames kept on a failed run.
-set -u
-wisp=$1
-src=$2
-dir=$(mktemp -d -p "$3")
-trap 'rm -rf "$dir"' EXIT
-cd "$dir"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-expect() {   # expect STATUS PATTERN-IN-OUTPUT -- ARGS...
-    local want=$1 pattern=$2; shift 3
-    "$wisp" "$@" >out.txt 2>err.txt
-    local got=$?
-    [ "$got" -eq "$want" ] || fail "wisp $* exited $got, expected $want: $(cat err.txt)"
-    grep -q -- "$pattern" out.txt err.txt || fail "wisp $*: output lacks '$pattern': $(cat out.txt err.txt)"
-}
+source "$(dirname "$0")/shell_test_lib.sh" "$@"
 
 expect 0 "usage:" -- --help
 expect 0 "wisp 0" -- --version
@@ -77,5 +62,4 @@ for case in "$src"/cases/*.toml; do
     done
 done
 
-[ "$failures" -eq 0 ] && echo "cli: all checks passed"
-exit "$failures"
+finish cli

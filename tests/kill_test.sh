@@ -3,16 +3,9 @@
 # keeps every frame it completed. For each kill:
 #  - `wisp info` reads the file, and the Python reader reads every complete frame;
 #  - those frames equal the frames of the same index of a clean run, bit for bit;
-#  - `wisp run --restart` continues the killed file to the end, equal to the clean run.
-set -u
-wisp=$1
-src=$2
-dir=$(mktemp -d -p "$3")
-trap 'rm -rf "$dir"' EXIT
-cd "$dir"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-py=/usr/bin/python3
+#  - `wisp run --restart` continues the killed file to the end, equal to the clean run
+#    (frames, series and probes).
+source "$(dirname "$0")/shell_test_lib.sh" "$@"
 export PYTHONPATH=$src/io/python
 
 run=(run "$src/cases/dambreak_wet.toml" --set domain.dr0=0.01 --set time.t_end=0.6 --set output.every=0.01 --threads 1 --quiet)
@@ -48,18 +41,8 @@ with h5py.File(sys.argv[1], "r") as k, h5py.File(sys.argv[2], "r") as c:
             assert np.array_equal(k["frames"][n][field][()], c["frames"][n][field][()]), (n, field)
     print(f"{len(complete)} complete frames kept, equal to the clean run's", end="; ")
 EOF
-    "$wisp" run --restart killed.h5 --quiet >/dev/null || fail "the restart after the kill after $moment"
-    $py - killed.h5 clean.h5 <<'EOF' || fail "the restarted run differs from the clean one (kill after $moment)"
-import sys
-import numpy as np
-import h5py
-with h5py.File(sys.argv[1], "r") as k, h5py.File(sys.argv[2], "r") as c:
-    assert sorted(k["frames"]) == sorted(c["frames"])
-    for n in c["frames"]:
-        for field in c["frames"][n]:
-            assert np.array_equal(k["frames"][n][field][()], c["frames"][n][field][()]), (n, field)
-    print("restarted to the end, equal to the clean run")
-EOF
+    "$wisp" run --restart killed.h5 --threads 1 --quiet >/dev/null || fail "the restart after the kill after $moment"
+    # Frames, series and probes; on the same thread count, since the series sums are reduced per thread.
+    same_results killed.h5 clean.h5
 done
-[ "$failures" -eq 0 ] && echo "kill: all checks passed"
-exit "$failures"
+finish kill

@@ -4,44 +4,7 @@
 #    the same series and probes, for WCSPH and ISPH with dummy and mirror walls;
 #  - from an earlier frame into a copy (--out), the same again, the original untouched;
 #  - every refusal is exit 2 with one line naming the file, frame or key, and writes nothing.
-set -u
-wisp=$1
-src=$2
-dir=$(mktemp -d -p "$3")
-trap 'rm -rf "$dir"' EXIT
-cd "$dir"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-py=/usr/bin/python3
-
-expect() {   # expect STATUS PATTERN-IN-OUTPUT -- ARGS...
-    local want=$1 pattern=$2; shift 3
-    "$wisp" "$@" >out.txt 2>err.txt
-    local got=$?
-    [ "$got" -eq "$want" ] || fail "wisp $* exited $got, expected $want: $(cat err.txt)"
-    grep -q -- "$pattern" out.txt err.txt || fail "wisp $*: output lacks '$pattern': $(cat out.txt err.txt)"
-}
-
-# same A.h5 B.h5: every frame, series column (but wall time) and probe equal bit for bit.
-same() {
-    $py - "$1" "$2" <<'EOF' || fail "$1 and $2 differ"
-import sys, h5py, numpy as np
-a, b = (h5py.File(p, "r") for p in sys.argv[1:3])
-assert list(a["frames"]) == list(b["frames"]), (list(a["frames"]), list(b["frames"]))
-for k in a["frames"]:
-    fa, fb = a["frames"][k], b["frames"][k]
-    assert fa.attrs["t"] == fb.attrs["t"] and fa.attrs["step"] == fb.attrs["step"], k
-    for f in fa:
-        assert np.array_equal(fa[f][()], fb[f][()]), (k, f)
-for c in a["series"]:
-    if c != "step_wall_s":
-        assert np.array_equal(a["series"][c][()], b["series"][c][()]), c
-for p in a["probes"]:
-    for c in ("t", "value"):
-        assert np.array_equal(a["probes"][p][c][()], b["probes"][p][c][()]), (p, c)
-print(sys.argv[1], "==", sys.argv[2], ":", len(a["frames"]), "frames,", len(a["series/t"]), "steps")
-EOF
-}
+source "$(dirname "$0")/shell_test_lib.sh" "$@"
 
 case=$src/cases/dambreak_dry.toml
 for scheme in wcsph isph; do
@@ -51,11 +14,11 @@ for scheme in wcsph isph; do
         "$wisp" run "$case" "${set_[@]}" --set time.t_end=0.1 --out half_${scheme}_${walls}.h5 >/dev/null || fail "half run $scheme $walls"
         cp half_${scheme}_${walls}.h5 early_${scheme}_${walls}.h5
         "$wisp" run --restart half_${scheme}_${walls}.h5 --set time.t_end=0.2 --quiet >/dev/null || fail "restart $scheme $walls"
-        same full_${scheme}_${walls}.h5 half_${scheme}_${walls}.h5
+        same_results full_${scheme}_${walls}.h5 half_${scheme}_${walls}.h5
         # From frame 1 (t = 0.05) into a copy: the same run again; the source keeps its frames.
         "$wisp" run --restart early_${scheme}_${walls}.h5 --from-frame 1 --set time.t_end=0.2 --out copy_${scheme}_${walls}.h5 \
             --quiet >/dev/null || fail "restart from frame 1 $scheme $walls"
-        same full_${scheme}_${walls}.h5 copy_${scheme}_${walls}.h5
+        same_results full_${scheme}_${walls}.h5 copy_${scheme}_${walls}.h5
         $py -c "import h5py,sys; f=h5py.File(sys.argv[1]); assert len(f['frames'])==3 and 'summary' in f" \
             early_${scheme}_${walls}.h5 || fail "the source of a restart with --out was changed"
     done
@@ -80,7 +43,7 @@ expect 2 "no such result file" -- run --restart nowhere.h5
 $py -c "import h5py; f=h5py.File('other.h5','w'); f['x']=[1.0]"
 expect 2 "not a wisp result file" -- run --restart other.h5
 [ "$(wc -l < err.txt)" -eq 1 ] || fail "a refused restart should say one line: $(cat err.txt)"
-same base.h5 base.h5   # every refusal left it readable
+same_results base.h5 base.h5   # every refusal left it readable
 $py -c "import h5py; f=h5py.File('base.h5'); assert 'restarts' not in f and 'summary' in f" || fail "a refused restart wrote to the file"
 
 # A forced change runs, and is recorded with the settings it replaced.
@@ -101,5 +64,4 @@ $py -c "import h5py; f=h5py.File('base.h5'); assert len(f['frames']) == 5 and le
 # wisp info and the reader see the restart.
 "$wisp" info base.h5 | grep -q "restarts:    2" || fail "wisp info does not list the restart: $("$wisp" info base.h5)"
 
-[ "$failures" -eq 0 ] && echo "restart: all checks passed"
-exit "$failures"
+finish restart

@@ -7,15 +7,7 @@
 #  - case A (the wet-bed dam break) to 3.2 s by both schemes at dr0 = 0.005: completed,
 #    nothing spilled, bounced, in or through a wall, and nothing on stderr but the notes
 #    this script expects.
-set -u
-wisp=$1
-src=$2
-dir=$(mktemp -d -p "$3")
-trap 'rm -rf "$dir"' EXIT
-cd "$dir"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-py=/usr/bin/python3
+source "$(dirname "$0")/shell_test_lib.sh" "$@"
 
 # check FILE MAX_SPEED_AFTER_3S(or -): the summary's counts, mass, and the settled speed.
 check() {
@@ -61,5 +53,4 @@ for scheme in wcsph isph; do
     check caseA_$scheme.h5 -
     quiet_stderr err_caseA_$scheme.txt "case A by $scheme"
 done
-[ "$failures" -eq 0 ] && echo "soak: all checks passed"
-exit "$failures"
+finish soak
