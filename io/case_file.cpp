@@ -508,7 +508,8 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
 
     if (s.method.scheme != SchemeKind::isph)
         for (const char* key : {"isph.variant", "isph.di_relaxation", "isph.negative_pressure", "isph.surface_correction",
-                                "isph.solver", "isph.preconditioner", "isph.tol", "isph.max_iter", "isph.on_no_converge",
+                                "isph.solver", "isph.preconditioner", "isph.tol", "isph.max_iter", "isph.amg_reuse_steps",
+                                "isph.on_no_converge",
                                 "isph.shifting", "isph.shifting_a", "isph.shifting_cap"})
             if (r.has(key)) r.fail(key, "applies to method.scheme = \"isph\" only");
     s.isph.variant = r.choice("isph.variant", IsphVariant::dv, {{"dv", IsphVariant::dv}, {"di", IsphVariant::di}});
@@ -526,6 +527,9 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
         r.fail("isph.preconditioner", "\"boomeramg\" needs isph.solver = \"hypre-bicgstab\"");
     s.isph.tol = r.number_at_least("isph.tol", s.isph.tol, 0.0, true);
     s.isph.max_iter = r.integer("isph.max_iter", s.isph.max_iter, 1);
+    if (r.has("isph.amg_reuse_steps") && s.isph.preconditioner != Preconditioner::boomeramg)
+        r.fail("isph.amg_reuse_steps", "applies to isph.preconditioner = \"boomeramg\" only");
+    s.isph.amg_reuse_steps = r.integer("isph.amg_reuse_steps", s.isph.amg_reuse_steps, 1);
     s.isph.fail_on_no_converge = r.choice("isph.on_no_converge", false, {{"warn", false}, {"fail", true}});
     s.isph.shifting = r.choice("isph.shifting", true, {{"none", false}, {"lind", true}});
     if (!s.isph.shifting)
@@ -693,7 +697,9 @@ std::string settings_to_toml(const Settings& s) {
            << (s.isph.zero_negative_pressure ? "zero" : "keep") << "\"\nsolver = \""
            << (s.isph.solver == PpeBackendKind::hypre_bicgstab ? "hypre-bicgstab" : "eigen-bicgstab") << "\"\npreconditioner = \""
        << (s.isph.preconditioner == Preconditioner::jacobi ? "jacobi" : "boomeramg") << "\"\ntol = " << num(s.isph.tol)
-       << "\nmax_iter = " << s.isph.max_iter << "\non_no_converge = \"" << (s.isph.fail_on_no_converge ? "fail" : "warn")
+       << "\nmax_iter = " << s.isph.max_iter
+       << (s.isph.preconditioner == Preconditioner::boomeramg ? "\namg_reuse_steps = " + std::to_string(s.isph.amg_reuse_steps) : std::string())
+       << "\non_no_converge = \"" << (s.isph.fail_on_no_converge ? "fail" : "warn")
        << "\"\nshifting = \"" << (s.isph.shifting ? "lind" : "none") << "\"\n"
        << (s.isph.shifting ? "shifting_a = " + num(s.isph.shifting_a) + "\nshifting_cap = " + num(s.isph.shifting_cap) + "\n"
                            : std::string())

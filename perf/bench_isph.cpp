@@ -81,8 +81,9 @@ int main(int argc, char** argv) {
                 case_file.c_str(), threads, tol.c_str());
     std::printf("# ISPH mean dt over t = 0..%.3g s at dr0 = %g: %.4g s (%ld steps, %s); scaled by dr0 below\n", dt_summary.t,
                 dr0_ref, dt_summary.mean_dt, dt_summary.steps, dt_summary.status.c_str());
-    std::printf("%-8s %-22s %5s | %7s %7s %7s %7s %7s %7s %8s | %6s | %9s %10s %8s\n", "dr0", "scheme", "steps", "list",
-                "predict", "asm", "solve", "correct", "output", "step ms", "iters", "dt s", "ms/sim-s", "vs WCSPH");
+    std::printf("%-8s %-23s %5s | %7s %7s %7s %7s %7s %7s %8s | %6s %6s %8s | %9s %10s %8s\n", "dr0", "scheme", "steps",
+                "list", "predict", "asm", "solve", "correct", "output", "step ms", "iters", "setups", "setup ms", "dt s",
+                "ms/sim-s", "vs WCSPH");
 
     struct Variant {
         const char* name;
@@ -92,6 +93,8 @@ int main(int argc, char** argv) {
         {"wcsph", {}},
         {"isph hypre jacobi", {"method.scheme=isph", "isph.preconditioner=jacobi"}},
         {"isph hypre boomeramg", {"method.scheme=isph", "isph.preconditioner=boomeramg"}},
+        {"isph boomeramg reuse 5", {"method.scheme=isph", "isph.preconditioner=boomeramg", "isph.amg_reuse_steps=5"}},
+        {"isph boomeramg reuse 20", {"method.scheme=isph", "isph.preconditioner=boomeramg", "isph.amg_reuse_steps=20"}},
         {"isph eigen jacobi", {"method.scheme=isph", "isph.solver=eigen-bicgstab"}},
     };
     for (const std::string& dr0_text : resolutions) {
@@ -110,10 +113,10 @@ int main(int argc, char** argv) {
             const double dt = isph ? dt_summary.mean_dt * dr0 / dr0_ref : s.time.courant * s.h() / s.sound_speed;
             const double per_sim_s = step_ms / dt;
             if (!isph) wcsph_per_sim_s = per_sim_s;
-            std::printf("%-8s %-22s %5ld | %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f %8.2f | %6.1f | %9.3g %10.4g %8.2f\n",
+            std::printf("%-8s %-23s %5ld | %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f %8.2f | %6.1f %6ld %8.2f | %9.3g %10.4g %8.2f\n",
                         dr0_text.c_str(), v.name, m.steps, t.neighbours * ms, (t.density + t.forces) * ms, t.ppe_assemble * ms,
-                        t.ppe_solve * ms, t.integration * ms, t.output * ms, step_ms, m.ppe_iterations, dt, per_sim_s,
-                        wcsph_per_sim_s / per_sim_s);
+                        t.ppe_solve * ms, t.integration * ms, t.output * ms, step_ms, m.ppe_iterations, m.ppe_setups,
+                        m.ppe_setup_seconds * ms, dt, per_sim_s, wcsph_per_sim_s / per_sim_s);
             std::fflush(stdout);
         }
     }

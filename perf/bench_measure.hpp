@@ -20,6 +20,8 @@ struct Measurement {
     std::size_t fluid = 0, all = 0;   // fluid particles, and particles of every kind
     std::size_t pairs = 0;            // filled by the caller's after_warmup, if it wants them
     double ppe_iterations = 0;        // mean BiCGSTAB iterations per step (ISPH; 0 for WCSPH)
+    long ppe_setups = 0;              // solves that redid the preconditioner's set-up
+    double ppe_setup_seconds = 0;     // their set-up time (part of times.ppe_solve)
 };
 
 // after_warmup(world, measurement) runs once, after the warm-up step and before the clock starts.
@@ -39,7 +41,10 @@ Measurement measure(const Settings& s, long steps, const std::string& out_path, 
     const double start = omp_get_wtime();
     for (long n = 0; n < steps; ++n) {
         sim.scheme().advance(w, 1.0);
-        iterations += sim.scheme().last_solve().iterations;
+        const SolveReport solve = sim.scheme().last_solve();
+        iterations += solve.iterations;
+        m.ppe_setups += solve.set_up;
+        m.ppe_setup_seconds += solve.setup_seconds;
         sim.scheme().prepare(w);
         const double t0 = omp_get_wtime();
         evaluate_probes(w, probe_values);

@@ -11,6 +11,11 @@ struct LinearSystem {
     std::vector<double> value;
     std::vector<double> rhs;
     std::vector<double> solution;   // in: the initial guess (warm start); out: the result
+    // Per row: its number when rows are ordered by particle id. The rows above follow the
+    // cell sort, which moves them every step; this numbering stays put while the set of
+    // rows does, so a preconditioner set up at one step still fits the rows of the next
+    // (isph.amg_reuse_steps).
+    std::vector<int> stable_row;
     int rows() const { return static_cast<int>(rhs.size()); }
 };
 
@@ -18,6 +23,8 @@ struct SolveReport {
     int iterations = 0;
     double residual = 0.0;    // final ||r|| / ||b||
     bool converged = false;
+    bool set_up = false;          // this solve redid the preconditioner's set-up (BoomerAMG)
+    double setup_seconds = 0.0;   // wall time of that set-up
 };
 
 }  // namespace wisp

@@ -62,7 +62,8 @@ public:
           di_relaxation_(s.isph.di_relaxation), density_invariant_(s.isph.variant == IsphVariant::di),
           clamp_negative_(s.isph.zero_negative_pressure), surface_correction_(s.isph.surface_correction),
           fail_on_no_converge_(s.isph.fail_on_no_converge),
-          solver_(make_ppe_solver(s.isph.solver, s.isph.preconditioner, s.isph.tol, s.isph.max_iter)),
+          solver_(make_ppe_solver(s.isph.solver, s.isph.preconditioner, s.isph.tol, s.isph.max_iter,
+                                          s.isph.amg_reuse_steps)),
           inv_W_dr0_(1.0 / kernel_.W(s.domain.dr0)), repulsive_D_(s.boundary.D),
           repulsive_rb2_(s.boundary.r_b * s.boundary.r_b) {
         if (s.isph.shifting) shifting_ = std::make_unique<ParticleShifting<Kernel>>(s, kernel_);

@@ -17,6 +17,8 @@ public:
     virtual SolveReport solve(LinearSystem& system) = 0;
 };
 
-std::unique_ptr<PpeSolver> make_ppe_solver(PpeBackendKind backend, Preconditioner preconditioner, double tol, long max_iter);
+// amg_reuse_steps: BoomerAMG only, the most solves one set-up serves (ppe_solver_hypre.hpp).
+std::unique_ptr<PpeSolver> make_ppe_solver(PpeBackendKind backend, Preconditioner preconditioner, double tol, long max_iter,
+                                           long amg_reuse_steps = 1);
 
 }  // namespace wisp

@@ -38,8 +38,10 @@ private:
 };
 }  // namespace
 
-std::unique_ptr<PpeSolver> make_ppe_solver(PpeBackendKind backend, Preconditioner preconditioner, double tol, long max_iter) {
-    if (backend == PpeBackendKind::hypre_bicgstab) return std::make_unique<HypreBicgstab>(preconditioner, tol, max_iter);
+std::unique_ptr<PpeSolver> make_ppe_solver(PpeBackendKind backend, Preconditioner preconditioner, double tol, long max_iter,
+                                           long amg_reuse_steps) {
+    if (backend == PpeBackendKind::hypre_bicgstab)
+        return std::make_unique<HypreBicgstab>(preconditioner, tol, max_iter, amg_reuse_steps);
     if (preconditioner != Preconditioner::jacobi)
         throw InputError("isph.preconditioner: \"boomeramg\" needs isph.solver = \"hypre-bicgstab\"");
     return std::make_unique<EigenBicgstab>(tol, max_iter);

@@ -1,10 +1,10 @@
 #include "ppe_solver_hypre.hpp"
 
 #include <HYPRE.h>
-#include <HYPRE_IJ_mv.h>
-#include <HYPRE_parcsr_ls.h>
 #include <mpi.h>
+#include <omp.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <numeric>
 
@@ -38,71 +38,143 @@ HYPRE_IJVector make_vector(int n, const std::vector<int>& rows, const std::vecto
 }
 }  // namespace
 
-HypreBicgstab::HypreBicgstab(Preconditioner preconditioner, double tol, long max_iter)
-    : preconditioner_(preconditioner), tol_(tol), max_iter_(max_iter) {
+HypreBicgstab::HypreBicgstab(Preconditioner preconditioner, double tol, long max_iter, long amg_reuse_steps)
+    : preconditioner_(preconditioner), tol_(tol), max_iter_(max_iter), amg_reuse_steps_(amg_reuse_steps) {
     static_assert(sizeof(HYPRE_Int) == sizeof(int), "Debian's hypre uses 32-bit HYPRE_Int");
     ensure_mpi();
+}
+
+HypreBicgstab::~HypreBicgstab() {
+    destroy_solver();
+    if (matrix_) HYPRE_IJMatrixDestroy(matrix_);
+}
+
+// BiCGSTAB sizes its work vectors at its first set-up, so a new row count needs new objects.
+void HypreBicgstab::create_solver(int rows) {
+    destroy_solver();
+    HYPRE_ParCSRBiCGSTABCreate(MPI_COMM_WORLD, &solver_);
+    HYPRE_BiCGSTABSetTol(solver_, tol_);
+    HYPRE_BiCGSTABSetMaxIter(solver_, static_cast<HYPRE_Int>(max_iter_));
+    if (preconditioner_ == Preconditioner::jacobi) {
+        HYPRE_BiCGSTABSetPrecond(solver_, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_ParCSRDiagScale),
+                                 reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_ParCSRDiagScaleSetup), nullptr);
+    } else {
+        HYPRE_BoomerAMGCreate(&amg_);
+        HYPRE_BoomerAMGSetMaxIter(amg_, 1);   // one V-cycle per preconditioner application
+        HYPRE_BoomerAMGSetTol(amg_, 0.0);
+        HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
+        // Aggressive coarsening on the first level: measured on case A at dr0 = 0.0025 with a
+        // set-up every solve, 10.0 against 17.3 ms a step at tol 0.01 (1.2 against 1.0
+        // iterations); at 1e-6, 15.7 against 20.3 ms (5.3 against 2.9 iterations). PMIS
+        // coarsening, a larger strong threshold (0.5), a cap on interpolation weights or
+        // l1-Jacobi smoothing did not help.
+        HYPRE_BoomerAMGSetAggNumLevels(amg_, 1);
+        HYPRE_BiCGSTABSetPrecond(solver_, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                                 reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg_);
+    }
+    solver_rows_ = rows;
+}
+
+void HypreBicgstab::destroy_solver() {
+    if (solver_) HYPRE_ParCSRBiCGSTABDestroy(solver_);
+    if (amg_) HYPRE_BoomerAMGDestroy(amg_);
+    solver_ = nullptr, amg_ = nullptr;
+}
+
+bool HypreBicgstab::needs_setup() const {
+    if (preconditioner_ == Preconditioner::jacobi) return true;   // Jacobi's set-up costs nothing
+    // Set up again once the last solve cost more than the average solve since the set-up,
+    // the set-up counted in: past that point keeping the hierarchy raises the average.
+    const double average = (amg_setup_iterations + iterations_since_setup_) / static_cast<double>(solves_since_setup_);
+    return solves_since_setup_ >= amg_reuse_steps_ || last_iterations_ > average;
+}
+
+// One BiCGSTAB solve from system.solution, with a fresh set-up first if set_up; adds its
+// iterations to report and, if it converged, writes the result into system.solution.
+bool HypreBicgstab::attempt(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, const std::vector<int>& rows, LinearSystem& system,
+                            long max_iter, bool set_up, SolveReport& report) {
+    const int n = system.rows();
+    HYPRE_IJVector x = make_vector(n, rows, system.solution);
+    HYPRE_ParVector parx;
+    HYPRE_IJVectorGetObject(x, reinterpret_cast<void**>(&parx));
+    if (set_up) {
+        const double t0 = omp_get_wtime();
+        HYPRE_ParCSRBiCGSTABSetup(solver_, A, b, parx);
+        report.setup_seconds += omp_get_wtime() - t0;
+        report.set_up = true;
+    }
+    HYPRE_BiCGSTABSetMaxIter(solver_, static_cast<HYPRE_Int>(max_iter));
+    HYPRE_ParCSRBiCGSTABSolve(solver_, A, b, parx);
+    HYPRE_Int iterations = 0;
+    HYPRE_BiCGSTABGetNumIterations(solver_, &iterations);
+    HYPRE_BiCGSTABGetFinalRelativeResidualNorm(solver_, &report.residual);
+    last_attempt_iterations_ = static_cast<int>(iterations);
+    report.iterations += last_attempt_iterations_;
+    report.converged = report.residual <= tol_;
+    // The last try's result is kept whether or not it converged (the caller reports it).
+    if (report.converged || set_up) HYPRE_IJVectorGetValues(x, n, rows.data(), system.solution.data());
+    HYPRE_IJVectorDestroy(x);
+    return report.converged;
 }
 
 SolveReport HypreBicgstab::solve(LinearSystem& system) {
     const int n = system.rows();
     if (n == 0) return {0, 0.0, true};
-    rows_.resize(n);
-    std::iota(rows_.begin(), rows_.end(), 0);
-    row_sizes_.resize(n);
-    for (int i = 0; i < n; ++i) row_sizes_[i] = system.row_start[i + 1] - system.row_start[i];
+    // Rows and columns in the numbering by particle id (or as they stand, for a system
+    // without one).
+    if (system.stable_row.empty()) {
+        identity_.resize(n);
+        std::iota(identity_.begin(), identity_.end(), 0);
+    }
+    const std::vector<int>& rows = system.stable_row.empty() ? identity_ : system.stable_row;
+    row_sizes_.resize(n), stable_row_sizes_.resize(n);
+    for (int i = 0; i < n; ++i) {
+        row_sizes_[i] = system.row_start[i + 1] - system.row_start[i];
+        stable_row_sizes_[rows[i]] = row_sizes_[i];
+    }
+    columns_.resize(system.col.size());
+    for (std::size_t k = 0; k < system.col.size(); ++k) columns_[k] = rows[system.col[k]];
 
     HYPRE_IJMatrix A;
     HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &A);
     HYPRE_IJMatrixSetObjectType(A, HYPRE_PARCSR);
-    HYPRE_IJMatrixSetRowSizes(A, row_sizes_.data());
+    HYPRE_IJMatrixSetRowSizes(A, stable_row_sizes_.data());   // indexed by row number
     HYPRE_IJMatrixInitialize(A);
-    HYPRE_IJMatrixSetValues(A, n, row_sizes_.data(), rows_.data(), system.col.data(), system.value.data());
+    HYPRE_IJMatrixSetValues(A, n, row_sizes_.data(), rows.data(), columns_.data(), system.value.data());
     HYPRE_IJMatrixAssemble(A);
     HYPRE_ParCSRMatrix parA;
     HYPRE_IJMatrixGetObject(A, reinterpret_cast<void**>(&parA));
 
-    HYPRE_IJVector b = make_vector(n, rows_, system.rhs), x = make_vector(n, rows_, system.solution);
-    HYPRE_ParVector parb, parx;
+    HYPRE_IJVector b = make_vector(n, rows, system.rhs);
+    HYPRE_ParVector parb;
     HYPRE_IJVectorGetObject(b, reinterpret_cast<void**>(&parb));
-    HYPRE_IJVectorGetObject(x, reinterpret_cast<void**>(&parx));
 
-    HYPRE_Solver solver, amg = nullptr;
-    HYPRE_ParCSRBiCGSTABCreate(MPI_COMM_WORLD, &solver);
-    HYPRE_BiCGSTABSetTol(solver, tol_);
-    HYPRE_BiCGSTABSetMaxIter(solver, static_cast<HYPRE_Int>(max_iter_));
-    if (preconditioner_ == Preconditioner::jacobi) {
-        HYPRE_BiCGSTABSetPrecond(solver, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_ParCSRDiagScale),
-                                 reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_ParCSRDiagScaleSetup), nullptr);
+    SolveReport report;
+    const bool fresh = n != solver_rows_;
+    if (fresh) create_solver(n);
+    const bool reuse = !fresh && !needs_setup();
+    // A reused hierarchy gets a bounded try; if it fails, the set-up is redone and the
+    // solve repeated from the same start, so a stale preconditioner costs time only.
+    const long cap = reuse ? std::min<long>(max_iter_, 4L * iterations_after_setup_ + 10) : max_iter_;
+    if (!reuse || !attempt(parA, parb, rows, system, cap, false, report))
+        attempt(parA, parb, rows, system, max_iter_, true, report);
+    // The policy's books: this solve's whole cost (a failed try included), and since the
+    // set-up, the iterations with the hierarchy now in use.
+    last_iterations_ = report.iterations;
+    if (report.set_up) {
+        solves_since_setup_ = 1;
+        iterations_after_setup_ = last_attempt_iterations_;
+        iterations_since_setup_ = last_attempt_iterations_;
     } else {
-        HYPRE_BoomerAMGCreate(&amg);
-        HYPRE_BoomerAMGSetMaxIter(amg, 1);   // one V-cycle per preconditioner application
-        HYPRE_BoomerAMGSetTol(amg, 0.0);
-        HYPRE_BoomerAMGSetPrintLevel(amg, 0);
-        // Aggressive coarsening on the first level: the set-up, redone every step since the
-        // matrix changes, is most of the solve. Measured on case A at dr0 = 0.0025: 10.0
-        // against 17.3 ms a step at tol 0.01 (1.2 against 1.0 iterations); at 1e-6, 15.7
-        // against 20.3 ms (5.3 against 2.9 iterations). PMIS coarsening, a larger strong
-        // threshold (0.5), a cap on interpolation weights or l1-Jacobi smoothing did not help.
-        HYPRE_BoomerAMGSetAggNumLevels(amg, 1);
-        HYPRE_BiCGSTABSetPrecond(solver, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                                 reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg);
+        ++solves_since_setup_;
+        iterations_since_setup_ += last_attempt_iterations_;
     }
-    HYPRE_ParCSRBiCGSTABSetup(solver, parA, parb, parx);
-    HYPRE_ParCSRBiCGSTABSolve(solver, parA, parb, parx);
-    HYPRE_Int iterations = 0;
-    double residual = 0.0;
-    HYPRE_BiCGSTABGetNumIterations(solver, &iterations);
-    HYPRE_BiCGSTABGetFinalRelativeResidualNorm(solver, &residual);
-    HYPRE_IJVectorGetValues(x, n, rows_.data(), system.solution.data());
 
-    HYPRE_ParCSRBiCGSTABDestroy(solver);
-    if (amg) HYPRE_BoomerAMGDestroy(amg);
     HYPRE_IJVectorDestroy(b);
-    HYPRE_IJVectorDestroy(x);
-    HYPRE_IJMatrixDestroy(A);
-    HYPRE_ClearAllErrors();   // a non-converged solve sets hypre's error flag; it is reported below instead
-    return {static_cast<int>(iterations), residual, residual <= tol_};
+    if (matrix_) HYPRE_IJMatrixDestroy(matrix_);   // no hypre object points at the previous matrix any more
+    matrix_ = A;
+    HYPRE_ClearAllErrors();   // a non-converged solve sets hypre's error flag; it is reported instead
+    return report;
 }
 
 }  // namespace wisp

@@ -2,22 +2,58 @@
 // The PPE solver: BiCGSTAB of hypre through its IJ interface (ParCSR), on one MPI
 // rank, preconditioned by Jacobi (diagonal scaling, the paper's) or BoomerAMG.
 // Convergence is ||r|| / ||b|| <= tol.
+//
+// The BiCGSTAB and BoomerAMG objects live as long as the solver. The matrix is new every
+// step (the neighbours, and so the sparsity, change), entered in the rows' numbering by
+// particle id (LinearSystem::stable_row), so that a BoomerAMG hierarchy set up at one
+// step is still a preconditioner of the next steps' matrices: BiCGSTAB always iterates on
+// the current matrix, and BoomerAMG's finest level smooths with it too, so a stale
+// hierarchy costs iterations, never accuracy (a reused hierarchy that does not converge
+// within 4 times the iterations of the solve after its set-up, plus 10, is set up afresh
+// and the solve repeated). A set-up serves at most amg_reuse_steps
+// solves; it is redone sooner once a solve's iterations exceed the average cost of the
+// solves since the set-up, the set-up counted as amg_setup_iterations (so the policy
+// keeps the average cost per solve near its least), and when the number of rows changes
+// (a spill). The policy counts iterations, not seconds, so a run repeats bit for bit.
+#include <HYPRE_IJ_mv.h>
+#include <HYPRE_parcsr_ls.h>
+
 #include <vector>
 
 #include "ppe_solver.hpp"
 
 namespace wisp {
 
+// A BoomerAMG set-up costs about as much as this many BiCGSTAB iterations with it
+// (case A, tol 1e-6: 2.0 ms against 0.74 ms an iteration at dr0 = 0.005, 7.0 against 2.3
+// at 0.0025; perf/README.md).
+inline constexpr double amg_setup_iterations = 3.5;
+
 class HypreBicgstab final : public PpeSolver {
 public:
-    HypreBicgstab(Preconditioner preconditioner, double tol, long max_iter);
+    HypreBicgstab(Preconditioner preconditioner, double tol, long max_iter, long amg_reuse_steps = 1);
+    ~HypreBicgstab() override;
+    HypreBicgstab(const HypreBicgstab&) = delete;
+    HypreBicgstab& operator=(const HypreBicgstab&) = delete;
     SolveReport solve(LinearSystem& system) override;
 
 private:
+    void create_solver(int rows);
+    void destroy_solver();
+    bool needs_setup() const;   // a solver already made for this many rows
+    bool attempt(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, const std::vector<int>& rows, LinearSystem& system,
+                 long max_iter, bool set_up, SolveReport& report);
+
     Preconditioner preconditioner_;
     double tol_;
-    long max_iter_;
-    std::vector<int> rows_, row_sizes_;
+    long max_iter_, amg_reuse_steps_;
+    std::vector<int> row_sizes_, stable_row_sizes_, columns_, identity_;
+    HYPRE_Solver solver_ = nullptr, amg_ = nullptr;
+    HYPRE_IJMatrix matrix_ = nullptr;   // the last solve's: BoomerAMG's finest level points at it until the next solve
+    int solver_rows_ = -1;              // rows the BiCGSTAB work vectors were made for
+    long solves_since_setup_ = 0;
+    long iterations_since_setup_ = 0;
+    int last_iterations_ = 0, iterations_after_setup_ = 0, last_attempt_iterations_ = 0;
 };
 
 }  // namespace wisp

@@ -8,6 +8,20 @@
 
 namespace wisp {
 
+// stable_row[row_of_[i]] = the rank of particle i's id among the rows' ids.
+void PressurePoisson::number_rows_by_id(const ParticleStore& ps, int rows, std::vector<int>& stable_row) {
+    const std::size_t n = ps.size();
+    row_of_id_.assign(n, -1);   // ids run over 0 .. n-1 (particle_store.hpp)
+    for (std::size_t i = 0; i < n; ++i)
+        if (row_of_[i] >= 0) row_of_id_[ps.id[i]] = 0;
+    int next = 0;
+    for (int& r : row_of_id_)
+        if (r == 0) r = next++;
+    stable_row.resize(rows);
+    for (std::size_t i = 0; i < n; ++i)
+        if (row_of_[i] >= 0) stable_row[row_of_[i]] = row_of_id_[ps.id[i]];
+}
+
 template <bool kernel_corrected>
 void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F, double rho0, double eta2,
                                double dt, const std::vector<double>* density_source, LinearSystem& system) {
@@ -16,6 +30,7 @@ void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F
     row_of_.resize(n);
     int rows = 0;
     for (std::size_t i = 0; i < n; ++i) row_of_[i] = ps.kind[i] == fluid || ps.kind[i] == wall ? rows++ : -1;
+    number_rows_by_id(ps, rows, system.stable_row);
     system.row_start.resize(rows + 1);
     system.rhs.resize(rows);
     system.solution.resize(rows);

@@ -45,7 +45,10 @@ public:
     void scatter(World& w, const LinearSystem& system, bool zero_negative) const;
 
 private:
-    std::vector<int> row_of_;   // particle index -> row (-1: dummy or spilled)
+    void number_rows_by_id(const ParticleStore& ps, int rows, std::vector<int>& stable_row);
+
+    std::vector<int> row_of_;      // particle index -> row (-1: dummy or spilled)
+    std::vector<int> row_of_id_;   // particle id -> its row in the numbering by id (-1: none)
     std::vector<std::vector<int>> block_col_;
     std::vector<std::vector<double>> block_value_;
     std::vector<std::vector<std::pair<int, double>>> block_entries_;   // one row's entries, per block

@@ -112,6 +112,7 @@ struct Settings {
         Preconditioner preconditioner = Preconditioner::jacobi;
         double tol = 0.01;           // ||r|| / ||b|| at which BiCGSTAB stops (the paper's 0.01)
         long max_iter = 500;
+        long amg_reuse_steps = 100;   // BoomerAMG: most solves one set-up serves (1 = a set-up every solve)
         bool fail_on_no_converge = false;   // on_no_converge = "fail" | "warn"
         bool shifting = true;         // shifting = "lind" (Lind et al. 2012) | "none"
         double shifting_a = 2.0;      // A of D = A h |u| dt (Skillen et al. 2013)

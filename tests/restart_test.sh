@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Restarts (wisp run --restart, docs/design.md "Restart"):
 #  - 2N steps in one run and N + N with a restart give the same particles bit for bit, and
-#    the same series and probes, for WCSPH and ISPH with dummy and mirror walls;
+#    the same series and probes, for WCSPH and ISPH with dummy and mirror walls, and for
+#    ISPH with BoomerAMG set up every solve;
 #  - from an earlier frame into a copy (--out), the same again, the original untouched;
 #  - every refusal is exit 2 with one line naming the file, frame or key, and writes nothing.
 source "$(dirname "$0")/shell_test_lib.sh" "$@"
@@ -23,6 +24,15 @@ for scheme in wcsph isph; do
             early_${scheme}_${walls}.h5 || fail "the source of a restart with --out was changed"
     done
 done
+
+# BoomerAMG set up every solve restarts bit for bit as well (with reuse, to the solver's
+# tolerance only: the restart sets the hierarchy up afresh; docs/design.md).
+amg=(--set method.scheme=isph --set isph.preconditioner=boomeramg --set isph.amg_reuse_steps=1 --set domain.dr0=0.01
+     --set output.every=0.05 --quiet)
+"$wisp" run "$case" "${amg[@]}" --set time.t_end=0.2 --out full_amg.h5 >/dev/null || fail "full run with BoomerAMG"
+"$wisp" run "$case" "${amg[@]}" --set time.t_end=0.1 --out half_amg.h5 >/dev/null || fail "half run with BoomerAMG"
+"$wisp" run --restart half_amg.h5 --set time.t_end=0.2 --quiet >/dev/null || fail "restart with BoomerAMG"
+same_results full_amg.h5 half_amg.h5
 
 # Settings: the file's, and only time.t_end and [output] may change without --force.
 "$wisp" run "$case" --set domain.dr0=0.01 --set output.every=0.05 --set time.t_end=0.1 --out base.h5 --quiet >/dev/null

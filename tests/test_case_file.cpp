@@ -156,6 +156,12 @@ TEST_CASE("every option combines with either scheme; options of another choice a
     // Eigen's backend has no BoomerAMG.
     CHECK(error_of({"method.scheme=isph", "viscosity.model=laminar", "isph.solver=eigen-bicgstab",
                     "isph.preconditioner=boomeramg"}).find("needs isph.solver = \"hypre-bicgstab\"") != std::string::npos);
+    // Reusing a set-up belongs to BoomerAMG, and needs a count of at least 1.
+    CHECK(error_of({"method.scheme=isph", "isph.amg_reuse_steps=5"}).find("applies to isph.preconditioner = \"boomeramg\" only") !=
+          std::string::npos);
+    CHECK(error_of({"method.scheme=isph", "isph.preconditioner=boomeramg", "isph.amg_reuse_steps=0"}).find("isph.amg_reuse_steps") !=
+          std::string::npos);
+    CHECK(error_of({"method.scheme=isph", "isph.preconditioner=boomeramg", "isph.amg_reuse_steps=1"}).empty());
     // ISPH settings belong to ISPH.
     CHECK(error_of({"isph.tol=0.01"}).find("applies to method.scheme = \"isph\" only") != std::string::npos);
     // Their off values are accepted.

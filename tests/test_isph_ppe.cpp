@@ -194,3 +194,77 @@ TEST_CASE("hypre and Eigen BiCGSTAB give the same pressure on the same PPE syste
     CHECK(norm2 > 0);
     CHECK(std::sqrt(diff2 / norm2) < 1e-6);
 }
+
+// Rows follow the cell sort; stable_row numbers them by particle id, whatever the order.
+std::vector<std::pair<std::uint32_t, int>> ids_and_stable_rows(const World& w, const LinearSystem& system) {
+    std::vector<std::pair<std::uint32_t, int>> out;
+    int row = 0;
+    for (std::size_t i = 0; i < w.ps.size(); ++i)
+        if (w.ps.kind[i] == fluid || w.ps.kind[i] == wall) out.emplace_back(w.ps.id[i], system.stable_row[row++]);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+TEST_CASE("the PPE's rows are numbered by particle id, so the numbering survives the cell sort") {
+    const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", "method.density=summation"});
+    World w(s);
+    std::vector<double> pair_F;
+    PressurePoisson ppe;
+    LinearSystem first, second;
+    test::perturb_and_prepare(w, pair_F);
+    ppe.assemble(w, pair_F, s.physics.rho0, 0.01 * s.h() * s.h(), 1e-3, nullptr, first);
+    const auto numbered = ids_and_stable_rows(w, first);
+    for (std::size_t k = 0; k < numbered.size(); ++k) REQUIRE(numbered[k].second == static_cast<int>(k));
+    std::vector<std::uint32_t> order_before(w.ps.id.begin(), w.ps.id.end());
+    test::perturb_and_prepare(w, pair_F);   // moved and sorted again: another particle order
+    CHECK(std::vector<std::uint32_t>(w.ps.id.begin(), w.ps.id.end()) != order_before);
+    ppe.assemble(w, pair_F, s.physics.rho0, 0.01 * s.h() * s.h(), 1e-3, nullptr, second);
+    CHECK(ids_and_stable_rows(w, second) == numbered);
+}
+
+// Solves systems of particles moved by `jitter` dr0 each (new sparsity and cell order each
+// time) by a solver that sets BoomerAMG up every solve and one that reuses it, and
+// checks that both converge to the same pressure. The last system has one row fewer.
+// Returns the reusing solver's set-ups.
+int compare_reuse(double jitter, int systems) {
+    const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", "method.density=summation"});
+    World w(s);
+    std::vector<double> pair_F;
+    PressurePoisson ppe;
+    const auto fresh = make_ppe_solver(PpeBackendKind::hypre_bicgstab, Preconditioner::boomeramg, 1e-10, 500, 1);
+    const auto reusing = make_ppe_solver(PpeBackendKind::hypre_bicgstab, Preconditioner::boomeramg, 1e-10, 500, 50);
+    const double dt = 1e-3;
+    int setups = 0, fresh_iterations = 0, reused_iterations = 0;
+    test::perturb_and_prepare(w, pair_F);
+    for (int n = 0; n < systems; ++n) {
+        test::perturb_and_prepare(w, pair_F, jitter);
+        for (std::size_t i = 0; i < w.ps.size(); ++i)
+            if (w.ps.kind[i] == fluid) w.ps.uz[i] = -9.81 * dt;
+        if (n == systems - 1) w.ps.kind[w.ps.index_of_id[0]] = spilled;
+        LinearSystem a;
+        ppe.assemble(w, pair_F, s.physics.rho0, 0.01 * s.h() * s.h(), dt, nullptr, a);
+        LinearSystem b = a;
+        const SolveReport ra = fresh->solve(a), rb = reusing->solve(b);
+        CHECK(ra.converged);
+        CHECK(rb.converged);
+        CHECK(ra.set_up);
+        if (n == 0 || n == systems - 1) CHECK(rb.set_up);   // the first, and a new row count
+        setups += rb.set_up;
+        fresh_iterations += ra.iterations, reused_iterations += rb.iterations;
+        double diff2 = 0, norm2 = 0;
+        for (int k = 0; k < a.rows(); ++k)
+            diff2 += (a.solution[k] - b.solution[k]) * (a.solution[k] - b.solution[k]), norm2 += a.solution[k] * a.solution[k];
+        CHECK(std::sqrt(diff2 / norm2) < 1e-7);
+    }
+    MESSAGE("moves of " << jitter << " dr0: " << systems << " systems, " << setups << " BoomerAMG set-ups with reuse, "
+                        << reused_iterations << " iterations against " << fresh_iterations << " with a set-up every solve");
+    return setups;
+}
+
+TEST_CASE("a BoomerAMG set-up reused over changing systems gives the fresh set-up's solution") {
+    // Moves of a step's size: the hierarchy is kept for several solves.
+    CHECK(compare_reuse(0.01, 10) < 10);
+    // Moves of a fifth of dr0 each time: the kept hierarchy fails its bounded try, and the
+    // set-up is redone and the solve repeated.
+    compare_reuse(0.2, 6);
+}

@@ -42,11 +42,11 @@ inline Lattice square_lattice(double dr0, int n) {
 // Jitters the fluid of `w` by up to 0.2 dr0 (seeded), then runs the production passes
 // a scheme runs before its forces: sort, neighbour list, summation density (into rho),
 // free-surface flags, dummies, kernel correction. pair_F receives (1/r) dW/dr per entry.
-inline void perturb_and_prepare(World& w, std::vector<double>& pair_F) {
+inline void perturb_and_prepare(World& w, std::vector<double>& pair_F, double jitter_dr0 = 0.2) {
     ParticleStore& ps = w.ps;
     const double dr0 = w.settings.domain.dr0;
     std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> jitter(-0.2 * dr0, 0.2 * dr0);
+    std::uniform_real_distribution<double> jitter(-jitter_dr0 * dr0, jitter_dr0 * dr0);
     for (std::size_t i = 0; i < ps.size(); ++i)
         if (ps.kind[i] == fluid) ps.x[i] += jitter(rng), ps.z[i] += jitter(rng);
     w.sort();
