@@ -1,5 +1,6 @@
 // ISPH against WCSPH (ISPH issue, item 8): the wet-bed dam break (paper case A) at several
-// resolutions. For each: WCSPH and ISPH (hypre Jacobi, hypre BoomerAMG, Eigen Jacobi) run a
+// resolutions. For each: WCSPH and ISPH (hypre Jacobi; hypre BoomerAMG set up every solve,
+// and reused as isph.amg_reuse_steps's default allows; Eigen Jacobi) run a
 // fixed number of steps from rest with output as a run does it (probes every step, one
 // frame at the end); the bench prints ms per step by phase, PPE iterations per step, and
 // ms per simulated second.
@@ -15,7 +16,9 @@
 //
 // Phases: "list" is the cell sort and neighbour list; "predict" the summation density,
 // free surface, viscous and gravity pass (WCSPH: density and forces); "asm" and "solve"
-// the PPE; "correct" the pressure gradient, move and dt (WCSPH: integration).
+// the PPE; "correct" the pressure gradient, move and dt (WCSPH: integration). "setups" is
+// the number of BoomerAMG set-ups among the steps, "setup ms" their time per step (part of
+// "solve").
 #include <omp.h>
 
 #include <cmath>
@@ -92,9 +95,8 @@ int main(int argc, char** argv) {
     const std::vector<Variant> variants = {
         {"wcsph", {}},
         {"isph hypre jacobi", {"method.scheme=isph", "isph.preconditioner=jacobi"}},
-        {"isph hypre boomeramg", {"method.scheme=isph", "isph.preconditioner=boomeramg"}},
-        {"isph boomeramg reuse 5", {"method.scheme=isph", "isph.preconditioner=boomeramg", "isph.amg_reuse_steps=5"}},
-        {"isph boomeramg reuse 20", {"method.scheme=isph", "isph.preconditioner=boomeramg", "isph.amg_reuse_steps=20"}},
+        {"isph boomeramg set-up 1", {"method.scheme=isph", "isph.preconditioner=boomeramg", "isph.amg_reuse_steps=1"}},
+        {"isph boomeramg reused", {"method.scheme=isph", "isph.preconditioner=boomeramg"}},
         {"isph eigen jacobi", {"method.scheme=isph", "isph.solver=eigen-bicgstab"}},
     };
     for (const std::string& dr0_text : resolutions) {

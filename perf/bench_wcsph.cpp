@@ -4,7 +4,7 @@
 // interactions per second in the force pass.
 //
 //   build/perf/wisp_bench [--case FILE] [--dr0 0.005,0.0025,0.00125] [--threads 1,2] [--steps N]
-//                         [--options | --isph-options]
+//                         [--options | --isph-options | --memory]
 //
 // With --options it measures instead what each case option costs: the step time with
 // each option switched on alone, as a ratio to the case as it is, at the first dr0 and
@@ -12,14 +12,22 @@
 // --isph-options the same for ISPH (every variant with method.scheme = "isph", the
 // solver at the case's settings; its mean BiCGSTAB iterations are printed beside).
 //
+// With --memory it measures instead the peak resident set per particle of each scheme at
+// each dr0 (each in a process of its own: WCSPH, ISPH with the case's solver, and ISPH with
+// BoomerAMG; --steps steps, 5 by default, with the last thread count of the list), and the
+// step time beside it.
+//
 // Particle-steps count every particle in the arrays (fluid, wall and dummy), since
 // every one of them is sorted and reordered each step; the fluid-only figure is
 // printed beside it. An interaction is a pair closer than 2h in the force pass.
 #include <omp.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -56,6 +64,57 @@ std::size_t force_interactions(const World& w) {
         }
     }
     return pairs;
+}
+
+// The resident-set figures of this process from /proc/self/status, in bytes: "VmRSS:"
+// (now) or "VmHWM:" (the peak so far).
+std::size_t status_bytes(const char* key) {
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+        if (line.rfind(key, 0) == 0) return std::stoull(line.substr(std::strlen(key))) * 1024;   // the file says kB
+    return 0;
+}
+
+std::string set_dr0(double dr0);
+
+// --memory-child SCHEME DR0 STEPS: one measurement in a process of its own, so that its
+// peak resident set is its own. Prints "all fluid baseline_bytes peak_bytes step_s".
+// SCHEME "isph-amg" is ISPH with BoomerAMG.
+int memory_child(const std::string& case_file, const std::string& scheme, double dr0, long steps, const std::string& out_path) {
+    const std::size_t baseline = status_bytes("VmRSS:");
+    std::vector<std::string> overrides = {set_dr0(dr0), "method.scheme=" + scheme.substr(0, scheme.find('-'))};
+    if (scheme == "isph-amg") overrides.push_back("isph.preconditioner=boomeramg");
+    const bench::Measurement m = bench::measure(load_case(case_file, overrides), steps, out_path);
+    std::printf("%zu %zu %zu %zu %.6g\n", m.all, m.fluid, baseline, status_bytes("VmHWM:"), m.seconds / m.steps);
+    return 0;
+}
+
+// --memory: peak resident set per particle of each scheme at each dr0, each measured in a
+// child process (this program run again with --memory-child).
+void memory_table(const std::string& case_file, const std::vector<double>& resolutions, long steps, int threads) {
+    std::printf("# peak resident set (VmHWM) of one process running %ld steps of %s, %d threads\n", steps,
+                case_file.c_str(), threads);
+    std::printf("# B/particle = peak / particles of all kinds; growth = (peak - RSS before the case was loaded) / particles\n");
+    std::printf("%-8s %-8s %9s %9s | %9s %9s | %11s %11s | %9s\n", "dr0", "scheme", "all", "fluid", "start MB", "peak MB",
+                "B/particle", "growth B/p", "step ms");
+    for (double dr0 : resolutions)
+        for (const char* scheme : {"wcsph", "isph", "isph-amg"}) {
+            std::ostringstream command;
+            command << "OMP_NUM_THREADS=" << threads << " /proc/" << getpid() << "/exe --case '" << case_file
+                    << "' --memory-child " << scheme << " " << dr0 << " " << steps;
+            FILE* child = popen(command.str().c_str(), "r");
+            std::size_t all = 0, fluid = 0, start = 0, peak = 0;
+            double step_s = 0;
+            const bool read = child && std::fscanf(child, "%zu %zu %zu %zu %lf", &all, &fluid, &start, &peak, &step_s) == 5;
+            if (child) pclose(child);
+            if (!read) {
+                std::printf("%-8g %-8s (the measurement failed)\n", dr0, scheme);
+                continue;
+            }
+            std::printf("%-8g %-8s %9zu %9zu | %9.1f %9.1f | %11.0f %11.0f | %9.2f\n", dr0, scheme, all, fluid, start / 1e6,
+                        peak / 1e6, static_cast<double>(peak) / all, static_cast<double>(peak - start) / all, step_s * 1e3);
+            std::fflush(stdout);
+        }
 }
 
 std::string set_dr0(double dr0) {
@@ -119,16 +178,28 @@ int main(int argc, char** argv) {
     std::vector<double> resolutions = {0.005, 0.0025, 0.00125};
     std::vector<double> thread_counts = {1, 2};
     long steps_arg = 0;
-    bool options = false, isph_options = false;
+    bool options = false, isph_options = false, memory = false;
     for (int k = 1; k < argc; ++k) {
         const std::string a = argv[k];
+        if (a == "--memory-child" && k + 3 < argc) {
+            omp_set_num_threads(omp_get_max_threads());
+            const std::string out = (std::filesystem::temp_directory_path() / ("wisp_bench_memory_" + std::to_string(getpid()) + ".h5")).string();
+            const int rc = memory_child(case_file, argv[k + 1], std::stod(argv[k + 2]), std::atol(argv[k + 3]), out);
+            std::filesystem::remove(out);
+            std::filesystem::remove(std::filesystem::path(out).replace_extension(".xdmf"));
+            return rc;
+        }
+        if (a == "--memory") {
+            memory = true;
+            continue;
+        }
         if (a == "--options" || a == "--isph-options") {
             options = true;
             isph_options = a == "--isph-options";
             continue;
         }
         if (k + 1 >= argc) {
-            std::fprintf(stderr, "usage: wisp_bench [--case FILE] [--dr0 LIST] [--threads LIST] [--steps N] [--options | --isph-options]\n");
+            std::fprintf(stderr, "usage: wisp_bench [--case FILE] [--dr0 LIST] [--threads LIST] [--steps N] [--options | --isph-options | --memory]\n");
             return 2;
         }
         const std::string v = argv[++k];
@@ -137,14 +208,16 @@ int main(int argc, char** argv) {
         else if (a == "--threads") thread_counts = parse_list(v);
         else if (a == "--steps") steps_arg = std::atol(v.c_str());
         else {
-            std::fprintf(stderr, "usage: wisp_bench [--case FILE] [--dr0 LIST] [--threads LIST] [--steps N] [--options | --isph-options]\n");
+            std::fprintf(stderr, "usage: wisp_bench [--case FILE] [--dr0 LIST] [--threads LIST] [--steps N] [--options | --isph-options | --memory]\n");
             return 2;
         }
     }
     // 200 steps at dr0 = 0.005, fewer at finer resolution (each row about a second).
     auto steps_for = [&](double dr0) { return steps_arg ? steps_arg : std::max(20L, std::lround(200 * dr0 / 0.005)); };
     const std::string out_path = (std::filesystem::temp_directory_path() / "wisp_bench.h5").string();
-    if (options) {
+    if (memory) {
+        memory_table(case_file, resolutions, steps_arg ? steps_arg : 5, static_cast<int>(thread_counts.back()));
+    } else if (options) {
         const double dr0 = resolutions.size() == 3 ? 0.0025 : resolutions.front();
         option_costs(case_file, dr0, static_cast<int>(thread_counts.back()), 2 * steps_for(dr0), out_path, isph_options);
     } else {

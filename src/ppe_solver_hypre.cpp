@@ -44,10 +44,7 @@ HypreBicgstab::HypreBicgstab(Preconditioner preconditioner, double tol, long max
     ensure_mpi();
 }
 
-HypreBicgstab::~HypreBicgstab() {
-    destroy_solver();
-    if (matrix_) HYPRE_IJMatrixDestroy(matrix_);
-}
+HypreBicgstab::~HypreBicgstab() { destroy_solver(); }
 
 // BiCGSTAB sizes its work vectors at its first set-up, so a new row count needs new objects.
 void HypreBicgstab::create_solver(int rows) {
@@ -171,8 +168,9 @@ SolveReport HypreBicgstab::solve(LinearSystem& system) {
     }
 
     HYPRE_IJVectorDestroy(b);
-    if (matrix_) HYPRE_IJMatrixDestroy(matrix_);   // no hypre object points at the previous matrix any more
-    matrix_ = A;
+    // BoomerAMG's finest level points at the matrix until the next solve replaces it; no
+    // hypre call reads it in between, so it goes now (one matrix at a time, not two).
+    HYPRE_IJMatrixDestroy(A);
     HYPRE_ClearAllErrors();   // a non-converged solve sets hypre's error flag; it is reported instead
     return report;
 }

@@ -49,7 +49,6 @@ private:
     long max_iter_, amg_reuse_steps_;
     std::vector<int> row_sizes_, stable_row_sizes_, columns_, identity_;
     HYPRE_Solver solver_ = nullptr, amg_ = nullptr;
-    HYPRE_IJMatrix matrix_ = nullptr;   // the last solve's: BoomerAMG's finest level points at it until the next solve
     int solver_rows_ = -1;              // rows the BiCGSTAB work vectors were made for
     long solves_since_setup_ = 0;
     long iterations_since_setup_ = 0;
