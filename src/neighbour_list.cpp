@@ -7,25 +7,44 @@
 namespace wisp {
 
 namespace {
-// Appends to `out` every particle j within `radius` of particle i, in index order.
-// The compaction is branch-free (write always, advance when inside), as whether a
-// candidate is inside is close to a coin toss for the branch predictor.
-void gather_neighbours(const ParticleStore& ps, const CellGrid& grid, std::uint32_t i, double radius2,
-                       std::vector<std::uint32_t>& out) {
+// One row of candidate cells, [begin, end): writes from out[next] on every candidate
+// within sqrt(r2) of (px, pz) and returns the new next. The compaction is branch-free
+// (write always, advance when inside), as whether a candidate is inside is close to a
+// coin toss for the branch predictor. Kept out of line: inlined into the block loop, its
+// pointers were spilled to the stack and reloaded on every candidate (list build +25 %).
+[[gnu::noinline]] std::size_t scan_row(const double* x, const double* z, double px, double pz, double r2,
+                                       std::uint32_t begin, std::uint32_t end, std::uint32_t* out, std::size_t next) {
+    for (std::uint32_t j = begin; j < end; ++j) {
+        const double dx = px - x[j], dz = pz - z[j];
+        out[next] = j;
+        next += dx * dx + dz * dz < r2;
+    }
+    return next;
+}
+
+// The same, counting only (a region that is full).
+[[gnu::noinline]] std::size_t count_row(const double* x, const double* z, double px, double pz, double r2,
+                                        std::uint32_t begin, std::uint32_t end, std::size_t next) {
+    for (std::uint32_t j = begin; j < end; ++j) {
+        const double dx = px - x[j], dz = pz - z[j];
+        next += dx * dx + dz * dz < r2;
+    }
+    return next;
+}
+
+// Writes from slot[k] on every particle j within `radius` of particle i, in index order,
+// while the region (up to slot[limit]) has room for a cell row's candidates; returns the
+// new k. Once out of room it only counts, so k is still the size the region needed.
+std::size_t gather_neighbours(const ParticleStore& ps, const CellGrid& grid, std::uint32_t i, double radius2,
+                              std::uint32_t* slot, std::size_t k, std::size_t limit) {
     const double xi = ps.x[i], zi = ps.z[i];
     const double* x = ps.x.data();
     const double* z = ps.z.data();
     grid.for_each_candidate(xi, zi, [&](std::uint32_t begin, std::uint32_t end) {
-        std::size_t k = out.size();
-        out.resize(k + (end - begin) + 1);
-        std::uint32_t* slot = out.data();
-        for (std::uint32_t j = begin; j < end; ++j) {
-            const double dx = xi - x[j], dz = zi - z[j];
-            slot[k] = j;
-            k += dx * dx + dz * dz < radius2;
-        }
-        out.resize(k);
+        k = k + (end - begin) <= limit ? scan_row(x, z, xi, zi, radius2, begin, end, slot, k)
+                                       : count_row(x, z, xi, zi, radius2, begin, end, k);
     });
+    return k;
 }
 }  // namespace
 
@@ -33,35 +52,35 @@ void NeighbourList::build(const ParticleStore& ps, const CellGrid& grid, double 
     radius_ = radius;
     const double radius2 = radius * radius;
     const std::size_t n = ps.size();
-    offset_.resize(n + 1);
-    offset_[0] = 0;
-    block_nbr_.resize(grid.blocks());
-    // One sweep over the candidates: each block fills its own list (and block-local
-    // offsets); the blocks are contiguous in index, so their lists joined in block order
-    // are the CSR list, the same for any thread count.
-    for_each_block_index(grid.blocks(), [&](int b) {
-        // Work on a vector of this thread's own: the vector headers of block_nbr_ share a
-        // cache line, and writing them from two cores would bounce it on every append.
-        std::vector<std::uint32_t> local;
-        local.swap(block_nbr_[b]);
-        local.clear();
-        const std::uint32_t first = grid.block_first_particle(b), last = grid.block_first_particle(b + 1);
-        for (std::uint32_t i = first; i < last; ++i) {
-            if (ps.kind[i] == fluid || ps.kind[i] == wall) gather_neighbours(ps, grid, i, radius2, local);
-            offset_[i + 1] = static_cast<std::uint32_t>(local.size());
-        }
-        local.swap(block_nbr_[b]);   // hand back, keeping the capacity for the next build
-    });
-    std::size_t total = 0;
-    for (const auto& l : block_nbr_) total += l.size();
-    nbr_.resize(total);
-    for_each_block_index(grid.blocks(), [&](int b) {
-        std::uint32_t base = 0;
-        for (int k = 0; k < b; ++k) base += static_cast<std::uint32_t>(block_nbr_[k].size());
-        std::copy(block_nbr_[b].begin(), block_nbr_[b].end(), nbr_.begin() + base);
-        for (std::uint32_t i = grid.block_first_particle(b), e = grid.block_first_particle(b + 1); i < e; ++i)
-            offset_[i + 1] += base;
-    });
+    const int blocks = grid.blocks();
+    begin_.resize(n), end_.resize(n);
+    block_needed_.resize(blocks, 0);
+    region_.resize(blocks + 1);
+    block_fits_.resize(blocks);
+    // Each block fills a region of its own of the one list; the regions follow the blocks,
+    // which are contiguous in index, so the list is the same for any thread count. A
+    // region is what the block needed last time and a tenth more; a block that outgrows it
+    // counts what it needs, and the build is done again with regions of that size (so the
+    // first build runs twice).
+    for (bool fits = false; !fits;) {
+        region_[0] = 0;
+        for (int b = 0; b < blocks; ++b) region_[b + 1] = region_[b] + block_needed_[b] + block_needed_[b] / 10;
+        nbr_.resize(region_[blocks]);
+        std::uint32_t* slot = nbr_.data();
+        for_each_block_index(blocks, [&](int b) {
+            const std::size_t limit = region_[b + 1];
+            std::size_t k = region_[b];
+            const std::uint32_t first = grid.block_first_particle(b), last = grid.block_first_particle(b + 1);
+            for (std::uint32_t i = first; i < last; ++i) {
+                begin_[i] = static_cast<std::uint32_t>(std::min(k, limit));
+                if (ps.kind[i] == fluid || ps.kind[i] == wall) k = gather_neighbours(ps, grid, i, radius2, slot, k, limit);
+                end_[i] = static_cast<std::uint32_t>(std::min(k, limit));
+            }
+            block_fits_[b] = k <= limit;
+            block_needed_[b] = k - region_[b];
+        });
+        fits = std::all_of(block_fits_.begin(), block_fits_.begin() + blocks, [](char f) { return f != 0; });
+    }
 }
 
 }  // namespace wisp

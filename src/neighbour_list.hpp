@@ -2,8 +2,10 @@
 // Neighbour list in CSR form, built once per step from the cell-sorted particles
 // (rows of three cells as one index range). Its radius is the kernel support plus a
 // skin, so the predictor-corrector's second stage can reuse it while no pair has
-// closed the skin; neighbours of particle i are nbr[offset[i] .. offset[i+1]), in
+// closed the skin; neighbours of particle i are nbr[begin(i) .. end(i)), in
 // index order, i itself included. Dummy particles have no list: they compute nothing.
+// The list is one array in which each block of cells has a region (with a little room
+// to spare between them), so a build writes each entry once and keeps no second copy.
 #include <cstdint>
 #include <vector>
 
@@ -16,17 +18,20 @@ class NeighbourList {
 public:
     void build(const ParticleStore& ps, const CellGrid& grid, double radius);
 
-    std::uint32_t begin(std::size_t i) const { return offset_[i]; }
-    std::uint32_t end(std::size_t i) const { return offset_[i + 1]; }
+    std::uint32_t begin(std::size_t i) const { return begin_[i]; }
+    std::uint32_t end(std::size_t i) const { return end_[i]; }
     const std::uint32_t* data() const { return nbr_.data(); }
     double radius() const { return radius_; }
+    // Entries the per-pair arrays need: the list, with the gaps between the blocks' regions.
     std::size_t pair_count() const { return nbr_.size(); }
 
 private:
     double radius_ = 0.0;
-    std::vector<std::uint32_t> offset_;
-    std::vector<std::uint32_t> nbr_;
-    std::vector<std::vector<std::uint32_t>> block_nbr_;   // per block, reused between builds
+    std::vector<std::uint32_t> begin_, end_;   // per particle: its entries in nbr_
+    std::vector<std::uint32_t> nbr_;            // the blocks' regions, one after another
+    std::vector<std::size_t> region_;           // blocks + 1 region starts in nbr_
+    std::vector<std::size_t> block_needed_;     // entries each block needed at the last build
+    std::vector<char> block_fits_;              // whether each block's list fitted its region
 };
 
 }  // namespace wisp
