@@ -31,6 +31,7 @@ inline double strain_rate(const VelocityGradient& g) {
 template <bool kernel_corrected>
 void compute_extra_viscosity(World& w, const std::vector<double>& pair_F) {
     ParticleStore& ps = w.ps;
+    ps.use(ps.nu_extra);
     const Settings& s = w.settings;
     const double dr0 = s.domain.dr0;
     const double smagorinsky = s.viscosity.smagorinsky ? (s.viscosity.cs * dr0) * (s.viscosity.cs * dr0) : 0.0;

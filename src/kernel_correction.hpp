@@ -50,6 +50,7 @@ Moments moment_matrix(const World& w, std::uint32_t i, const std::vector<double>
 template <class Volume>
 void compute_kernel_correction(World& w, const std::vector<double>& pair_F, Volume&& volume) {
     ParticleStore& ps = w.ps;
+    for (auto* L : {&ps.L_xx, &ps.L_xz, &ps.L_zx, &ps.L_zz}) ps.use(*L);
     for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
         const Moments a = moment_matrix(w, i, pair_F, volume);
         const double det = a.det();

@@ -91,7 +91,7 @@ void regenerate_mirror_images(World& w) {
     }
     ps.resize(n);
     ps.rebuild_index_of_id();
-    if (no_slip) std::fill(ps.noslip_ux.begin(), ps.noslip_ux.end(), 0.0), std::fill(ps.noslip_uz.begin(), ps.noslip_uz.end(), 0.0);
+    if (no_slip) ps.noslip_ux.assign(n, 0.0), ps.noslip_uz.assign(n, 0.0);
 }
 
 void refresh_mirror_images(World& w) {

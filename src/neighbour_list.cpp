@@ -34,15 +34,17 @@ namespace {
 
 // Writes from slot[k] on every particle j within `radius` of particle i, in index order,
 // while the region (up to slot[limit]) has room for a cell row's candidates; returns the
-// new k. Once out of room it only counts, so k is still the size the region needed.
+// new k. Once out of room (full is then set) it only counts, for the rest of the block
+// too, so k is still the size the region needed.
 std::size_t gather_neighbours(const ParticleStore& ps, const CellGrid& grid, std::uint32_t i, double radius2,
-                              std::uint32_t* slot, std::size_t k, std::size_t limit) {
+                              std::uint32_t* slot, std::size_t k, std::size_t limit, bool& full, std::size_t& widest_row) {
     const double xi = ps.x[i], zi = ps.z[i];
     const double* x = ps.x.data();
     const double* z = ps.z.data();
     grid.for_each_candidate(xi, zi, [&](std::uint32_t begin, std::uint32_t end) {
-        k = k + (end - begin) <= limit ? scan_row(x, z, xi, zi, radius2, begin, end, slot, k)
-                                       : count_row(x, z, xi, zi, radius2, begin, end, k);
+        widest_row = std::max<std::size_t>(widest_row, end - begin);
+        full = full || k + (end - begin) > limit;
+        k = full ? count_row(x, z, xi, zi, radius2, begin, end, k) : scan_row(x, z, xi, zi, radius2, begin, end, slot, k);
     });
     return k;
 }
@@ -55,29 +57,35 @@ void NeighbourList::build(const ParticleStore& ps, const CellGrid& grid, double 
     const int blocks = grid.blocks();
     begin_.resize(n), end_.resize(n);
     block_needed_.resize(blocks, 0);
+    block_widest_row_.resize(blocks, 0);
     region_.resize(blocks + 1);
     block_fits_.resize(blocks);
     // Each block fills a region of its own of the one list; the regions follow the blocks,
     // which are contiguous in index, so the list is the same for any thread count. A
-    // region is what the block needed last time and a tenth more; a block that outgrows it
-    // counts what it needs, and the build is done again with regions of that size (so the
-    // first build runs twice).
+    // region is what the block needed last time, a tenth more, and its widest row of
+    // candidate cells (a row is written whole before it is compacted). A block that
+    // outgrows its region counts what it needs, and the build is done again with regions
+    // of that size, which then fit (so the first build runs twice).
     for (bool fits = false; !fits;) {
         region_[0] = 0;
-        for (int b = 0; b < blocks; ++b) region_[b + 1] = region_[b] + block_needed_[b] + block_needed_[b] / 10;
+        for (int b = 0; b < blocks; ++b)
+            region_[b + 1] = region_[b] + block_needed_[b] + block_needed_[b] / 10 + block_widest_row_[b];
         nbr_.resize(region_[blocks]);
         std::uint32_t* slot = nbr_.data();
         for_each_block_index(blocks, [&](int b) {
             const std::size_t limit = region_[b + 1];
             std::size_t k = region_[b];
+            bool full = false;
+            std::size_t widest_row = 0;
             const std::uint32_t first = grid.block_first_particle(b), last = grid.block_first_particle(b + 1);
             for (std::uint32_t i = first; i < last; ++i) {
                 begin_[i] = static_cast<std::uint32_t>(std::min(k, limit));
-                if (ps.kind[i] == fluid || ps.kind[i] == wall) k = gather_neighbours(ps, grid, i, radius2, slot, k, limit);
+                if (ps.kind[i] == fluid || ps.kind[i] == wall) k = gather_neighbours(ps, grid, i, radius2, slot, k, limit, full, widest_row);
                 end_[i] = static_cast<std::uint32_t>(std::min(k, limit));
             }
-            block_fits_[b] = k <= limit;
+            block_fits_[b] = !full;
             block_needed_[b] = k - region_[b];
+            block_widest_row_[b] = widest_row;
         });
         fits = std::all_of(block_fits_.begin(), block_fits_.begin() + blocks, [](char f) { return f != 0; });
     }

@@ -31,6 +31,7 @@ private:
     std::vector<std::uint32_t> nbr_;            // the blocks' regions, one after another
     std::vector<std::size_t> region_;           // blocks + 1 region starts in nbr_
     std::vector<std::size_t> block_needed_;     // entries each block needed at the last build
+    std::vector<std::size_t> block_widest_row_; // its most candidates in one row of cells
     std::vector<char> block_fits_;              // whether each block's list fitted its region
 };
 

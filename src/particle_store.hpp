@@ -27,7 +27,9 @@ struct ParticleStore {
     std::vector<std::uint32_t> id;      // stable identity across reorders and frames
     std::vector<std::uint32_t> anchor;  // dummy: id of the nearest wall particle; others: own id
 
-    // Scratch, valid only inside a step.
+    // Scratch, valid only inside a step. ax, az, ux_n, uz_n and p_rho2 every run uses; the
+    // others only some options use, and they hold memory only once the pass that writes
+    // them has called use() on them (a run that never needs one never allocates it).
     std::vector<double> ax, az;        // acceleration
     std::vector<double> drho;          // D rho / Dt (continuity)
     std::vector<double> x_n, z_n, ux_n, uz_n, rho_n;  // state at the start of the step
@@ -48,10 +50,14 @@ struct ParticleStore {
 
     void resize(std::size_t n) {
         for_each_state_field([n](auto& v) { v.resize(n); });
-        for (auto* v : {&ax, &az, &drho, &x_n, &z_n, &ux_n, &uz_n, &rho_n, &p_rho2, &rho_sum, &div_r, &L_xx, &L_xz, &L_zx, &L_zz, &nu_extra, &noslip_ux, &noslip_uz})
-            v->resize(n);
+        for (auto* v : {&ax, &az, &ux_n, &uz_n, &p_rho2, &drho, &rho_n, &rho_sum, &x_n, &z_n, &div_r, &L_xx, &L_xz, &L_zx, &L_zz, &noslip_ux, &noslip_uz}) v->resize(n);
+        for (auto* v : {&drho, &x_n, &z_n, &rho_n, &rho_sum, &div_r, &L_xx, &L_xz, &L_zx, &L_zz, &nu_extra, &noslip_ux, &noslip_uz})
+            if (!v->empty()) v->resize(n);   // the options' fields: kept in step once in use
         index_of_id.resize(n);
     }
+
+    // An option's scratch field, sized to the particles (a no-op once it is).
+    void use(std::vector<double>& field) { field.resize(size()); }
 
     void rebuild_index_of_id() {
         const std::size_t n = size();

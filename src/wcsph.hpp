@@ -54,6 +54,8 @@ public:
         // the grid allows: dt is then shortened so that it cannot close the skin it has.
         const double dt_bound = courant_ * kernel_.h / c_s_;
         w.sort();
+        w.ps.use(w.ps.x_n), w.ps.use(w.ps.z_n);
+        if constexpr (density_mode == DensityMode::continuity) w.ps.use(w.ps.drho), w.ps.use(w.ps.rho_n), w.ps.use(w.ps.rho_sum);
         const double u_max = w.max_fluid_norm(w.ps.ux, w.ps.uz);
         const double skin = std::min(1.05 * dt_bound * u_max + 1e-9 * kernel_.h, w.max_skin());
         dt_skin_ = u_max > 0 ? skin / (1.05 * u_max) : std::numeric_limits<double>::infinity();

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 #include "errors.hpp"
 #include "mirror_walls.hpp"
@@ -80,6 +81,8 @@ void World::refresh_images() {
 }
 
 void World::find_neighbours(double skin) {
+    // Cells reach 2h + max_skin(): a larger radius would miss pairs in its outer ring.
+    if (skin > max_skin()) throw std::logic_error("World::find_neighbours: a skin larger than max_skin()");
     const double t0 = omp_get_wtime();
     neighbours.build(ps, grid, 2.0 * settings.h() + skin);
     times.neighbours += omp_get_wtime() - t0;

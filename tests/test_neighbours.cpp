@@ -35,7 +35,7 @@ World random_box() {
 TEST_CASE("neighbour-list sums equal an all-pairs loop on 2,000 random particles (relative 1e-12)") {
     World w = random_box();
     w.sort();
-    w.find_neighbours(0.1 * w.settings.h());
+    w.find_neighbours(w.max_skin());
     const ParticleStore& ps = w.ps;
     const CubicSpline k(w.settings.h());
     std::size_t checked = 0;
@@ -65,6 +65,40 @@ TEST_CASE("neighbour-list sums equal an all-pairs loop on 2,000 random particles
     const auto walls = std::count(ps.kind.begin(), ps.kind.end(), wall);
     CHECK(checked == 2000 + static_cast<std::size_t>(walls));
     CHECK(max_rel < 1e-12);
+}
+
+TEST_CASE("the list holds exactly the particles within its radius, over rebuilds that outgrow and leave room in its regions") {
+    // Each block of cells writes into a region sized by its last build; squeezing the
+    // particles makes blocks outgrow theirs (the build then runs again), spreading them
+    // leaves room. Every build must hold, for each particle, exactly the particles
+    // within its radius, in index order.
+    World w = random_box();
+    ParticleStore& ps = w.ps;
+    const double radius = 2.0 * w.settings.h() + w.max_skin();
+    for (const double squeeze : {1.0, 0.6, 0.6, 1.0 / 0.6, 1.0}) {
+        CAPTURE(squeeze);
+        for (std::size_t i = 0; i < ps.size(); ++i)
+            if (ps.kind[i] == fluid || ps.kind[i] == dummy) ps.x[i] = 0.05 + squeeze * (ps.x[i] - 0.05);
+        w.sort();
+        w.find_neighbours(w.max_skin());
+        std::size_t wrong = 0, lists = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            if (ps.kind[i] != fluid && ps.kind[i] != wall) {
+                wrong += w.neighbours.begin(i) != w.neighbours.end(i);   // no list
+                continue;
+            }
+            std::vector<std::uint32_t> expected;
+            for (std::uint32_t j = 0; j < ps.size(); ++j) {
+                const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
+                if (dx * dx + dz * dz < radius * radius) expected.push_back(j);
+            }
+            const std::vector<std::uint32_t> listed(w.neighbours.data() + w.neighbours.begin(i), w.neighbours.data() + w.neighbours.end(i));
+            wrong += listed != expected;
+            ++lists;
+        }
+        CHECK(lists > 2000);
+        CHECK(wrong == 0);
+    }
 }
 
 TEST_CASE("the reorder keeps every state field of every particle, checked by id") {
