@@ -50,7 +50,7 @@ struct ParticleStore {
 
     void resize(std::size_t n) {
         for_each_state_field([n](auto& v) { v.resize(n); });
-        for (auto* v : {&ax, &az, &ux_n, &uz_n, &p_rho2, &drho, &rho_n, &rho_sum, &x_n, &z_n, &div_r, &L_xx, &L_xz, &L_zx, &L_zz, &noslip_ux, &noslip_uz}) v->resize(n);
+        for (auto* v : {&ax, &az, &ux_n, &uz_n, &p_rho2}) v->resize(n);
         for (auto* v : {&drho, &x_n, &z_n, &rho_n, &rho_sum, &div_r, &L_xx, &L_xz, &L_zx, &L_zz, &nu_extra, &noslip_ux, &noslip_uz})
             if (!v->empty()) v->resize(n);   // the options' fields: kept in step once in use
         index_of_id.resize(n);
