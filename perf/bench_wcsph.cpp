@@ -75,7 +75,11 @@ std::size_t status_bytes(const char* key) {
     return 0;
 }
 
-std::string set_dr0(double dr0);
+std::string set_dr0(double dr0) {
+    std::ostringstream os;
+    os << "domain.dr0=" << dr0;
+    return os.str();
+}
 
 // --memory-child SCHEME DR0 STEPS: one measurement in a process of its own, so that its
 // peak resident set is its own. Prints "all fluid baseline_bytes peak_bytes step_s".
@@ -117,11 +121,6 @@ void memory_table(const std::string& case_file, const std::vector<double>& resol
         }
 }
 
-std::string set_dr0(double dr0) {
-    std::ostringstream os;
-    os << "domain.dr0=" << dr0;
-    return os.str();
-}
 
 // The cost of each option alone, as a ratio to the case as it is (measured first and last).
 void option_costs(const std::string& case_file, double dr0, int threads, long steps, const std::string& out_path, bool isph) {
@@ -171,6 +170,11 @@ void option_costs(const std::string& case_file, double dr0, int threads, long st
     }
 }
 
+int usage() {
+    std::fprintf(stderr, "usage: wisp_bench [--case FILE] [--dr0 LIST] [--threads LIST] [--steps N] [--options | --isph-options | --memory]\n");
+    return 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -182,7 +186,6 @@ int main(int argc, char** argv) {
     for (int k = 1; k < argc; ++k) {
         const std::string a = argv[k];
         if (a == "--memory-child" && k + 3 < argc) {
-            omp_set_num_threads(omp_get_max_threads());
             const std::string out = (std::filesystem::temp_directory_path() / ("wisp_bench_memory_" + std::to_string(getpid()) + ".h5")).string();
             const int rc = memory_child(case_file, argv[k + 1], std::stod(argv[k + 2]), std::atol(argv[k + 3]), out);
             std::filesystem::remove(out);
@@ -199,8 +202,7 @@ int main(int argc, char** argv) {
             continue;
         }
         if (k + 1 >= argc) {
-            std::fprintf(stderr, "usage: wisp_bench [--case FILE] [--dr0 LIST] [--threads LIST] [--steps N] [--options | --isph-options | --memory]\n");
-            return 2;
+            return usage();
         }
         const std::string v = argv[++k];
         if (a == "--case") case_file = v;
@@ -208,8 +210,7 @@ int main(int argc, char** argv) {
         else if (a == "--threads") thread_counts = parse_list(v);
         else if (a == "--steps") steps_arg = std::atol(v.c_str());
         else {
-            std::fprintf(stderr, "usage: wisp_bench [--case FILE] [--dr0 LIST] [--threads LIST] [--steps N] [--options | --isph-options | --memory]\n");
-            return 2;
+            return usage();
         }
     }
     // 200 steps at dr0 = 0.005, fewer at finer resolution (each row about a second).

@@ -14,7 +14,7 @@ struct LinearSystem {
     // Per row: its number when rows are ordered by particle id. The rows above follow the
     // cell sort, which moves them every step; this numbering stays put while the set of
     // rows does, so a preconditioner set up at one step still fits the rows of the next
-    // (isph.amg_reuse_steps).
+    // (isph.amg_reuse_steps). PressurePoisson::assemble fills it; hypre reads the matrix in it.
     std::vector<int> stable_row;
     int rows() const { return static_cast<int>(rhs.size()); }
 };

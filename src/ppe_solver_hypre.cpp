@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <numeric>
 
 #include "errors.hpp"
 
@@ -87,8 +86,9 @@ bool HypreBicgstab::needs_setup() const {
 }
 
 // One BiCGSTAB solve from system.solution, with a fresh set-up first if set_up; adds its
-// iterations to report and, if it converged, writes the result into system.solution.
-bool HypreBicgstab::attempt(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, const std::vector<int>& rows, LinearSystem& system,
+// iterations to report (and sets its residual and converged) and, if it converged or
+// set up, writes the result into system.solution. Returns this try's iterations.
+int HypreBicgstab::attempt(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, const std::vector<int>& rows, LinearSystem& system,
                             long max_iter, bool set_up, SolveReport& report) {
     const int n = system.rows();
     HYPRE_IJVector x = make_vector(n, rows, system.solution);
@@ -105,25 +105,19 @@ bool HypreBicgstab::attempt(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, const std::
     HYPRE_Int iterations = 0;
     HYPRE_BiCGSTABGetNumIterations(solver_, &iterations);
     HYPRE_BiCGSTABGetFinalRelativeResidualNorm(solver_, &report.residual);
-    last_attempt_iterations_ = static_cast<int>(iterations);
-    report.iterations += last_attempt_iterations_;
+    report.iterations += static_cast<int>(iterations);
     report.converged = report.residual <= tol_;
     // The last try's result is kept whether or not it converged (the caller reports it).
     if (report.converged || set_up) HYPRE_IJVectorGetValues(x, n, rows.data(), system.solution.data());
     HYPRE_IJVectorDestroy(x);
-    return report.converged;
+    return static_cast<int>(iterations);
 }
 
 SolveReport HypreBicgstab::solve(LinearSystem& system) {
     const int n = system.rows();
     if (n == 0) return {0, 0.0, true};
-    // Rows and columns in the numbering by particle id (or as they stand, for a system
-    // without one).
-    if (system.stable_row.empty()) {
-        identity_.resize(n);
-        std::iota(identity_.begin(), identity_.end(), 0);
-    }
-    const std::vector<int>& rows = system.stable_row.empty() ? identity_ : system.stable_row;
+    // Rows and columns in the numbering by particle id (the assembly fills it).
+    const std::vector<int>& rows = system.stable_row;
     row_sizes_.resize(n), stable_row_sizes_.resize(n);
     for (int i = 0; i < n; ++i) {
         row_sizes_[i] = system.row_start[i + 1] - system.row_start[i];
@@ -153,18 +147,18 @@ SolveReport HypreBicgstab::solve(LinearSystem& system) {
     // A reused hierarchy gets a bounded try; if it fails, the set-up is redone and the
     // solve repeated from the same start, so a stale preconditioner costs time only.
     const long cap = reuse ? std::min<long>(max_iter_, 4L * iterations_after_setup_ + 10) : max_iter_;
-    if (!reuse || !attempt(parA, parb, rows, system, cap, false, report))
-        attempt(parA, parb, rows, system, max_iter_, true, report);
+    int used = reuse ? attempt(parA, parb, rows, system, cap, false, report) : 0;
+    if (!reuse || !report.converged) used = attempt(parA, parb, rows, system, max_iter_, true, report);
     // The policy's books: this solve's whole cost (a failed try included), and since the
     // set-up, the iterations with the hierarchy now in use.
     last_iterations_ = report.iterations;
     if (report.set_up) {
         solves_since_setup_ = 1;
-        iterations_after_setup_ = last_attempt_iterations_;
-        iterations_since_setup_ = last_attempt_iterations_;
+        iterations_after_setup_ = used;
+        iterations_since_setup_ = used;
     } else {
         ++solves_since_setup_;
-        iterations_since_setup_ += last_attempt_iterations_;
+        iterations_since_setup_ += used;
     }
 
     HYPRE_IJVectorDestroy(b);

@@ -25,8 +25,8 @@
 namespace wisp {
 
 // A BoomerAMG set-up costs about as much as this many BiCGSTAB iterations with it
-// (case A, tol 1e-6: 2.0 ms against 0.74 ms an iteration at dr0 = 0.005, 7.0 against 2.3
-// at 0.0025; perf/README.md).
+// (case A, tol 1e-6, wisp_bench_isph: 2.0 ms against 0.55 ms an iteration at dr0 = 0.005,
+// 7.0 against 1.9 at 0.0025; perf/README.md).
 inline constexpr double amg_setup_iterations = 3.5;
 
 class HypreBicgstab final : public PpeSolver {
@@ -41,18 +41,18 @@ private:
     void create_solver(int rows);
     void destroy_solver();
     bool needs_setup() const;   // a solver already made for this many rows
-    bool attempt(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, const std::vector<int>& rows, LinearSystem& system,
-                 long max_iter, bool set_up, SolveReport& report);
+    int attempt(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, const std::vector<int>& rows, LinearSystem& system,
+                long max_iter, bool set_up, SolveReport& report);
 
     Preconditioner preconditioner_;
     double tol_;
     long max_iter_, amg_reuse_steps_;
-    std::vector<int> row_sizes_, stable_row_sizes_, columns_, identity_;
+    std::vector<int> row_sizes_, stable_row_sizes_, columns_;
     HYPRE_Solver solver_ = nullptr, amg_ = nullptr;
     int solver_rows_ = -1;              // rows the BiCGSTAB work vectors were made for
     long solves_since_setup_ = 0;
     long iterations_since_setup_ = 0;
-    int last_iterations_ = 0, iterations_after_setup_ = 0, last_attempt_iterations_ = 0;
+    int last_iterations_ = 0, iterations_after_setup_ = 0;
 };
 
 }  // namespace wisp

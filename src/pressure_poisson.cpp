@@ -13,9 +13,9 @@ void PressurePoisson::number_rows_by_id(const ParticleStore& ps, int rows, std::
     const std::size_t n = ps.size();
     row_of_id_.assign(n, -1);   // ids run over 0 .. n-1 (particle_store.hpp)
     for (std::size_t i = 0; i < n; ++i)
-        if (row_of_[i] >= 0) row_of_id_[ps.id[i]] = 0;
+        if (row_of_[i] >= 0) row_of_id_[ps.id[i]] = 0;   // marked as a row, numbered next
     int next = 0;
-    for (int& r : row_of_id_)
+    for (int& r : row_of_id_)   // in id order, each visited once
         if (r == 0) r = next++;
     stable_row.resize(rows);
     for (std::size_t i = 0; i < n; ++i)
