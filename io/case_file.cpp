@@ -488,6 +488,10 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     if (repulsive && r.has("boundary.dummy_pressure"))
         r.fail("boundary.dummy_pressure", "repulsive walls have no dummy particles or images");
     s.boundary.hydrostatic_dummies = r.choice("boundary.dummy_pressure", false, {{"copy", false}, {"hydrostatic", true}});
+    if (s.boundary.treatment != BoundaryTreatment::dummy && r.has("boundary.wall_pressure"))
+        r.fail("boundary.wall_pressure", "applies to boundary.treatment = \"dummy\" only (mirror images carry their fluid "
+                                         "particle's pressure, repulsive walls have none)");
+    s.boundary.extrapolated_walls = r.choice("boundary.wall_pressure", false, {{"density", false}, {"extrapolated", true}});
     if (!repulsive)
         for (const char* key : {"boundary.r_b", "boundary.D"})
             if (r.has(key)) r.fail(key, "applies to boundary.treatment = \"repulsive\" only");
@@ -538,6 +542,11 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     s.isph.shifting_a = r.number_at_least("isph.shifting_a", s.isph.shifting_a, 0.0, true);
     s.isph.shifting_cap = r.number_at_least("isph.shifting_cap", s.isph.shifting_cap, 0.0, false);
     if (s.method.scheme == SchemeKind::isph) {
+        if (s.boundary.extrapolated_walls) {
+            s.boundary.extrapolated_walls = false;
+            s.notes.push_back(s.source_file + ": boundary.wall_pressure = \"extrapolated\" is a WCSPH setting; ISPH solves "
+                                              "its wall particles' pressure in the PPE");
+        }
         if (s.boundary.hydrostatic_dummies) {
             s.boundary.hydrostatic_dummies = false;
             s.notes.push_back(s.source_file + ": boundary.dummy_pressure = \"hydrostatic\" is a WCSPH setting; ISPH's wall "
@@ -681,7 +690,8 @@ std::string settings_to_toml(const Settings& s) {
     else if (s.boundary.treatment == BoundaryTreatment::none)
         os << "[boundary]\ntreatment = \"none\"\n";
     else
-        os << "[boundary]\ntreatment = \"dummy\"\nlayers = " << s.dummy_layers << "\n";
+        os << "[boundary]\ntreatment = \"dummy\"\nlayers = " << s.dummy_layers << "\nwall_pressure = \""
+           << (s.boundary.extrapolated_walls ? "extrapolated" : "density") << "\"\n";
     if (s.boundary.treatment == BoundaryTreatment::none) os << "\n";
     else if (s.boundary.treatment != BoundaryTreatment::repulsive)
         os << "dummy_pressure = \"" << (s.boundary.hydrostatic_dummies ? "hydrostatic" : "copy") << "\"\n\n";

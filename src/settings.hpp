@@ -92,6 +92,7 @@ struct Settings {
         double D = 4.0e-4;    // repulsive: strength of Eq. 25, m^2/s^2
         bool no_slip = false; // mirror: slip = "no-slip" (images reverse both velocity components) or "free"
         bool hydrostatic_dummies = false;   // dummy_pressure = "hydrostatic": p_d = p_w + rho0 g . (r_d - r_w); "copy": p_d = p_w
+        bool extrapolated_walls = false;    // wall_pressure = "extrapolated": p_w from the fluid (Adami et al. 2012); "density": Eq. 4 of its own
     } boundary;
 
     struct {

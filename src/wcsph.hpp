@@ -22,6 +22,7 @@
 #include "kernel_correction.hpp"
 #include "pair_terms.hpp"
 #include "scheme.hpp"
+#include "wall_pressure.hpp"
 
 namespace wisp {
 
@@ -40,7 +41,8 @@ public:
           surface_test_(s), nu_(s.physics.nu),
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
           wall_av_ratio_(s.viscosity.alpha > 0 ? s.viscosity.alpha_wall / s.viscosity.alpha : 0.0),
-          no_slip_images_(s.boundary.treatment == BoundaryTreatment::mirror && s.boundary.no_slip), gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max), diffusion_(s) {
+          no_slip_images_(s.boundary.treatment == BoundaryTreatment::mirror && s.boundary.no_slip),
+          extrapolated_walls_(s.boundary.extrapolated_walls), gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max), diffusion_(s) {
         if (gamma_ == std::round(gamma_) && gamma_ <= 16) gamma_whole_ = static_cast<int>(gamma_);
         inv_W_dr0_ = 1.0 / kernel_.W(s.domain.dr0);
         repulsive_D_ = s.boundary.D;
@@ -79,7 +81,8 @@ public:
                     ps.uz[i] += 0.5 * dt * ps.az[i];
                 }
                 if constexpr (density_mode == DensityMode::continuity)
-                    if (ps.kind[i] == fluid || ps.kind[i] == wall) ps.rho_n[i] = ps.rho[i], ps.rho[i] += 0.5 * dt * ps.drho[i];
+                    if (ps.kind[i] == fluid || (ps.kind[i] == wall && !extrapolated_walls_))
+                        ps.rho_n[i] = ps.rho[i], ps.rho[i] += 0.5 * dt * ps.drho[i];
             }
         });
         w.refresh_images();
@@ -100,7 +103,7 @@ public:
                     ps.z[i] = ps.z_n[i] + 0.5 * dt * (ps.uz_n[i] + ps.uz[i]);
                 }
                 if constexpr (density_mode == DensityMode::continuity)
-                    if (ps.kind[i] == fluid || ps.kind[i] == wall) ps.rho[i] = ps.rho_n[i] + dt * ps.drho[i];
+                    if (ps.kind[i] == fluid || (ps.kind[i] == wall && !extrapolated_walls_)) ps.rho[i] = ps.rho_n[i] + dt * ps.drho[i];
             }
         });
         w.end_step(dt, repulsive_walls);
@@ -112,7 +115,8 @@ public:
 
 private:
     // Density (Eq. 13 or the integrated one), free-surface flag (Eq. 24), pressure
-    // (Eq. 4, P = 0 on the surface), then dummies copy their wall particle.
+    // (Eq. 4, P = 0 on the surface), the wall particles' pressure from the fluid where
+    // extrapolated (wall_pressure.hpp), then dummies copy their wall particle.
     void update_fields(World& w) {
         const double t0 = omp_get_wtime();
         ParticleStore& ps = w.ps;
@@ -125,6 +129,7 @@ private:
         }, tensile ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
         if constexpr (repulsive_walls)   // massless walls: no density or pressure of their own
             for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) { ps.p[i] = 0.0, ps.p_rho2[i] = 0.0; });
+        if (extrapolated_walls_) extrapolate_wall_pressure(w, kernel_, tait_b_, gamma_);
         copy_to_dummies(w);
         if constexpr (kernel_corrected) compute_kernel_correction(w, pair_F_);
         if constexpr (variable_viscosity) compute_extra_viscosity<kernel_corrected>(w, pair_F_);
@@ -133,14 +138,15 @@ private:
     }
 
     // Acceleration of fluid particles (Eqs. 15, 17 or 21, gravity) and, with
-    // continuity, D rho/Dt (Eq. 14) of fluid and wall particles.
+    // continuity, D rho/Dt (Eq. 14) of fluid and wall particles (fluid alone where the
+    // walls' pressure is extrapolated: their density follows from it).
     void compute_forces(World& w) {
         const double t0 = omp_get_wtime();
         ParticleStore& ps = w.ps;
         const std::uint32_t* nbr = w.neighbours.data();
         const double h2 = kernel_.h * kernel_.h;
         const double* pair_F = pair_F_.data();
-        constexpr Kind last = density_mode == DensityMode::continuity && !repulsive_walls ? wall : fluid;
+        const Kind last = density_mode == DensityMode::continuity && !repulsive_walls && !extrapolated_walls_ ? wall : fluid;
         for_each_particle(w.grid, fluid, last, [&](std::uint32_t i) {
             const double xi = ps.x[i], zi = ps.z[i], uxi = ps.ux[i], uzi = ps.uz[i];
             const double rhoi = ps.rho[i], pr2i = ps.p_rho2[i];
@@ -287,6 +293,7 @@ private:
     double nu_, eta2_, alpha_cs_h_;
     double wall_av_ratio_;         // viscosity.alpha_wall / alpha: artificial viscosity against wall, dummy and image particles
     bool no_slip_images_;          // mirror walls with no slip: the viscous terms add ps.noslip_u* (mirror_walls.cpp)
+    bool extrapolated_walls_;      // boundary.wall_pressure = "extrapolated": walls take p from the fluid, not by continuity
     double gx_, gz_, courant_, dt_max_;
     DensityDiffusionConstants diffusion_;
     std::vector<double> grad_rho_x_, grad_rho_z_;   // antuono's renormalised density gradient

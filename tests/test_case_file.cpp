@@ -3,6 +3,7 @@
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -153,6 +154,18 @@ TEST_CASE("every option combines with either scheme; options of another choice a
     CHECK(error_of({"boundary.treatment=mirror", "boundary.slip=sticky"}).find("boundary.slip") != std::string::npos);
     CHECK(error_of({"boundary.treatment=mirror", "boundary.layers=3"}).find("no dummy layers") != std::string::npos);
     CHECK(error_of({"boundary.slip=free"}).find("applies to boundary.treatment = \"mirror\" only") != std::string::npos);
+    // The extrapolated wall pressure belongs to dummy walls; ISPH is told it solves its walls.
+    CHECK(error_of({"boundary.wall_pressure=extrapolated"}).empty());
+    CHECK(error_of({"boundary.wall_pressure=fluid"}).find("boundary.wall_pressure") != std::string::npos);
+    for (const char* walls : {"boundary.treatment=mirror", "boundary.treatment=repulsive"}) {
+        CAPTURE(walls);
+        CHECK(error_of({walls, "boundary.wall_pressure=extrapolated"}).find("applies to boundary.treatment = \"dummy\" only") !=
+              std::string::npos);
+    }
+    const Settings isph_walls = test::load("dambreak_wet.toml", {"method.scheme=isph", "boundary.wall_pressure=extrapolated"});
+    CHECK_FALSE(isph_walls.boundary.extrapolated_walls);
+    CHECK(std::any_of(isph_walls.notes.begin(), isph_walls.notes.end(),
+                      [](const std::string& n) { return n.find("wall_pressure") != std::string::npos; }));
     // Eigen's backend has no BoomerAMG.
     CHECK(error_of({"method.scheme=isph", "viscosity.model=laminar", "isph.solver=eigen-bicgstab",
                     "isph.preconditioner=boomeramg"}).find("needs isph.solver = \"hypre-bicgstab\"") != std::string::npos);

@@ -14,6 +14,7 @@
 #include "scheme.hpp"
 #include "simulation.hpp"
 #include "test_support.hpp"
+#include "wall_pressure.hpp"
 
 using namespace wisp;
 
@@ -140,6 +141,57 @@ TEST_CASE("hydrostatic dummies carry p_w + rho0 g . (r_d - r_w); ISPH is told it
     CHECK_FALSE(isph.boundary.hydrostatic_dummies);
     CHECK(std::any_of(isph.notes.begin(), isph.notes.end(),
                       [](const std::string& n) { return n.find("dummy_pressure") != std::string::npos; }));
+}
+
+// boundary.wall_pressure = "extrapolated" (Adami, Hu & Adams 2012): on a hydrostatic field
+// (p_f = rho0 g (H - z_f), rho_f = rho0) every wall particle with fluid within 2h gets
+// rho0 g (H - z_w) to round-off, whatever its kernel weights; one with none gets 0 and rho0;
+// its density is the Tait equation's inverse. Then the tank over 1 s keeps the bound of
+// the dummy walls' test, and the floor's wall particles carry the hydrostatic pressure.
+TEST_CASE("extrapolated wall pressure: exact on a hydrostatic field; the still tank keeps its profile") {
+    Simulation sim(test::load("hydrostatic.toml", {"boundary.wall_pressure=extrapolated"}));
+    World& w = sim.world();
+    const Settings& s = w.settings;
+    make_scheme(s)->prepare(w);
+    ParticleStore& ps = w.ps;
+    const double rho0 = s.physics.rho0, g = 9.81, H = 0.3, B = rho0 * s.sound_speed * s.sound_speed / s.wcsph.gamma;
+    for (std::uint32_t i = 0; i < ps.size(); ++i)
+        if (ps.kind[i] == fluid) ps.rho[i] = rho0, ps.p[i] = rho0 * g * (H - ps.z[i]);
+    extrapolate_wall_pressure(w, CubicSpline(s.h()), B, s.wcsph.gamma);
+    std::size_t wet = 0, dry = 0;
+    for (std::uint32_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != wall) continue;
+        if (ps.z[i] > H + 2.0 * s.h()) {   // no fluid within 2h
+            ++dry;
+            CHECK(ps.p[i] == 0.0);
+            CHECK(ps.rho[i] == rho0);
+            continue;
+        }
+        ++wet;
+        CHECK(ps.p[i] == doctest::Approx(rho0 * g * (H - ps.z[i])).epsilon(1e-12).scale(rho0 * g * H));
+        CHECK(ps.rho[i] == doctest::Approx(rho0 * std::pow(1.0 + ps.p[i] / B, 1.0 / s.wcsph.gamma)).epsilon(1e-14));
+    }
+    CHECK(wet > 100);
+    CHECK(dry > 10);
+
+    Simulation run(test::load("hydrostatic.toml", {"boundary.wall_pressure=extrapolated"}));
+    const double mass0 = fluid_mass(run.world().ps);
+    CHECK(run.run(nullptr, false).t == 1.0);
+    const ParticleStore& after = run.world().ps;
+    const test::Profile p = test::hydrostatic_profile(after, run.world().settings);
+    double floor_sq = 0.0;
+    std::size_t floor_count = 0;
+    for (std::uint32_t i = 0; i < after.size(); ++i)
+        if (after.kind[i] == wall && after.z[i] < 0.0 && after.x[i] > 0.05 && after.x[i] < 0.35)   // the floor's line
+            floor_sq += std::pow((after.p[i] - rho0 * g * (H - after.z[i])) / (rho0 * g * H), 2), ++floor_count;
+    const double floor_rms = std::sqrt(floor_sq / floor_count);
+    MESSAGE("extrapolated walls: fluid RMS pressure error / (rho0 g H) = " << p.rms << ", floor wall particles' " << floor_rms
+                                                                           << " over " << floor_count);
+    CHECK(p.rms < 0.05);
+    CHECK(floor_count > 20);
+    CHECK(floor_rms < 0.05);
+    CHECK(p.outside == 0);
+    CHECK(std::fabs(fluid_mass(after) - mass0) <= 1e-12 * mass0);
 }
 
 // Still water started from P = 0 (not from the hydrostatic answer), after 2 s. ISPH: the

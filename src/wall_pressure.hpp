@@ -1,0 +1,45 @@
+#pragma once
+// Wall pressure extrapolated from the fluid (boundary.wall_pressure = "extrapolated",
+// WCSPH with dummy walls; Adami, Hu & Adams 2012, for walls at rest):
+//   p_w = [sum_f p_f W_wf + sum_f rho_f g . (r_w - r_f) W_wf] / sum_f W_wf
+// over the fluid neighbours f of each wall particle w, and rho_w from the inverse of the
+// equation of state (Eq. 4). A wall particle with no fluid within 2h gets p = 0, rho0.
+// On a hydrostatic field p_f = rho0 g (H - z_f) with rho_f = rho0 this gives
+// rho0 g (H - z_w) exactly, where a wall particle's own (continuity) density only
+// follows the fluid through the pairs it has, and rings with every impact.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "cell_grid.hpp"
+#include "world.hpp"
+
+namespace wisp {
+
+template <class Kernel>
+void extrapolate_wall_pressure(World& w, const Kernel& kernel, double tait_b, double gamma) {
+    ParticleStore& ps = w.ps;
+    const std::uint32_t* nbr = w.neighbours.data();
+    const double gx = w.settings.physics.gx, gz = w.settings.physics.gz;
+    const double rho0 = w.settings.physics.rho0, inv_gamma = 1.0 / gamma;
+    for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) {
+        const double xi = ps.x[i], zi = ps.z[i];
+        double sum_W = 0.0, sum_pW = 0.0;
+        for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
+            const std::uint32_t j = nbr[k];
+            if (ps.kind[j] != fluid) continue;
+            const double dx = xi - ps.x[j], dz = zi - ps.z[j];
+            const double W = kernel.W(std::sqrt(dx * dx + dz * dz));
+            sum_W += W;
+            sum_pW += (ps.p[j] + ps.rho[j] * (gx * dx + gz * dz)) * W;
+        }
+        const double p = sum_W > 0.0 ? sum_pW / sum_W : 0.0;
+        // Tait inverted; a tension beyond -B (never met in a sound run) is held at the
+        // smallest density the equation can give rather than made a NaN.
+        const double rho = rho0 * std::pow(std::max(1.0 + p / tait_b, 1e-12), inv_gamma);
+        ps.p[i] = p, ps.rho[i] = rho;
+        ps.p_rho2[i] = p / (rho * rho);
+    });
+}
+
+}  // namespace wisp
