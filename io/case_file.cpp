@@ -205,8 +205,8 @@ ProbeKind parse_probe(KeyReader& r, const toml::table& t, std::size_t index, Pro
     const std::string where = "probes[" + std::to_string(index) + "]";
     for (const auto& [k, v] : t) {
         const std::string_view key = k.str();
-        if (key != "name" && key != "kind" && key != "position")
-            r.fail(where + "." + std::string(key), "unknown key (a probe has name, kind, position)");
+        if (key != "name" && key != "kind" && key != "position" && key != "min_fill")
+            r.fail(where + "." + std::string(key), "unknown key (a probe has name, kind, position, min_fill)");
     }
     const auto name = t["name"].value<std::string>();
     if (!name || name->empty()) r.fail(where + ".name", "expected a non-empty string");
@@ -219,7 +219,16 @@ ProbeKind parse_probe(KeyReader& r, const toml::table& t, std::size_t index, Pro
             r.fail(where + ".position", *kind == "pressure" ? "expected [x, z] in m" : "expected [x] in m");
         return *(*pos)[i].value<double>();
     };
-    if (*kind == "pressure") { p.x = coord(0); p.z = coord(1); return ProbeKind::pressure; }
+    if (t.contains("min_fill") && *kind != "pressure") r.fail(where + ".min_fill", "applies to pressure probes only");
+    if (*kind == "pressure") {
+        p.x = coord(0), p.z = coord(1);
+        if (t.contains("min_fill")) {
+            const auto fill = t["min_fill"].value<double>();
+            if (!fill || !(*fill >= 0.0 && *fill <= 1.0)) r.fail(where + ".min_fill", "expected a number in [0, 1]");
+            p.min_fill = *fill;
+        }
+        return ProbeKind::pressure;
+    }
     if (*kind == "height") { p.x = coord(0); return ProbeKind::height; }
     if (*kind == "front") {
         if (pos) r.fail(where + ".position", "a front probe takes no position");
@@ -488,10 +497,20 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     if (repulsive && r.has("boundary.dummy_pressure"))
         r.fail("boundary.dummy_pressure", "repulsive walls have no dummy particles or images");
     s.boundary.hydrostatic_dummies = r.choice("boundary.dummy_pressure", false, {{"copy", false}, {"hydrostatic", true}});
-    if (s.boundary.treatment != BoundaryTreatment::dummy && r.has("boundary.wall_pressure"))
-        r.fail("boundary.wall_pressure", "applies to boundary.treatment = \"dummy\" only (mirror images carry their fluid "
-                                         "particle's pressure, repulsive walls have none)");
-    s.boundary.extrapolated_walls = r.choice("boundary.wall_pressure", false, {{"density", false}, {"extrapolated", true}});
+    // Extrapolated is WCSPH's default with dummy walls (README, "Defaults"); the paper's case
+    // files ask for "density". Another wall treatment has no wall particles with a pressure
+    // of their own: "extrapolated" is refused there, "density" (a paper file run with
+    // --set boundary.treatment=...) is said to have no effect.
+    const bool dummy_walls = s.boundary.treatment == BoundaryTreatment::dummy;
+    s.boundary.extrapolated_walls = r.choice("boundary.wall_pressure", dummy_walls && s.method.scheme == SchemeKind::wcsph,
+                                             {{"density", false}, {"extrapolated", true}});
+    if (!dummy_walls && r.has("boundary.wall_pressure")) {
+        if (s.boundary.extrapolated_walls)
+            r.fail("boundary.wall_pressure", "applies to boundary.treatment = \"dummy\" only (mirror images carry their "
+                                             "fluid particle's pressure, repulsive walls have none)");
+        s.notes.push_back(s.source_file + ": boundary.wall_pressure is a setting of dummy walls; with another "
+                                          "boundary.treatment it has no effect");
+    }
     if (!repulsive)
         for (const char* key : {"boundary.r_b", "boundary.D"})
             if (r.has(key)) r.fail(key, "applies to boundary.treatment = \"repulsive\" only");
@@ -721,7 +740,8 @@ std::string settings_to_toml(const Settings& s) {
     os << "]\n";
     for (const ProbeSpec& p : s.probes) {
         os << "\n[[probes]]\nname = " << str(p.name) << "\n";
-        if (p.kind == ProbeKind::pressure) os << "kind = \"pressure\"\nposition = [" << num(p.x) << ", " << num(p.z) << "]\n";
+        if (p.kind == ProbeKind::pressure)
+            os << "kind = \"pressure\"\nposition = [" << num(p.x) << ", " << num(p.z) << "]\nmin_fill = " << num(p.min_fill) << "\n";
         if (p.kind == ProbeKind::height) os << "kind = \"height\"\nposition = [" << num(p.x) << "]\n";
         if (p.kind == ProbeKind::front) os << "kind = \"front\"\n";
     }

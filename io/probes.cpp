@@ -9,8 +9,24 @@
 namespace wisp {
 
 namespace {
+// sum W(r - r_s) dr0^2 over the lattice sites r_s = ((i + 1/2) dr0, (k + 1/2) dr0) that fluid
+// can take: inside the tank's walls (above the floor, between the side walls), anywhere in
+// an open domain.
 template <class Kernel>
-double shepard_pressure(const World& w, const Kernel& kernel, double x, double z) {
+double reachable_fill(const Settings& s, const Kernel& kernel, double x, double z) {
+    const double dr0 = s.domain.dr0, reach = kernel.support();
+    double sum = 0.0;
+    for (long i = static_cast<long>(std::floor((x - reach) / dr0)); (i + 0.5) * dr0 <= x + reach; ++i)
+        for (long k = static_cast<long>(std::floor((z - reach) / dr0)); (k + 0.5) * dr0 <= z + reach; ++k) {
+            const double xs = (i + 0.5) * dr0, zs = (k + 0.5) * dr0;
+            if (s.has_walls() && (xs < 0.0 || xs > s.domain.tank_length || zs < 0.0)) continue;
+            sum += kernel.W(std::hypot(x - xs, z - zs));
+        }
+    return sum * dr0 * dr0;
+}
+
+template <class Kernel>
+double shepard_pressure(const World& w, const Kernel& kernel, double x, double z, double min_fill) {
     const ParticleStore& ps = w.ps;
     double weighted = 0.0, weights = 0.0;
     w.grid.for_each_candidate(x, z, [&](std::uint32_t begin, std::uint32_t end) {
@@ -21,14 +37,15 @@ double shepard_pressure(const World& w, const Kernel& kernel, double x, double z
             weights += wv;
         }
     });
-    return weights > 0.0 ? weighted / weights : 0.0;
+    const bool filled = weights > 0.0 && weights >= min_fill * reachable_fill(w.settings, kernel, x, z);
+    return filled ? weighted / weights : 0.0;
 }
 }  // namespace
 
-double probe_pressure(const World& w, double x, double z) {
+double probe_pressure(const World& w, double x, double z, double min_fill) {
     const double h = w.settings.h();
-    if (w.settings.method.kernel == KernelKind::cubic) return shepard_pressure(w, CubicSpline(h), x, z);
-    return shepard_pressure(w, WendlandC2(h), x, z);
+    if (w.settings.method.kernel == KernelKind::cubic) return shepard_pressure(w, CubicSpline(h), x, z, min_fill);
+    return shepard_pressure(w, WendlandC2(h), x, z, min_fill);
 }
 
 double probe_front(const World& w) {
@@ -59,7 +76,7 @@ void evaluate_probes(const World& w, std::vector<double>& values) {
     for (std::size_t k = 0; k < probes.size(); ++k) {
         const ProbeSpec& p = probes[k];
         switch (p.kind) {
-            case ProbeKind::pressure: values[k] = probe_pressure(w, p.x, p.z); break;
+            case ProbeKind::pressure: values[k] = probe_pressure(w, p.x, p.z, p.min_fill); break;
             case ProbeKind::front: values[k] = probe_front(w); break;
             case ProbeKind::height: values[k] = probe_height(w, p.x); break;
         }

@@ -41,7 +41,10 @@ void create_probe_group(hid_t probes, const ProbeSpec& spec) {
     const char* kind = spec.kind == ProbeKind::pressure ? "pressure" : spec.kind == ProbeKind::front ? "front" : "height";
     h5::attr(g, "kind", std::string(kind));
     h5::attr(g, "unit", std::string(spec.kind == ProbeKind::pressure ? "Pa" : "m"));
-    if (spec.kind == ProbeKind::pressure) h5::attr(g, "position", std::to_string(spec.x) + " " + std::to_string(spec.z));
+    if (spec.kind == ProbeKind::pressure) {
+        h5::attr(g, "position", std::to_string(spec.x) + " " + std::to_string(spec.z));
+        h5::attr(g, "min_fill", spec.min_fill);
+    }
     if (spec.kind == ProbeKind::height) h5::attr(g, "position", std::to_string(spec.x));
     H5Gclose(g);
 }

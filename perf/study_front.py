@@ -5,6 +5,7 @@ against its surge-front error from Martin & Moyce (1952) Table 2 over 0.8 <= T <
 
     /usr/bin/python3 perf/study_front.py [--wisp build/wisp] [--n 24,40,60] [--threads 2]
                                          [--schemes wcsph,isph-dv,isph-di] [--keep DIR]
+                                         [--set KEY=VALUE ...]
 
 --n lists the resolutions as particles across the column (dr0 = a / n, a = 0.146 m).
 Prints one row per run: scheme, n, dr0, fluid particles, steps, wall s, mean dt, the
@@ -12,7 +13,8 @@ largest and the RMS relative front error, and each scheme's wall time against WC
 at the same n. Then, with two or more resolutions, self-convergence: each run's RMS
 relative difference from the finest run of the same scheme over the same times, with the
 observed order between successive resolutions (the experiment is slowed by its gate and
-friction, so its error alone cannot show convergence). Needs Debian's python3-h5py and
+friction, so its error alone cannot show convergence). --set gives every run a case-file
+key beyond the scheme's own (e.g. --set boundary.wall_pressure=extrapolated). Needs Debian's python3-h5py and
 python3-numpy.
 """
 import argparse
@@ -43,9 +45,9 @@ def martin_moyce():
     return T[keep], Z[keep]
 
 
-def run(wisp, n, scheme, threads, outdir):
+def run(wisp, n, scheme, threads, outdir, extra_sets):
     out = os.path.join(outdir, f"dry_{scheme}_{n}.h5")
-    sets = [f"domain.dr0={A / n!r}", "time.t_end=0.22", "output.every=0"] + SCHEMES[scheme]
+    sets = [f"domain.dr0={A / n!r}", "time.t_end=0.22", "output.every=0"] + SCHEMES[scheme] + extra_sets
     cmd, done = run_case(wisp, "dambreak_dry.toml", out, sets, threads)
     if done.returncode != 0:
         raise SystemExit(f"study_front: {' '.join(cmd)} failed:\n{done.stderr}")
@@ -82,6 +84,8 @@ def main():
     add_common_arguments(ap)
     ap.add_argument("--n", default="24,40,60", help="particles across the column, comma-separated")
     ap.add_argument("--schemes", default="wcsph,isph-dv,isph-di")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a case-file key for every run (as wisp run --set); repeat for more")
     args = ap.parse_args()
     schemes = args.schemes.split(",")
     for s in schemes:
@@ -98,7 +102,7 @@ def main():
     for n in resolutions:
         wcsph_wall = None
         for scheme in schemes:
-            r = run(args.wisp, n, scheme, args.threads, outdir)
+            r = run(args.wisp, n, scheme, args.threads, outdir, args.set)
             fronts[scheme, n] = front_at(r, T_ref)
             s = r.summary
             worst, rms = front_errors(r, T_ref, Z_ref)

@@ -32,6 +32,7 @@ struct ProbeSpec {
     std::string name;
     ProbeKind kind;
     double x = 0.0, z = 0.0;   // pressure: the point; height: x only; front: unused
+    double min_fill = 0.5;     // pressure: the least share of its reachable kernel the fluid must fill (io/probes.hpp)
 };
 
 struct Settings {

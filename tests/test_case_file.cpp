@@ -130,6 +130,10 @@ TEST_CASE("probes: bad kinds, positions and duplicates are refused") {
     CHECK(err("[[probes]]\nname = \"a\"\nkind = \"pressure\"\nposition = [0.9, 0.0]\n").find("outside the tank") != std::string::npos);
     CHECK(err("[[probes]]\nname = \"a\"\nkind = \"front\"\n[[probes]]\nname = \"a\"\nkind = \"front\"\n").find("duplicate") != std::string::npos);
     CHECK(err("[[probes]]\nname = \"a\"\nkind = \"front\"\ncolour = 1\n").find("probes[0].colour") != std::string::npos);
+    CHECK(err("[[probes]]\nname = \"a\"\nkind = \"pressure\"\nposition = [0.1, 0.0]\nmin_fill = 0.0\n").empty());
+    CHECK(err("[[probes]]\nname = \"a\"\nkind = \"pressure\"\nposition = [0.1, 0.0]\nmin_fill = 1.5\n").find("probes[0].min_fill") !=
+          std::string::npos);
+    CHECK(err("[[probes]]\nname = \"a\"\nkind = \"front\"\nmin_fill = 0.5\n").find("pressure probes only") != std::string::npos);
 }
 
 TEST_CASE("every option combines with either scheme; options of another choice are refused") {

@@ -199,8 +199,9 @@ TEST_CASE("extrapolated wall pressure: exact on a hydrostatic field; the still t
 // rho0 g H and nothing faster than 1e-2 sqrt(g H) (the issue's targets; at Courant 0.1 the
 // top row still moves at 1.5e-2 sqrt(g H), with the paper's tolerance 0.01 the RMS is 1 %).
 // WCSPH (dr0 = 0.01): the start launches the column's acoustic mode, which density
-// diffusion damps at delta h c_s k^2; fourtakas must bring the RMS error at 2 s down to a
-// quarter of the undiffused run's or less (measured: 12.2 % without, 2.7 % with).
+// diffusion damps (below). It is still ringing at 2 s: the RMS error's envelope there is
+// 23 % of rho0 g H with fourtakas and 53 % without (the issue's 2 % is not met; the 2.7 %
+// once reported was one instant's phase).
 TEST_CASE("still water from P = 0, 2 s: ISPH settles to rho0 g (H - z); WCSPH's density diffusion damps the start") {
     const double sqrt_gH = std::sqrt(9.81 * 0.3);
     const auto max_speed = [](const ParticleStore& ps) {
@@ -220,16 +221,36 @@ TEST_CASE("still water from P = 0, 2 s: ISPH settles to rho0 g (H - z); WCSPH's 
         CHECK(p.rms < 0.005);
         CHECK(u < 0.01);
     }
-    double rms[2];
+    // WCSPH: the deep particles' RMS error at its largest over a quarter second (five
+    // periods of the column's acoustic mode, 4H/c = 0.05 s), sampled every 7 ms: the mode's
+    // envelope (one instant shows its phase rather than its size). Density diffusion adds
+    // the decay rate delta h c_s k^2 to the fundamental, k = pi / (2H): 0.8 / s here. The
+    // added rate, from the envelopes over 0.25-0.5 s and 1.75-2 s, must be at least half
+    // of that (near the floor, the surface and the walls the diffusion's kernel is cut).
+    double early[2], late[2];
     const char* diffusion[2] = {"wcsph.density_diffusion=none", "wcsph.density_diffusion=fourtakas"};
+    double theory_rate = 0.0;
     for (int k = 0; k < 2; ++k) {
-        Simulation sim(test::load("hydrostatic.toml", {"domain.initial_pressure=zero", "time.t_end=2", diffusion[k]}));
-        sim.run(nullptr, false);
-        rms[k] = test::hydrostatic_profile(sim.world().ps, sim.world().settings).rms;
-        MESSAGE("WCSPH from P = 0, " << std::string(diffusion[k]) << ": RMS " << rms[k] << " of rho0 g H, largest speed "
-                                     << max_speed(sim.world().ps) / sqrt_gH << " sqrt(g H)");
+        Simulation sim(test::load("hydrostatic.toml", {"domain.initial_pressure=zero", "time.t_end=0.25", diffusion[k]}));
+        World& w = sim.world();
+        const double wave_number = 3.141592653589793 / (2.0 * 0.3);
+        theory_rate = 0.1 * w.settings.h() * w.settings.sound_speed * wave_number * wave_number;
+        early[k] = late[k] = 0.0;
+        for (double t = 0.25; t < 2.0 + 1e-9; t += 0.007) {
+            w.settings.time.t_end = t;
+            sim.run(nullptr, false);
+            const double rms = test::hydrostatic_profile(w.ps, w.settings).rms;
+            if (t < 0.5) early[k] = std::max(early[k], rms);
+            if (t >= 1.75) late[k] = std::max(late[k], rms);
+        }
+        MESSAGE("WCSPH from P = 0, " << std::string(diffusion[k]) << ": RMS at its largest over 0.25-0.5 s " << early[k]
+                                     << ", over 1.75-2 s " << late[k] << " of rho0 g H; largest speed at 2 s "
+                                     << max_speed(w.ps) / sqrt_gH << " sqrt(g H)");
     }
-    CHECK(rms[1] < 0.25 * rms[0]);
+    const double added_rate = std::log(early[1] / late[1]) / 1.5 - std::log(early[0] / late[0]) / 1.5;
+    MESSAGE("decay rate density diffusion adds: " << added_rate << " / s (delta h c_s k^2 = " << theory_rate << " / s)");
+    CHECK(late[1] < late[0]);
+    CHECK(added_rate > 0.5 * theory_rate);
 }
 
 // Mirror walls with no slip: the images' tangential velocity is reversed for the laminar

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "errors.hpp"
 #include "kernel_cubic.hpp"
@@ -101,9 +103,10 @@ TEST_CASE("a short dam break writes frames, series, probes and summary as docs/d
 
 TEST_CASE("a diverging run stops with step, time and particle, and keeps the frames written before it") {
     const std::string path = test::scratch_path("wisp_test_diverge.h5");
-    // A sound speed far too low for the column: the water falls through the floor.
+    // A sound speed far too low for the column: the water falls through the floor (by
+    // t = 0.06 s with the paper's walls; extrapolated ones fail it before a second frame).
     const Settings s = test::load("hydrostatic.toml", {"wcsph.c_s=0.3", "output.every=0.02", "method.density=summation",
-                                                       "domain.initial_pressure=zero"});
+                                                       "domain.initial_pressure=zero", "boundary.wall_pressure=density"});
     Simulation sim(s);
     int frames = 0;
     {
@@ -149,9 +152,24 @@ TEST_CASE("probes on still water at a hydrostatic start: height, front, and the 
             weighted += ps.p[j] * wv, weights += wv;
         }
         CAPTURE(x);
-        CHECK(probe_pressure(w, x, 0.0) == doctest::Approx(weighted / weights).epsilon(1e-12));
+        // On the floor the fluid fills all it can reach (half the kernel; a quarter in a
+        // corner): any min_fill reads the Shepard average.
+        for (const double min_fill : {0.0, 0.5, 0.9})
+            CHECK(probe_pressure(w, x, 0.0, min_fill) == doctest::Approx(weighted / weights).epsilon(1e-12));
         // Near the floor, about rho0 g (H - 1.1 dr0).
-        CHECK(probe_pressure(w, x, 0.0) == doctest::Approx(1000.0 * 9.81 * 0.289).epsilon(0.02));
+        CHECK(probe_pressure(w, x, 0.0, 0.5) == doctest::Approx(1000.0 * 9.81 * 0.289).epsilon(0.02));
     }
-    CHECK(probe_pressure(w, 0.2, 0.39) == 0.0);   // no fluid within 2h: 0 Pa by definition
+    CHECK(probe_pressure(w, 0.2, 0.39, 0.0) == 0.0);   // no fluid within 2h: 0 Pa by definition
+    // The fill rule, on a uniform 1 kPa (the surface rows' P = 0 aside): the reachable
+    // kernel at 0.31 m is 5.2 % filled by the water below 0.3 m, at the water line 50 %,
+    // at 0.29 m 94.8 % (sums over the lattice, h = 1.2 dr0).
+    for (std::uint32_t i = 0; i < ps.size(); ++i)
+        if (ps.kind[i] == fluid) w.ps.p[i] = 1000.0;
+    const std::vector<std::pair<double, double>> fill_at = {{0.31, 0.052}, {0.30, 0.5}, {0.29, 0.948}};
+    for (const auto& [z, fill] : fill_at) {
+        CAPTURE(z);
+        CHECK(probe_pressure(w, 0.2, z, 0.0) == doctest::Approx(1000.0).epsilon(1e-12));
+        CHECK(probe_pressure(w, 0.2, z, fill - 0.01) == doctest::Approx(1000.0).epsilon(1e-12));
+        CHECK(probe_pressure(w, 0.2, z, fill + 0.01) == 0.0);
+    }
 }
