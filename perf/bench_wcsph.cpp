@@ -148,7 +148,7 @@ void option_costs(const std::string& case_file, double dr0, int threads, long st
             {"continuity + molteni", {"method.density=continuity", "wcsph.density_diffusion=molteni"}},
             {"continuity + antuono", {"method.density=continuity", "wcsph.density_diffusion=antuono"}},
             {"continuity + fourtakas", {"method.density=continuity", "wcsph.density_diffusion=fourtakas"}},
-            {"continuity + fourtakas + extrapolated walls",
+            {"fourtakas + extrapolated walls",
              {"method.density=continuity", "wcsph.density_diffusion=fourtakas", "boundary.wall_pressure=extrapolated"}},
         };
         variants.insert(variants.begin() + 3, continuity.begin(), continuity.end());
