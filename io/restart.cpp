@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "case_file.hpp"
 #include "cell_grid.hpp"
@@ -117,8 +119,15 @@ RestartPlan plan_restart(const RestartRequest& rq) {
     const OpenFile f(rq.file);
     const std::string origin = rq.file + " (its case_toml)";
     const std::string stored = h5::string_attr(f.id(), "case_toml");
-    const Settings before = load_case_text(stored, origin);
-    plan.settings = rq.case_path.empty() ? load_case_text(stored, origin, rq.overrides) : load_case(rq.case_path, rq.overrides);
+    // A file written before boundary.wall_pressure existed ran its dummy walls by their own
+    // density, which is no longer the default: it continues as it ran.
+    std::vector<std::string> as_it_ran;
+    if (stored.find("treatment = \"dummy\"") != std::string::npos && stored.find("wall_pressure") == std::string::npos)
+        as_it_ran.push_back("boundary.wall_pressure=density");
+    const Settings before = load_case_text(stored, origin, as_it_ran);
+    std::vector<std::string> overrides = as_it_ran;
+    overrides.insert(overrides.end(), rq.overrides.begin(), rq.overrides.end());
+    plan.settings = rq.case_path.empty() ? load_case_text(stored, origin, overrides) : load_case(rq.case_path, rq.overrides);
     plan.settings.output.file = before.output.file;   // the target is the file or --out, never the case's
     plan.changes = differences(before, plan.settings);
     plan.settings.output.file = plan.target;
