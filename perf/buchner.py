@@ -6,6 +6,8 @@
 For each run and for the data (cases/reference/buchner_2002_pressure_P1_pysph.csv), in
 units of rho0 g H and T = t sqrt(g / H), H = 0.6 m:
   impact   the first T at which the probe passes 0.2 rho g H;
+  5 ms     the same for the signal's 5 ms running mean (a ringing signal's first swing
+           past 0.2 is not yet the impact; the data, digitised markers, keep their own);
   peak     the largest value before T = 4.5 (the impact), as sampled, and of its 1 ms
            running mean (a probe's sampling time; a one-step spike does not survive it);
   impulse  the integral of p over the impact, T from impact to impact + 1;
@@ -33,10 +35,15 @@ H, G, RHO0 = 0.6, 9.81, 1000.0
 DATA = os.path.join(ROOT, "cases", "reference", "buchner_2002_pressure_P1_pysph.csv")
 
 
+def first_above(T, p, level=0.2):
+    hit = np.nonzero(p > level)[0]
+    return T[hit[0]] if len(hit) else np.nan
+
+
 def measures(T, p, dt_1ms=None):
     """The table's columns for a signal p (over rho g H) against T, both ascending in T."""
-    hit = np.nonzero(p > 0.2)[0]
-    impact = T[hit[0]] if len(hit) else np.nan
+    impact = first_above(T, p)
+    impact_5ms = first_above(T, running_mean(T, p, 5 * dt_1ms)) if dt_1ms else impact
     before = T < 4.5
     peak = p[before].max() if before.any() else np.nan
     smooth = running_mean(T, p, dt_1ms) if dt_1ms else p
@@ -45,7 +52,7 @@ def measures(T, p, dt_1ms=None):
     impulse = np.trapz(p[window], T[window]) if window.sum() > 1 else np.nan
     plateau = p[(T >= 3.5) & (T <= 5.0)].mean()
     wave = p[T > 5.0].max() if (T > 5.0).any() else np.nan
-    return impact, peak, peak_1ms, impulse, plateau, wave
+    return impact, peak, peak_1ms, impulse, plateau, wave, impact_5ms
 
 
 def main():
@@ -68,13 +75,14 @@ def main():
         rows.append((os.path.basename(path), measures(T, p, one_ms)))
         signals.append((os.path.basename(path), T, p))
 
-    print("%-34s %7s %7s %9s %8s %8s %7s" % ("run", "impact", "peak", "peak 1ms", "impulse", "plateau", "wave"))
-    for name, (impact, peak, peak_1ms, impulse, plateau, wave) in rows:
-        print("%-34s %7.3f %7.3f %9.3f %8.3f %8.3f %7.3f" % (name, impact, peak, peak_1ms, impulse, plateau, wave))
+    print("%-34s %7s %7s %9s %8s %8s %7s %7s" % ("run", "impact", "peak", "peak 1ms", "impulse", "plateau", "wave", "5 ms"))
+    for name, (impact, peak, peak_1ms, impulse, plateau, wave, impact_5ms) in rows:
+        print("%-34s %7.3f %7.3f %9.3f %8.3f %8.3f %7.3f %7.3f" %
+              (name, impact, peak, peak_1ms, impulse, plateau, wave, impact_5ms))
     ref = rows[0][1]
     for name, m in rows[1:]:
-        print("%-34s impact %+.3f in T, peak (1 ms) %+.0f %%, plateau %+.0f %%" %
-              (name, m[0] - ref[0], 100 * (m[2] / ref[1] - 1), 100 * (m[4] / ref[4] - 1)))
+        print("%-34s impact %+.3f in T (%+.3f by the 5 ms mean), peak (1 ms) %+.0f %%, plateau %+.0f %%" %
+              (name, m[0] - ref[0], m[6] - ref[0], 100 * (m[2] / ref[1] - 1), 100 * (m[4] / ref[4] - 1)))
 
     if args.png:
         import matplotlib
