@@ -121,7 +121,6 @@ void memory_table(const std::string& case_file, const std::vector<double>& resol
         }
 }
 
-
 // The cost of each option alone, as a ratio to the case as it is (measured first and last).
 void option_costs(const std::string& case_file, double dr0, int threads, long steps, const std::string& out_path, bool isph) {
     omp_set_num_threads(threads);
