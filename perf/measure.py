@@ -5,6 +5,9 @@ perf/README.md, read from wisp result files:
     perf/measure.py still RESULT.h5 ...   still water 0.3 m deep (cases/hydrostatic.toml):
                                           RMS of P - rho0 g (H - z) more than 3 dr0 below the
                                           surface over rho0 g H, largest speed over sqrt(g H)
+    perf/measure.py envelope RESULT.h5 ...  the same RMS at its largest over the frames of
+                                          the last 0.25 s (the ringing's envelope; write
+                                          frames every 7 ms)
     perf/measure.py front RESULT.h5 ...   dry dam break (cases/dambreak_dry.toml): the front
                                           x / a at T = t sqrt(2 g / a) = 1, 1.5, 2, 2.5, 3
     perf/measure.py noise RESULT.h5 ...   case A (cases/dambreak_wet.toml): the floor probe's
@@ -25,7 +28,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(HERE), "io", "python"))
 sys.path.insert(0, HERE)
 from wisp_reader import Result  # noqa: E402
 
-from measures import front_at, probe_noise, still_water  # noqa: E402
+from measures import front_at, probe_noise, still_envelope, still_water  # noqa: E402
 
 
 def still(result):
@@ -44,7 +47,7 @@ def noise(result):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("what", choices=["still", "front", "noise", "front-at"])
+    ap.add_argument("what", choices=["still", "envelope", "front", "noise", "front-at"])
     ap.add_argument("results", nargs="+")
     ap.add_argument("--t", type=float, default=0.5, help="front-at: the time, s")
     args = ap.parse_args()
@@ -52,6 +55,9 @@ def main():
         r = Result(path)
         if args.what == "still":
             text = still(r)
+        elif args.what == "envelope":
+            err, frames = still_envelope(r)
+            text = "largest RMS %.4f of rho0 g H over the last 0.25 s (%d frames)" % (err, frames)
         elif args.what == "front":
             text = front(r)
         elif args.what == "noise":

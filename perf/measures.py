@@ -17,15 +17,25 @@ def dr0_of(result):
     return float(line.split("=")[1])
 
 
-def still_water(result, H=0.3):
-    """Still water H deep (cases/hydrostatic.toml), last frame: RMS of P - rho0 g (H - z) more
-    than 3 dr0 below the surface over rho0 g H, and the largest speed over sqrt(g H)."""
-    f = result.frame(-1)
+def still_water(result, H=0.3, frame=-1):
+    """Still water H deep (cases/hydrostatic.toml), at a frame (the last by default): RMS of
+    P - rho0 g (H - z) more than 3 dr0 below the surface over rho0 g H, and the largest speed
+    over sqrt(g H)."""
+    f = result.frame(frame)
     fluid = f["kind"] == FLUID
     deep = fluid & (f["z"] < H - 3 * dr0_of(result))
     err = f["p"][deep] - RHO0 * G * (H - f["z"][deep])
     speed = np.hypot(f["ux"][fluid], f["uz"][fluid]).max()
     return np.sqrt(np.mean(err ** 2)) / (RHO0 * G * H), speed / np.sqrt(G * H)
+
+
+def still_envelope(result, span=0.25, H=0.3):
+    """The largest of still_water's RMS error over the frames of the run's last `span` s: the
+    envelope of the column's ringing, which one frame samples at a random phase (write
+    frames more often than its period, 4H/c = 0.05 s here, and out of step with it)."""
+    times = np.asarray(result.times)
+    last = [k for k, t in enumerate(times) if t >= times[-1] - span - 1e-9]
+    return max(still_water(result, H, k)[0] for k in last), len(last)
 
 
 def drop_exact_axes(t_end, a0=-100.0, steps=20000):
