@@ -357,6 +357,28 @@ void read_density_diffusion(KeyReader& r, Settings& s) {
                                           "equation (Eq. 14), and density summation has none");
 }
 
+// wcsph.surface_pressure: whether WCSPH sets P = 0 on the particles its free-surface test
+// flags (Eq. 24, the paper's) or takes every particle's pressure from Tait's equation, as
+// the delta-SPH family and DualSPHysics do. Tait's needs the continuity density: a summation
+// density is low near the surface by the kernel's truncation alone, and would read as
+// tension there. The default follows (README, "Defaults"): "tait" with continuity.
+void read_surface_pressure(KeyReader& r, Settings& s) {
+    const bool continuity = s.method.density == DensityMode::continuity;
+    s.wcsph.zero_surface_pressure =
+        r.choice("wcsph.surface_pressure", continuity ? std::string("tait") : std::string("zero"),
+                 {{"zero", std::string("zero")}, {"tait", std::string("tait")}}) == "zero";
+    if (s.method.scheme == SchemeKind::isph) {
+        if (r.has("wcsph.surface_pressure") && !s.wcsph.zero_surface_pressure)
+            s.notes.push_back(s.source_file + ": wcsph.surface_pressure is WCSPH's; ISPH's free surface is the P = 0 "
+                                              "condition of its pressure equation, so \"tait\" has no effect");
+        s.wcsph.zero_surface_pressure = true;
+        return;
+    }
+    if (!continuity && !s.wcsph.zero_surface_pressure)
+        r.fail("wcsph.surface_pressure", "\"tait\" needs method.density = \"continuity\": a summation density is low "
+                                         "near the free surface by the kernel's truncation, which would read as tension");
+}
+
 void check_probe_positions(const KeyReader& r, const Settings& s) {
     if (!s.has_walls()) return;   // an open domain: a probe may be anywhere
     for (std::size_t i = 0; i < s.probes.size(); ++i) {
@@ -450,6 +472,7 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     } else {
         r.mark("physics.gravity");
     }
+    s.physics.gravity_ramp = r.number_at_least("physics.gravity_ramp", s.physics.gravity_ramp, 0.0, false);
 
     s.method.scheme = r.choice("method.scheme", SchemeKind::wcsph, {{"wcsph", SchemeKind::wcsph}, {"isph", SchemeKind::isph}});
     s.method.kernel = r.choice("method.kernel", KernelKind::cubic,
@@ -528,6 +551,7 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     s.wcsph.u_ref = r.number_at_least("wcsph.u_ref", s.wcsph.u_ref, 0.0, false);
     s.wcsph.gamma = r.number_at_least("wcsph.gamma", s.wcsph.gamma, 1.0, false);
     read_density_diffusion(r, s);
+    read_surface_pressure(r, s);
 
     if (s.method.scheme != SchemeKind::isph)
         for (const char* key : {"isph.variant", "isph.di_relaxation", "isph.negative_pressure", "isph.surface_correction",
@@ -614,6 +638,9 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     if (s.domain.hydrostatic_start && (!s.has_walls() || !s.domain.circles.empty()))
         r.fail("domain.initial_pressure", "\"hydrostatic\" needs a tank and rectangles of fluid (its depth is measured "
                                           "from the top of the rectangle above each particle)");
+    if (s.domain.hydrostatic_start && s.physics.gravity_ramp > 0)
+        r.fail("physics.gravity_ramp", "a ramp starts without gravity, so it needs domain.initial_pressure = \"zero\" "
+                                       "(the hydrostatic start already carries the full weight)");
     if (s.domain.hydrostatic_start && s.method.density == DensityMode::summation && s.method.scheme == SchemeKind::wcsph)
         r.fail("domain.initial_pressure", "\"hydrostatic\" needs method.density = \"continuity\": density summation "
                                           "recomputes the density from the positions, so a start pressure would be lost");
@@ -688,7 +715,7 @@ std::string settings_to_toml(const Settings& s) {
     os << "\ndr0 = " << num(s.domain.dr0) << "\ninitial_pressure = \"" << (s.domain.hydrostatic_start ? "hydrostatic" : "zero")
        << "\"\nmax_particles = " << num(s.domain.max_particles) << "\n\n";
     os << "[physics]\nrho0 = " << num(s.physics.rho0) << "\nnu = " << num(s.physics.nu) << "\ngravity = ["
-       << num(s.physics.gx) << ", " << num(s.physics.gz) << "]\n\n";
+       << num(s.physics.gx) << ", " << num(s.physics.gz) << "]\ngravity_ramp = " << num(s.physics.gravity_ramp) << "\n\n";
     os << "[method]\nscheme = \"" << scheme << "\"\nkernel = \"" << kernel << "\"\nh_factor = " << num(s.method.h_factor)
        << "\ndensity = \"" << density << "\"\n";
     if (s.method.surface_detection == SurfaceDetection::divergence)
@@ -718,6 +745,7 @@ std::string settings_to_toml(const Settings& s) {
        << num(s.wcsph.u_ref) << "\ngamma = " << num(s.wcsph.gamma) << "\ndensity_diffusion = \""
        << density_diffusion_name(s.wcsph.density_diffusion) << "\"\n"
        << (s.wcsph.density_diffusion != DensityDiffusionKind::none ? "delta = " + num(s.wcsph.delta) + "\n" : std::string())
+       << "surface_pressure = \"" << (s.wcsph.zero_surface_pressure ? "zero" : "tait") << "\"\n"
        << "\n";
     if (s.method.scheme == SchemeKind::isph)
         os << "[isph]\nvariant = \"" << (s.isph.variant == IsphVariant::dv ? "dv" : "di") << "\"\n"

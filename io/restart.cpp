@@ -110,6 +110,18 @@ bool free_to_change(const std::string& change) {
     return false;
 }
 
+// Keys whose default changed after files were written without them: the key, the text the
+// stored case_toml must hold for the old behaviour to apply, and the setting it ran with.
+struct LegacyDefault {
+    const char* key;
+    const char* only_if;
+    const char* ran_with;
+};
+constexpr LegacyDefault legacy_defaults[] = {
+    {"wall_pressure", "treatment = \"dummy\"", "boundary.wall_pressure=density"},   // dummy walls by their own density
+    {"surface_pressure", "[wcsph]", "wcsph.surface_pressure=zero"},                   // P = 0 on WCSPH's free surface
+};
+
 }  // namespace
 
 RestartPlan plan_restart(const RestartRequest& rq) {
@@ -119,11 +131,12 @@ RestartPlan plan_restart(const RestartRequest& rq) {
     const OpenFile f(rq.file);
     const std::string origin = rq.file + " (its case_toml)";
     const std::string stored = h5::string_attr(f.id(), "case_toml");
-    // A file written before boundary.wall_pressure existed ran its dummy walls by their own
-    // density, which is no longer the default: it continues as it ran.
+    // A file written before a key existed ran as that key's old behaviour, which may no
+    // longer be the default: it continues as it ran.
     std::vector<std::string> as_it_ran;
-    if (stored.find("treatment = \"dummy\"") != std::string::npos && stored.find("wall_pressure") == std::string::npos)
-        as_it_ran.push_back("boundary.wall_pressure=density");
+    for (const LegacyDefault& d : legacy_defaults)
+        if (stored.find(d.key) == std::string::npos && stored.find(d.only_if) != std::string::npos)
+            as_it_ran.push_back(d.ran_with);
     const Settings before = load_case_text(stored, origin, as_it_ran);
     std::vector<std::string> overrides = as_it_ran;
     overrides.insert(overrides.end(), rq.overrides.begin(), rq.overrides.end());

@@ -39,9 +39,15 @@ struct DensityDiffusionConstants {
     explicit DensityDiffusionConstants(const Settings& s)
         : coefficient(s.wcsph.delta * s.h() * s.sound_speed), rho0(s.physics.rho0), inv_gamma(1.0 / s.wcsph.gamma) {
         const double tait_b = s.physics.rho0 * s.sound_speed * s.sound_speed / s.wcsph.gamma;
-        hydro_gx = s.physics.rho0 * s.physics.gx / tait_b;
-        hydro_gz = s.physics.rho0 * s.physics.gz / tait_b;
+        full_hydro_gx_ = hydro_gx = s.physics.rho0 * s.physics.gx / tait_b;
+        full_hydro_gz_ = hydro_gz = s.physics.rho0 * s.physics.gz / tait_b;
     }
+
+    // Fourtakas' hydrostatic part follows the gravity of the moment (World::gravity_scale).
+    void set_gravity_scale(double scale) { hydro_gx = scale * full_hydro_gx_, hydro_gz = scale * full_hydro_gz_; }
+
+private:
+    double full_hydro_gx_, full_hydro_gz_;
 };
 
 // Antuono's <grad rho>_i = L_i sum_j V_j (rho_j - rho_i) grad_i W_ij over fluid neighbours,

@@ -84,10 +84,11 @@ struct FreeSurfaceTest {
 // the pressure plus the hydrostatic offset with boundary.dummy_pressure = "hydrostatic".
 inline void copy_to_dummies(World& w) {
     ParticleStore& ps = w.ps;
+    const double gravity_scale = w.gravity_scale();
     for_each_particle(w.grid, dummy, dummy, [&](std::uint32_t i) {
         const std::uint32_t a = ps.index_of_id[ps.anchor[i]];
         ps.rho[i] = ps.rho[a];
-        ps.p[i] = ps.p[a] + w.dummy_offset(i, a);
+        ps.p[i] = ps.p[a] + w.dummy_offset(i, a, gravity_scale);
         ps.p_rho2[i] = ps.p[i] / (ps.rho[i] * ps.rho[i]);
     });
 }

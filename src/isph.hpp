@@ -176,6 +176,7 @@ private:
         ParticleStore& ps = w.ps;
         const std::uint32_t* nbr = w.neighbours.data();
         const double h2 = kernel_.h * kernel_.h;
+        const double gravity_x = w.gravity_scale() * gx_, gravity_z = w.gravity_scale() * gz_;
         for_each_particle(w.grid, fluid, fluid, [&](std::uint32_t i) {
             double ax = 0.0, az = 0.0;
             const double mu_i = rho0_ * (variable_viscosity ? nu_ + ps.nu_extra[i] : nu_);
@@ -209,8 +210,8 @@ private:
                     ax += rep * dx, az += rep * dz;
                 }
             }
-            ps.ax[i] = ax + gx_;
-            ps.az[i] = az + gz_;
+            ps.ax[i] = ax + gravity_x;
+            ps.az[i] = az + gravity_z;
         });
     }
 

@@ -58,6 +58,7 @@ struct Settings {
         double rho0 = 1000.0;   // kg/m^3
         double nu = 1.0e-6;     // m^2/s
         double gx = 0.0, gz = -9.81;   // m/s^2
+        double gravity_ramp = 0.0;     // s; gravity rises from 0 over this time (0: on from the start)
     } physics;
 
     struct {
@@ -103,6 +104,7 @@ struct Settings {
         double gamma = 7.0;
         DensityDiffusionKind density_diffusion = DensityDiffusionKind::fourtakas;   // continuity only (none with summation)
         double delta = 0.1;      // the diffusion coefficient is delta h c_s
+        bool zero_surface_pressure = false;   // surface_pressure = "zero" (Eq. 24: P = 0 where flagged) or "tait" (Eq. 4 everywhere)
     } wcsph;
 
     struct {

@@ -2,7 +2,8 @@
 // Weakly compressible SPH (docs/method.md section 4): Tait equation of state (Eq. 4),
 // predictor-corrector in time (Monaghan 1989), density by summation (Eq. 13) or
 // continuity (Eq. 14), laminar (Eq. 17) or artificial (Eq. 21) viscosity, P = 0 on
-// the free surface (Eq. 24), fixed dummy-particle walls (section 9).
+// the free surface (Eq. 24) or Tait's pressure there too (wcsph.surface_pressure),
+// fixed dummy-particle walls (section 9).
 // The kernel, density mode, viscosity model, kernel gradient correction (Eq. 19),
 // the turbulent / surface viscosity (section 1, Eq. 22), the tensile correction
 // (Monaghan 2000), repulsive walls (Eq. 25) and density diffusion (continuity only;
@@ -42,7 +43,7 @@ public:
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
           wall_av_ratio_(s.viscosity.alpha > 0 ? s.viscosity.alpha_wall / s.viscosity.alpha : 0.0),
           no_slip_images_(s.boundary.treatment == BoundaryTreatment::mirror && s.boundary.no_slip),
-          extrapolated_walls_(s.boundary.extrapolated_walls), gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max), diffusion_(s) {
+          extrapolated_walls_(s.boundary.extrapolated_walls), zero_surface_pressure_(s.wcsph.zero_surface_pressure), gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max), diffusion_(s) {
         if (gamma_ == std::round(gamma_) && gamma_ <= 16) gamma_whole_ = static_cast<int>(gamma_);
         inv_W_dr0_ = 1.0 / kernel_.W(s.domain.dr0);
         repulsive_D_ = s.boundary.D;
@@ -115,7 +116,7 @@ public:
 
 private:
     // Density (Eq. 13 or the integrated one), free-surface flag (Eq. 24), pressure
-    // (Eq. 4, P = 0 on the surface), the wall particles' pressure from the fluid where
+    // (Eq. 4; P = 0 on the surface with surface_pressure = "zero"), the wall particles' pressure from the fluid where
     // extrapolated (wall_pressure.hpp), then dummies copy their wall particle.
     void update_fields(World& w) {
         const double t0 = omp_get_wtime();
@@ -124,7 +125,7 @@ private:
         summation_density(w, kernel_, pair_F_, [&](std::uint32_t i, double sum) {
             rho_sum[i] = sum;
             ps.surface[i] = surface_test_(ps, i, sum);
-            ps.p[i] = ps.surface[i] ? 0.0 : tait_pressure(ps.rho[i]);
+            ps.p[i] = zero_surface_pressure_ && ps.surface[i] ? 0.0 : tait_pressure(ps.rho[i]);
             ps.p_rho2[i] = ps.p[i] / (ps.rho[i] * ps.rho[i]);
         }, tensile ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
         if constexpr (repulsive_walls)   // massless walls: no density or pressure of their own
@@ -146,6 +147,9 @@ private:
         const std::uint32_t* nbr = w.neighbours.data();
         const double h2 = kernel_.h * kernel_.h;
         const double* pair_F = pair_F_.data();
+        const double gravity_scale = w.gravity_scale();
+        const double gravity_x = gravity_scale * gx_, gravity_z = gravity_scale * gz_;
+        if constexpr (diffusion == DensityDiffusionKind::fourtakas) diffusion_.set_gravity_scale(gravity_scale);
         const Kind last = density_mode == DensityMode::continuity && !repulsive_walls && !extrapolated_walls_ ? wall : fluid;
         for_each_particle(w.grid, fluid, last, [&](std::uint32_t i) {
             const double xi = ps.x[i], zi = ps.z[i], uxi = ps.ux[i], uzi = ps.uz[i];
@@ -232,8 +236,8 @@ private:
                 }
             }
             if (ps.kind[i] == fluid) {
-                ps.ax[i] = ax + gx_;
-                ps.az[i] = az + gz_;
+                ps.ax[i] = ax + gravity_x;
+                ps.az[i] = az + gravity_z;
             }
             if constexpr (density_mode == DensityMode::continuity) ps.drho[i] = drho;
         });
@@ -294,6 +298,7 @@ private:
     double wall_av_ratio_;         // viscosity.alpha_wall / alpha: artificial viscosity against wall, dummy and image particles
     bool no_slip_images_;          // mirror walls with no slip: the viscous terms add ps.noslip_u* (mirror_walls.cpp)
     bool extrapolated_walls_;      // boundary.wall_pressure = "extrapolated": walls take p from the fluid, not by continuity
+    bool zero_surface_pressure_;   // wcsph.surface_pressure = "zero": P = 0 where the free-surface test flags (Eq. 24)
     double gx_, gz_, courant_, dt_max_;
     DensityDiffusionConstants diffusion_;
     std::vector<double> grad_rho_x_, grad_rho_z_;   // antuono's renormalised density gradient

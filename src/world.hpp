@@ -1,6 +1,7 @@
 #pragma once
 // Everything a scheme advances: the particles, their cell grid and neighbour list,
 // the clock, and where the step's time went.
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -54,8 +55,19 @@ struct World {
     // The pressure a dummy particle (or mirror image) i carries beyond its anchor a's:
     // rho0 g . (r_i - r_a) with boundary.dummy_pressure = "hydrostatic" (Adami, Hu & Adams
     // 2012, for a wall at rest), 0 with "copy".
-    double dummy_offset(std::uint32_t i, std::uint32_t a) const {
-        return dummy_rho0_gx_ * (ps.x[i] - ps.x[a]) + dummy_rho0_gz_ * (ps.z[i] - ps.z[a]);
+    // gravity_scale: gravity_scale() of this pass, asked once by the caller.
+    double dummy_offset(std::uint32_t i, std::uint32_t a, double gravity_scale) const {
+        return gravity_scale * (dummy_rho0_gx_ * (ps.x[i] - ps.x[a]) + dummy_rho0_gz_ * (ps.z[i] - ps.z[a]));
+    }
+
+    // The share of physics.gravity the fluid feels at the current time t: with
+    // physics.gravity_ramp = T > 0 it rises as (1 - cos(pi t / T)) / 2 from 0 to 1 over
+    // T, smoothly at both ends, so that still water started from P = 0 is loaded slowly
+    // beside its acoustic period and does not ring (Adami, Hu & Adams 2012, section 6);
+    // 1 from T on and always without a ramp. A step takes the value at its start.
+    double gravity_scale() const {
+        const double ramp = settings.physics.gravity_ramp;
+        return t < ramp ? 0.5 * (1.0 - std::cos(3.141592653589793 * t / ramp)) : 1.0;
     }
 
     // The largest skin the cell grid supports; a scheme that needs more shortens dt.

@@ -71,17 +71,19 @@ EOF
 expect 0 "into ./base.h5" -- run --restart base.h5 --out ./base.h5 --set time.t_end=0.2 --set viscosity.alpha=0.2
 $py -c "import h5py; f=h5py.File('base.h5'); assert len(f['frames']) == 5 and len(f['restarts']) == 2" \
     || fail "a restart with --out naming the same file"
-# A file from before boundary.wall_pressure existed (its case_toml without the key) ran its
-# dummy walls by their own density: it continues so, not with today's default.
+# A file from before boundary.wall_pressure and wcsph.surface_pressure existed (its
+# case_toml without the keys) ran its dummy walls by their own density and set P = 0 on
+# the free surface: it continues so, not with today's defaults.
 "$wisp" run "$src/cases/hydrostatic.toml" --set time.t_end=0.05 --set output.every=0.025 \
-    --set boundary.wall_pressure=density --out legacy.h5 --quiet >/dev/null || fail "legacy run"
-$py - <<'EOF' || fail "could not strip wall_pressure from legacy.h5"
+    --set boundary.wall_pressure=density --set wcsph.surface_pressure=zero --out legacy.h5 --quiet >/dev/null || fail "legacy run"
+$py - <<'EOF' || fail "could not strip the new keys from legacy.h5"
 import h5py, numpy as np
 f = h5py.File("legacy.h5", "r+")
 text = f.attrs["case_toml"]
 text = text.decode() if isinstance(text, bytes) else text
 del f.attrs["case_toml"]
-f.attrs["case_toml"] = np.bytes_("\n".join(l for l in text.splitlines() if "wall_pressure" not in l).encode())
+kept = [l for l in text.splitlines() if "wall_pressure" not in l and "surface_pressure" not in l]
+f.attrs["case_toml"] = np.bytes_("\n".join(kept).encode())
 EOF
 expect 0 "continuing legacy.h5 from frame 2" -- run --restart legacy.h5 --set time.t_end=0.1
 $py - <<'EOF' || fail "an old file's restart changed its walls"
@@ -90,6 +92,7 @@ f = h5py.File("legacy.h5", "r")
 text = lambda v: v.decode() if isinstance(v, bytes) else v
 assert text(f["restarts/000000"].attrs["changes"]) == "time.t_end: 0.05 -> 0.1", dict(f["restarts/000000"].attrs)
 assert 'wall_pressure = "density"' in text(f.attrs["case_toml"])
+assert 'surface_pressure = "zero"' in text(f.attrs["case_toml"])
 EOF
 # wisp info and the reader see the restart.
 "$wisp" info base.h5 | grep -q "restarts:    2" || fail "wisp info does not list the restart: $("$wisp" info base.h5)"

@@ -92,6 +92,10 @@ TEST_CASE("bad input names the file, the key and what was expected") {
     has(e, "domain.initial_pressure"), has(e, "continuity");
     e = error_of({"boundary.layers=-1"});
     has(e, "boundary.layers");
+    e = error_of({"physics.gravity_ramp=-0.5"});
+    has(e, "physics.gravity_ramp"), has(e, ">= 0");
+    e = error_of({"physics.gravity_ramp=0.5", "domain.initial_pressure=hydrostatic"}, "hydrostatic.toml");
+    has(e, "physics.gravity_ramp"), has(e, "domain.initial_pressure = \"zero\"");
     e = error_of({"time.t_end"});
     has(e, "KEY=VALUE");
     CHECK(error_of({}, "no_such_case.toml").find("no such case file") != std::string::npos);
@@ -170,6 +174,18 @@ TEST_CASE("every option combines with either scheme; options of another choice a
     CHECK_FALSE(isph_walls.boundary.extrapolated_walls);
     CHECK(std::any_of(isph_walls.notes.begin(), isph_walls.notes.end(),
                       [](const std::string& n) { return n.find("wall_pressure") != std::string::npos; }));
+    // WCSPH's surface pressure: Tait's by default with the continuity density, P = 0 with
+    // summation, where Tait's is refused; ISPH is told its surface is P = 0 whatever is set.
+    CHECK_FALSE(test::load("hydrostatic.toml").wcsph.zero_surface_pressure);
+    CHECK(test::load("dambreak_wet.toml").wcsph.zero_surface_pressure);
+    CHECK(test::load("hydrostatic.toml", {"wcsph.surface_pressure=zero"}).wcsph.zero_surface_pressure);
+    CHECK(error_of({"wcsph.surface_pressure=tait"}).find("needs method.density = \"continuity\"") != std::string::npos);
+    CHECK(error_of({"wcsph.surface_pressure=state"}).find("wcsph.surface_pressure") != std::string::npos);
+    CHECK(test::load("hydrostatic.toml", {"method.scheme=isph"}).wcsph.zero_surface_pressure);
+    const Settings isph_tait = test::load("hydrostatic.toml", {"method.scheme=isph", "wcsph.surface_pressure=tait"});
+    CHECK(isph_tait.wcsph.zero_surface_pressure);
+    CHECK(std::any_of(isph_tait.notes.begin(), isph_tait.notes.end(),
+                      [](const std::string& n) { return n.find("surface_pressure") != std::string::npos; }));
     // Eigen's backend has no BoomerAMG.
     CHECK(error_of({"method.scheme=isph", "viscosity.model=laminar", "isph.solver=eigen-bicgstab",
                     "isph.preconditioner=boomeramg"}).find("needs isph.solver = \"hypre-bicgstab\"") != std::string::npos);

@@ -51,3 +51,27 @@ TEST_CASE("surface detection keys: each criterion's threshold belongs to it") {
     CHECK_THROWS_WITH_AS(test::load("hydrostatic.toml", {"method.surface_detection=curvature"}),
                          doctest::Contains("expected one of"), InputError);
 }
+
+// wcsph.surface_pressure: with "zero" the flagged particles carry P = 0 (Eq. 24); with
+// "tait" (the default with the continuity density) every fluid particle, flagged or not,
+// carries Tait's B ((rho / rho0)^gamma - 1) of its own density, here the hydrostatic start's.
+TEST_CASE("WCSPH surface pressure: zero on flagged particles, or Tait's of their own density") {
+    for (const char* choice : {"wcsph.surface_pressure=zero", "wcsph.surface_pressure=tait"}) {
+        CAPTURE(choice);
+        World w(test::load("hydrostatic.toml", {choice}));
+        const Settings& s = w.settings;
+        make_scheme(s)->prepare(w);
+        const ParticleStore& ps = w.ps;
+        const double B = s.physics.rho0 * s.sound_speed * s.sound_speed / s.wcsph.gamma;
+        std::size_t flagged = 0;
+        for (std::uint32_t i = 0; i < ps.size(); ++i) {
+            if (ps.kind[i] != fluid) continue;
+            const double tait = B * (std::pow(ps.rho[i] / s.physics.rho0, s.wcsph.gamma) - 1.0);
+            CHECK(tait > 0.0);   // the hydrostatic start: compressed everywhere
+            const double expected = s.wcsph.zero_surface_pressure && ps.surface[i] ? 0.0 : tait;
+            CHECK(ps.p[i] == doctest::Approx(expected).epsilon(1e-12));
+            flagged += ps.surface[i];
+        }
+        CHECK(flagged == 40);   // the top row, flagged either way
+    }
+}

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "scheme.hpp"
 #include "simulation.hpp"
@@ -198,10 +199,11 @@ TEST_CASE("extrapolated wall pressure: exact on a hydrostatic field; the still t
 // DI variant with a converged solve (BoomerAMG, 1e-6) at Courant 0.05, within 0.5 % RMS of
 // rho0 g H and nothing faster than 1e-2 sqrt(g H) (the issue's targets; at Courant 0.1 the
 // top row still moves at 1.5e-2 sqrt(g H), with the paper's tolerance 0.01 the RMS is 1 %).
-// WCSPH (dr0 = 0.01): the start launches the column's acoustic mode, which density
-// diffusion damps (below). It is still ringing at 2 s: the RMS error's envelope there is
-// 23 % of rho0 g H with fourtakas and 53 % without (the issue's 2 % is not met; the 2.7 %
-// once reported was one instant's phase).
+// WCSPH (dr0 = 0.01): with gravity switched on at once the start launches the column's
+// acoustic mode, which density diffusion damps (second case below), slowly: at 2 s the RMS
+// error's envelope is still 23 % of rho0 g H with fourtakas and 53 % without. With gravity
+// raised over 0.5 s (physics.gravity_ramp, ten acoustic periods) the mode is hardly
+// excited: the issue's targets, 2 % RMS and 1e-2 sqrt(g H), hold over the last 0.25 s.
 TEST_CASE("still water from P = 0, 2 s: ISPH settles to rho0 g (H - z); WCSPH's density diffusion damps the start") {
     const double sqrt_gH = std::sqrt(9.81 * 0.3);
     const auto max_speed = [](const ParticleStore& ps) {
@@ -219,6 +221,22 @@ TEST_CASE("still water from P = 0, 2 s: ISPH settles to rho0 g (H - z); WCSPH's 
         const double u = max_speed(sim.world().ps) / sqrt_gH;
         MESSAGE("ISPH (DI, converged solve) from P = 0: RMS " << p.rms << " of rho0 g H, largest speed " << u << " sqrt(g H)");
         CHECK(p.rms < 0.005);
+        CHECK(u < 0.01);
+    }
+    {
+        Simulation sim(test::load("hydrostatic.toml", {"domain.initial_pressure=zero", "physics.gravity_ramp=0.5", "time.t_end=1.75"}));
+        sim.run(nullptr, false);
+        World& w = sim.world();
+        double rms = 0.0, u = 0.0;   // at their largest over 1.75-2 s, sampled every 7 ms
+        for (double t = 1.75; t < 2.0 + 1e-9; t += 0.007) {
+            w.settings.time.t_end = t;
+            sim.run(nullptr, false);
+            rms = std::max(rms, test::hydrostatic_profile(w.ps, w.settings).rms);
+            u = std::max(u, max_speed(w.ps) / sqrt_gH);
+        }
+        MESSAGE("WCSPH (fourtakas) from P = 0 with gravity raised over 0.5 s: RMS at its largest over 1.75-2 s " << rms
+                << " of rho0 g H, largest speed " << u << " sqrt(g H)");
+        CHECK(rms < 0.02);
         CHECK(u < 0.01);
     }
     // WCSPH: the deep particles' RMS error at its largest over a quarter second (five
@@ -251,6 +269,55 @@ TEST_CASE("still water from P = 0, 2 s: ISPH settles to rho0 g (H - z); WCSPH's 
     MESSAGE("decay rate density diffusion adds: " << added_rate << " / s (delta h c_s k^2 = " << theory_rate << " / s)");
     CHECK(late[1] < late[0]);
     CHECK(added_rate > 0.5 * theory_rate);
+}
+
+// physics.gravity_ramp: the share of gravity is (1 - cos(pi t / T)) / 2 up to T, then 1;
+// it reaches every use of g. At rest from P = 0 a fluid particle away from the walls and
+// the surface feels exactly that share of g (its pressure gradient is zero), and an
+// extrapolated wall particle carries that share of its full-gravity pressure.
+TEST_CASE("gravity_ramp: gravity rises as (1 - cos(pi t / T)) / 2 and reaches the fluid and the walls") {
+    World w(test::load("hydrostatic.toml", {"domain.initial_pressure=zero", "physics.gravity_ramp=0.4"}));
+    const double pi = 3.141592653589793;
+    w.t = 0.0;
+    CHECK(w.gravity_scale() == 0.0);
+    w.t = 0.2;
+    CHECK(w.gravity_scale() == doctest::Approx(0.5).epsilon(1e-15));
+    w.t = 0.4;
+    CHECK(w.gravity_scale() == 1.0);
+    w.t = 3.0;
+    CHECK(w.gravity_scale() == 1.0);
+    CHECK(World(test::load("hydrostatic.toml")).gravity_scale() == 1.0);
+
+    const auto scheme = make_scheme(w.settings);
+    const auto wall_pressures = [&](double t) {
+        w.t = t;
+        scheme->prepare(w);
+        scheme->compute_rates(w);
+        std::vector<double> p;
+        for (std::uint32_t i = 0; i < w.ps.size(); ++i)
+            if (w.ps.kind[i] == wall) p.push_back(w.ps.p[i]);
+        return p;
+    };
+    const std::vector<double> full = wall_pressures(1.0);
+    const std::vector<double> part = wall_pressures(0.1);   // the order is unchanged: nothing moved
+    const double share = 0.5 * (1.0 - std::cos(pi * 0.1 / 0.4));
+    REQUIRE(full.size() == part.size());
+    std::size_t loaded = 0;
+    for (std::size_t k = 0; k < full.size(); ++k) {
+        CHECK(part[k] == doctest::Approx(share * full[k]).epsilon(1e-12).scale(1.0));
+        loaded += full[k] > 10.0;   // about rho0 g dr0 below the fluid
+    }
+    CHECK(loaded > 40);   // the floor's line and more
+    const ParticleStore& ps = w.ps;
+    const double reach = 2.0 * w.settings.h();
+    std::size_t inner = 0;
+    for (std::uint32_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != fluid || ps.z[i] < reach || ps.z[i] > 0.3 - reach || ps.x[i] < reach || ps.x[i] > 0.4 - reach) continue;
+        ++inner;
+        CHECK(ps.az[i] == doctest::Approx(share * -9.81).epsilon(1e-12));
+        CHECK(std::fabs(ps.ax[i]) < 1e-12);
+    }
+    CHECK(inner > 500);
 }
 
 // Mirror walls with no slip: the images' tangential velocity is reversed for the laminar
