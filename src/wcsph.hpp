@@ -125,7 +125,11 @@ private:
         summation_density(w, kernel_, pair_F_, [&](std::uint32_t i, double sum) {
             rho_sum[i] = sum;
             ps.surface[i] = surface_test_(ps, i, sum);
-            ps.p[i] = zero_surface_pressure_ && ps.surface[i] ? 0.0 : tait_pressure(ps.rho[i]);
+            // A flagged wall particle of the paper's walls keeps P = 0 either way: its density,
+            // integrated with no diffusion, would push the arriving fluid off (Buchner's end wall
+            // at 32 kPa against the fluid's 4 kPa). Extrapolated walls overwrite it below.
+            const bool zero = ps.surface[i] && (zero_surface_pressure_ || ps.kind[i] != fluid);
+            ps.p[i] = zero ? 0.0 : tait_pressure(ps.rho[i]);
             ps.p_rho2[i] = ps.p[i] / (ps.rho[i] * ps.rho[i]);
         }, tensile ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
         if constexpr (repulsive_walls)   // massless walls: no density or pressure of their own

@@ -75,3 +75,25 @@ TEST_CASE("WCSPH surface pressure: zero on flagged particles, or Tait's of their
         CHECK(flagged == 40);   // the top row, flagged either way
     }
 }
+
+TEST_CASE("WCSPH surface pressure: a flagged wall particle of the paper's walls keeps P = 0 with tait") {
+    World w(test::load("hydrostatic.toml", {"wcsph.surface_pressure=tait", "boundary.wall_pressure=density"}));
+    auto scheme = make_scheme(w.settings);
+    scheme->prepare(w);
+    ParticleStore& ps = w.ps;
+    for (std::uint32_t i = 0; i < ps.size(); ++i)   // compressed walls, dry ones too: Tait's P > 0
+        if (ps.kind[i] == wall) ps.rho[i] *= 1.01;
+    scheme->prepare(w);
+    std::size_t flagged_walls = 0, pressed_walls = 0;
+    for (std::uint32_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != wall) continue;
+        if (ps.surface[i]) {
+            CHECK(ps.p[i] == 0.0);
+            ++flagged_walls;
+        } else {
+            pressed_walls += ps.p[i] > 0.0;
+        }
+    }
+    CHECK(flagged_walls > 0);   // the dry side walls above the water
+    CHECK(pressed_walls > 0);   // the wetted ones take Tait's pressure
+}
