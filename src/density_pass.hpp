@@ -23,14 +23,14 @@ inline constexpr std::uint32_t neighbour_chunk = 32;   // neighbours per vectori
 // div r_i = -sum_j V_j r_ij . grad_i W_ij with V_j = m_j / rho0 (1.98 inside a lattice at
 // h = 1.2 dr0, 2 in the continuum), written before finish(i, ...) is called.
 template <class Kernel, class Finish>
-void summation_density(World& w, const Kernel& kernel, std::vector<double>& pair_F, Finish&& finish,
-                       std::vector<double>* pair_W = nullptr, Kind last_target = wall, std::vector<double>* div_r = nullptr) {
+void summation_density(World& w, const Kernel& kernel, PairFactors& pair_F, Finish&& finish,
+                       PairFactors* pair_W = nullptr, Kind last_target = wall, std::vector<double>* div_r = nullptr) {
     const ParticleStore& ps = w.ps;
     const std::uint32_t* nbr = w.neighbours.data();
     pair_F.resize(w.neighbours.pair_count());
-    double* F_all = pair_F.data();
+    float* F_all = pair_F.data();
     if (pair_W) pair_W->resize(w.neighbours.pair_count());
-    double* W_all = pair_W ? pair_W->data() : nullptr;
+    float* W_all = pair_W ? pair_W->data() : nullptr;
     if (div_r) div_r->resize(ps.size());
     double* div_out = div_r ? div_r->data() : nullptr;
     const double inv_rho0 = 1.0 / w.settings.physics.rho0;
@@ -48,12 +48,12 @@ void summation_density(World& w, const Kernel& kernel, std::vector<double>& pair
                 r2[c] = dx * dx + dz * dz;
                 m[c] = ps.mass[j];
             }
-            double* F_out = F_all + k0;
+            float* F_out = F_all + k0;
             for (std::uint32_t c = 0; c < count; ++c) {
                 const KernelValues k = kernel.W_and_F(std::sqrt(r2[c]));
                 term[c] = pair::density(m[c], k.W);
-                F_out[c] = k.F;
-                if (W_all) W_all[k0 + c] = k.W;   // loop-invariant tests: the compiler unswitches them
+                F_out[c] = static_cast<float>(k.F);
+                if (W_all) W_all[k0 + c] = static_cast<float>(k.W);   // loop-invariant tests: the compiler unswitches them
                 if (div_out) div_term[c] = -m[c] * k.F * r2[c];
             }
             for (std::uint32_t c = 0; c < count; ++c) sum += term[c];   // in order: the same sum on any build

@@ -29,7 +29,7 @@ inline double strain_rate(const VelocityGradient& g) {
 // Fills ps.nu_extra for every particle (0 for dummies). With kernel_corrected, ps.L_*
 // must be up to date.
 template <bool kernel_corrected>
-void compute_extra_viscosity(World& w, const std::vector<double>& pair_F) {
+void compute_extra_viscosity(World& w, const PairFactors& pair_F) {
     ParticleStore& ps = w.ps;
     ps.use(ps.nu_extra);
     const Settings& s = w.settings;

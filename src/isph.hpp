@@ -308,8 +308,9 @@ private:
     PressurePoisson ppe_;
     LinearSystem system_;
     SolveReport report_;
-    std::vector<double> pair_F_, density_source_;
-    std::vector<double> pair_W_;   // W per entry, kept only for the tensile correction and shifting
+    PairFactors pair_F_;
+    std::vector<double> density_source_;
+    PairFactors pair_W_;   // W per entry, kept only for the tensile correction and shifting
     double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction
     double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2
     double last_accel_ = 0.0;

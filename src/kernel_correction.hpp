@@ -32,7 +32,7 @@ struct Moments {
 };
 
 template <class Volume>
-Moments moment_matrix(const World& w, std::uint32_t i, const std::vector<double>& pair_F, Volume&& volume) {
+Moments moment_matrix(const World& w, std::uint32_t i, const PairFactors& pair_F, Volume&& volume) {
     const ParticleStore& ps = w.ps;
     const std::uint32_t* nbr = w.neighbours.data();
     Moments a;
@@ -48,7 +48,7 @@ Moments moment_matrix(const World& w, std::uint32_t i, const std::vector<double>
 // Fills ps.L_* for fluid and wall particles with the volumes volume(j). pair_F is
 // (1/r) dW/dr per list entry.
 template <class Volume>
-void compute_kernel_correction(World& w, const std::vector<double>& pair_F, Volume&& volume) {
+void compute_kernel_correction(World& w, const PairFactors& pair_F, Volume&& volume) {
     ParticleStore& ps = w.ps;
     for (auto* L : {&ps.L_xx, &ps.L_xz, &ps.L_zx, &ps.L_zz}) ps.use(*L);
     for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
@@ -63,7 +63,7 @@ void compute_kernel_correction(World& w, const std::vector<double>& pair_F, Volu
 }
 
 // The same with V_j = m_j / rho_j: ps.rho must hold every particle's density (dummies included).
-inline void compute_kernel_correction(World& w, const std::vector<double>& pair_F) {
+inline void compute_kernel_correction(World& w, const PairFactors& pair_F) {
     const ParticleStore& ps = w.ps;
     compute_kernel_correction(w, pair_F, [&](std::uint32_t j) { return ps.mass[j] / ps.rho[j]; });
 }

@@ -14,6 +14,12 @@
 
 namespace wisp {
 
+// Kernel values kept per neighbour-list entry ((1/r) dW/dr, and W where a pass needs it),
+// in single precision: the list's largest arrays, at half the memory. Each value is
+// computed in double and rounded once; every use widens it again, and the entries of i's
+// and j's lists for one pair round alike, so pair forces stay antisymmetric.
+using PairFactors = std::vector<float>;
+
 class NeighbourList {
 public:
     void build(const ParticleStore& ps, const CellGrid& grid, double radius);

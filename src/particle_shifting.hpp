@@ -37,7 +37,7 @@ public:
 
     // Shifts every fluid particle; pair_F and pair_W hold (1/r) dW/dr and W per entry of
     // the current list.
-    void apply(World& w, const std::vector<double>& pair_F, const std::vector<double>& pair_W, double dt) {
+    void apply(World& w, const PairFactors& pair_F, const PairFactors& pair_W, double dt) {
         ParticleStore& ps = w.ps;
         const std::size_t n = ps.size();
         shift_x_.assign(n, 0.0), shift_z_.assign(n, 0.0), new_ux_.assign(n, 0.0), new_uz_.assign(n, 0.0);

@@ -23,7 +23,7 @@ void PressurePoisson::number_rows_by_id(const ParticleStore& ps, int rows, std::
 }
 
 template <bool kernel_corrected>
-void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F, double rho0, double eta2,
+void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double rho0, double eta2,
                                double dt, const std::vector<double>* density_source, LinearSystem& system) {
     const ParticleStore& ps = w.ps;
     const std::size_t n = ps.size();
@@ -123,9 +123,9 @@ void PressurePoisson::assemble(const World& w, const std::vector<double>& pair_F
     });
 }
 
-template void PressurePoisson::assemble<false>(const World&, const std::vector<double>&, double, double, double,
+template void PressurePoisson::assemble<false>(const World&, const PairFactors&, double, double, double,
                                               const std::vector<double>*, LinearSystem&);
-template void PressurePoisson::assemble<true>(const World&, const std::vector<double>&, double, double, double,
+template void PressurePoisson::assemble<true>(const World&, const PairFactors&, double, double, double,
                                              const std::vector<double>*, LinearSystem&);
 
 void PressurePoisson::scatter(World& w, const LinearSystem& system, bool zero_negative) const {

@@ -37,7 +37,7 @@ public:
     // density_source (DI variant, per particle, or null for DV) holds e_i. With
     // kernel_corrected the divergence (Eq. 16) takes L_i grad W (ps.L_* up to date).
     template <bool kernel_corrected = false>
-    void assemble(const World& w, const std::vector<double>& pair_F, double rho0, double eta2, double dt,
+    void assemble(const World& w, const PairFactors& pair_F, double rho0, double eta2, double dt,
                   const std::vector<double>* density_source, LinearSystem& system);
 
     // Writes the solution back to the particles: rows to their particles (negative values

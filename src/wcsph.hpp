@@ -150,7 +150,7 @@ private:
         ParticleStore& ps = w.ps;
         const std::uint32_t* nbr = w.neighbours.data();
         const double h2 = kernel_.h * kernel_.h;
-        const double* pair_F = pair_F_.data();
+        const float* pair_F = pair_F_.data();
         const double gravity_scale = w.gravity_scale();
         const double gravity_x = gravity_scale * gx_, gravity_z = gravity_scale * gz_;
         if constexpr (diffusion == DensityDiffusionKind::fourtakas) diffusion_.set_gravity_scale(gravity_scale);
@@ -189,7 +189,7 @@ private:
                         av_scale[c] = ps.kind[j] == fluid ? 1.0 : wall_av_ratio_;
                     if constexpr (diffusion == DensityDiffusionKind::antuono) gjx[c] = grad_rho_x_[j], gjz[c] = grad_rho_z_[j];
                 }
-                const double* F = pair_F + k0;
+                const float* F = pair_F + k0;
                 for (std::uint32_t c = 0; c < count; ++c) {
                     const double r2 = dx[c] * dx[c] + dz[c] * dz[c];
                     double cx = dx[c], cz = dz[c];
@@ -290,8 +290,8 @@ private:
     }
 
     Kernel kernel_;
-    std::vector<double> pair_F_;   // (1/r) dW/dr per neighbour-list entry, from the last density pass
-    std::vector<double> pair_W_;   // W per entry, kept only for the tensile correction
+    PairFactors pair_F_;   // (1/r) dW/dr per neighbour-list entry, from the last density pass
+    PairFactors pair_W_;   // W per entry, kept only for the tensile correction
     int gamma_whole_ = 0;          // gamma when it is a whole number up to 16, else 0
     double dt_skin_ = 0.0;         // the dt that keeps this step inside the list's skin
     double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction

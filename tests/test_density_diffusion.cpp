@@ -25,7 +25,7 @@ namespace {
 // term alone (the continuity term is zero at rest). jitter: perturb the fluid first.
 struct Prepared {
     World world;
-    std::vector<double> pair_F;   // (1/r) dW/dr per entry of world's list
+    PairFactors pair_F;   // (1/r) dW/dr per entry of world's list
     explicit Prepared(const Settings& s) : world(s) {}
 };
 

@@ -12,7 +12,7 @@
 using namespace wisp;
 
 namespace {
-World prepared(const std::vector<std::string>& overrides, std::vector<double>& pair_F) {
+World prepared(const std::vector<std::string>& overrides, PairFactors& pair_F) {
     std::vector<std::string> o = {"viscosity.model=laminar", "corrections.kernel_gradient=true"};
     o.insert(o.end(), overrides.begin(), overrides.end());
     World w(test::load("hydrostatic.toml", o));
@@ -41,7 +41,7 @@ TEST_CASE("|S| = sqrt(2 S_ab S_ab): zero for a rigid rotation, the shear rate fo
 }
 
 TEST_CASE("Smagorinsky: nu_T = 0 for a rigid rotation, (cs dr0)^2 gamma for a shear u = (gamma z, 0)") {
-    std::vector<double> pair_F;
+    PairFactors pair_F;
     World w = prepared({"viscosity.turbulence=smagorinsky"}, pair_F);
     const double omega = 2.0, gamma = 3.0, cs = w.settings.viscosity.cs, dr0 = w.settings.domain.dr0;
     set_velocity(w, [&](double x, double z, double& ux, double& uz) { ux = -omega * (z - 0.15), uz = omega * (x - 0.2); });
@@ -63,7 +63,7 @@ TEST_CASE("Smagorinsky: nu_T = 0 for a rigid rotation, (cs dr0)^2 gamma for a sh
 }
 
 TEST_CASE("surface viscosity: nothing on a uniform flow; alpha_s dr0^2 (|u| / U_max) |div u| on a diverging one") {
-    std::vector<double> pair_F;
+    PairFactors pair_F;
     World w = prepared({"viscosity.surface=true", "viscosity.alpha_s=1.5"}, pair_F);
     ParticleStore& ps = w.ps;
     const double dr0 = w.settings.domain.dr0, alpha_s = 1.5, a = 4.0;

@@ -29,7 +29,7 @@ using namespace wisp;
 // on its edge; they are the Dirichlet rows (P = 0, where the exact solution is 0).
 struct PoissonLattice {
     World world;
-    std::vector<double> pair_F;
+    PairFactors pair_F;
     std::vector<int> row_of;   // particle -> row, as the assembly numbers them (-1: dummy)
     double dr0, Sx, Sz;
 
@@ -171,7 +171,7 @@ TEST_CASE("hypre and Eigen BiCGSTAB give the same pressure on the same PPE syste
     const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", "method.density=summation",
                                                        "domain.initial_pressure=zero", "viscosity.model=laminar"});
     World w(s);
-    std::vector<double> pair_F;
+    PairFactors pair_F;
     test::perturb_and_prepare(w, pair_F);   // irregular positions: a system with some structure
     const double dt = 1e-3;
     for (std::size_t i = 0; i < w.ps.size(); ++i)
@@ -208,7 +208,7 @@ std::vector<std::pair<std::uint32_t, int>> ids_and_stable_rows(const World& w, c
 TEST_CASE("the PPE's rows are numbered by particle id, so the numbering survives the cell sort") {
     const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", "method.density=summation"});
     World w(s);
-    std::vector<double> pair_F;
+    PairFactors pair_F;
     PressurePoisson ppe;
     LinearSystem first, second;
     test::perturb_and_prepare(w, pair_F);
@@ -229,7 +229,7 @@ TEST_CASE("the PPE's rows are numbered by particle id, so the numbering survives
 int compare_reuse(double jitter, int systems) {
     const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", "method.density=summation"});
     World w(s);
-    std::vector<double> pair_F;
+    PairFactors pair_F;
     PressurePoisson ppe;
     const auto fresh = make_ppe_solver(PpeBackendKind::hypre_bicgstab, Preconditioner::boomeramg, 1e-10, 500, 1);
     const auto reusing = make_ppe_solver(PpeBackendKind::hypre_bicgstab, Preconditioner::boomeramg, 1e-10, 500, 50);

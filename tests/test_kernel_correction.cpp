@@ -18,7 +18,7 @@ using namespace wisp;
 TEST_CASE("the corrected gradient of a linear field is exact to 1e-10, also at the free surface") {
     World w(test::load("hydrostatic.toml"));
     ParticleStore& ps = w.ps;
-    std::vector<double> pair_F;
+    PairFactors pair_F;
     test::perturb_and_prepare(w, pair_F);
 
     auto f = [](double x, double z) { return 3.0 * x - 2.0 * z + 1.0; };
@@ -62,7 +62,7 @@ TEST_CASE("the corrected gradient of a linear field is exact to 1e-10, also at t
 TEST_CASE("ISPH: the corrected divergence in the PPE assembly is exact for a linear velocity field") {
     World w(test::load("hydrostatic.toml", {"method.scheme=isph"}));
     ParticleStore& ps = w.ps;
-    std::vector<double> pair_F;
+    PairFactors pair_F;
     test::perturb_and_prepare(w, pair_F);
     const double rho0 = w.settings.physics.rho0, dt = 1e-3, dr0 = w.settings.domain.dr0, reach = 2.0 * w.settings.h();
     compute_kernel_correction(w, pair_F, [&](std::uint32_t j) { return ps.mass[j] / rho0; });
@@ -99,7 +99,7 @@ TEST_CASE("ISPH: the free-surface pressure gradient is exact for a linear pressu
         const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", on ? "isph.surface_correction=true"
                                                                                       : "isph.surface_correction=false"});
         World w(s);
-        std::vector<double> unused;
+        PairFactors unused;
         test::perturb_and_prepare(w, unused);
         Isph<CubicSpline, ViscosityModel::artificial> isph(s);
         isph.prepare(w);

@@ -4,31 +4,46 @@
 // beyond the wall particles' line.
 //
 // Measured here, with Eq. 25 as an acceleration (force per unit mass, Monaghan 1994):
-// 1 of 800 particles goes through at r_b = 1.2 dr0, D = 4e-4 (where the surge hits the
-// right wall at about 2.5 m/s), 799 at r_b = 0.001 m, 648 at D = 4e-6. The paper reports
+// 0 or 1 of 800 particles goes through at r_b = 1.2 dr0, D = 4e-4 (where the surge hits the
+// right wall at about 2.5 m/s), 798-800 at r_b = 0.001 m (610 when that run stops at
+// step 2635), 584-648 at D = 4e-6, as tiny changes of the input vary. The paper reports
 // none for the first; if its D was a force on particles of mass rho0 dr0^2 the
 // acceleration would be 40 times larger. The test holds the measured behaviour.
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
+#include <string>
+
+#include "errors.hpp"
 #include "simulation.hpp"
 #include "test_support.hpp"
 
 using namespace wisp;
 
 namespace {
-std::size_t through_walls(const std::vector<std::string>& extra) {
+// Particles beyond the wall particles' line at t = 0.3 s. A run with walls too weak to hold
+// may stop early: a particle that gets very close to a wall particle meets Eq. 25's
+// repulsion at its steepest, and the run is then chaotic (with r_b = 0.001 m the double-
+// precision build also stops, at step 2010, once rho0 is changed by 1e-9). Such a run
+// counts what had gone through when it stopped; `weak_walls` says a stop is allowed.
+std::size_t through_walls(const std::vector<std::string>& extra, bool weak_walls) {
     Simulation sim(test::load("fig10_repulsive_walls.toml", extra));
-    const RunSummary r = sim.run(nullptr, false);
-    REQUIRE(r.t == doctest::Approx(0.3));
-    return r.fluid_outside;
+    try {
+        const RunSummary r = sim.run(nullptr, false);
+        REQUIRE(r.t == doctest::Approx(0.3));
+        return r.fluid_outside;
+    } catch (const RunFailure& stop) {
+        if (!weak_walls) throw;
+        MESSAGE("a weak-wall run stopped: " << std::string(stop.what()));
+        return sim.world().fluid_outside();
+    }
 }
 }  // namespace
 
 TEST_CASE("repulsive walls: the paper's settings hold the water, weak ones let it through") {
-    const std::size_t paper = through_walls({"boundary.D=4e-4"});
-    const std::size_t short_range = through_walls({"boundary.r_b=0.001"});
-    const std::size_t weak = through_walls({"boundary.D=4e-6"});
+    const std::size_t paper = through_walls({"boundary.D=4e-4"}, false);
+    const std::size_t short_range = through_walls({"boundary.r_b=0.001"}, true);
+    const std::size_t weak = through_walls({"boundary.D=4e-6"}, true);
     MESSAGE("through the walls at t = 0.3 s: " << paper << " (r_b = 1.2 dr0, D = 4e-4), " << short_range
                                                << " (r_b = 0.001 m), " << weak << " (D = 4e-6), of 800");
     CHECK(paper <= 8);          // at most 1 %

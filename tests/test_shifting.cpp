@@ -23,10 +23,10 @@ using namespace wisp;
 
 namespace {
 
-std::vector<double> pair_W;   // W per entry of the list, beside the tests' pair_F
+PairFactors pair_W;   // W per entry of the list, beside the tests' pair_F
 
 // Sort, list, W and F per pair and the density test's surface flags, as Isph::prepare does.
-void prepare(World& w, std::vector<double>& pair_F) {
+void prepare(World& w, PairFactors& pair_F) {
     ParticleStore& ps = w.ps;
     w.sort();
     w.find_neighbours(0.0);
@@ -36,7 +36,7 @@ void prepare(World& w, std::vector<double>& pair_F) {
 }
 
 // |grad C_i| h without the tensile term: sum_j V_j grad_i W_ij.
-double grad_c(const World& w, const std::vector<double>& pair_F, std::uint32_t i) {
+double grad_c(const World& w, const PairFactors& pair_F, std::uint32_t i) {
     const ParticleStore& ps = w.ps;
     double cx = 0, cz = 0;
     for (std::uint32_t k = w.neighbours.begin(i); k < w.neighbours.end(i); ++k) {
@@ -48,7 +48,7 @@ double grad_c(const World& w, const std::vector<double>& pair_F, std::uint32_t i
 }
 
 // RMS of |grad C| h over the interior (more than 2h from walls and surface).
-double interior_grad_c(const World& w, const std::vector<double>& pair_F) {
+double interior_grad_c(const World& w, const PairFactors& pair_F) {
     const ParticleStore& ps = w.ps;
     const double h = w.settings.h();
     double sum2 = 0;
@@ -70,7 +70,7 @@ TEST_CASE("a perfect lattice in uniform flow does not shift inside; the top row 
     ParticleStore& ps = w.ps;
     for (std::size_t i = 0; i < ps.size(); ++i)
         if (ps.kind[i] == fluid) ps.ux[i] = 1.0;
-    std::vector<double> pair_F;
+    PairFactors pair_F;
     prepare(w, pair_F);
     const std::vector<double> x0 = ps.x, z0 = ps.z;
     ParticleShifting<CubicSpline> shifting(w.settings, CubicSpline(w.settings.h()));
@@ -98,7 +98,7 @@ TEST_CASE("a jittered lattice becomes more regular; a linear velocity field is c
     World w(test::load("hydrostatic.toml", shifting_on));
     ParticleStore& ps = w.ps;
     const double G[2][2] = {{0.5, -0.3}, {0.2, -0.5}};   // 1/s
-    std::vector<double> pair_F;
+    PairFactors pair_F;
     test::perturb_and_prepare(w, pair_F);
     prepare(w, pair_F);
     const double before = interior_grad_c(w, pair_F);

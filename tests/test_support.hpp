@@ -42,7 +42,7 @@ inline Lattice square_lattice(double dr0, int n) {
 // Jitters the fluid of `w` by up to 0.2 dr0 (seeded), then runs the production passes
 // a scheme runs before its forces: sort, neighbour list, summation density (into rho),
 // free-surface flags, dummies, kernel correction. pair_F receives (1/r) dW/dr per entry.
-inline void perturb_and_prepare(World& w, std::vector<double>& pair_F, double jitter_dr0 = 0.2) {
+inline void perturb_and_prepare(World& w, PairFactors& pair_F, double jitter_dr0 = 0.2) {
     ParticleStore& ps = w.ps;
     const double dr0 = w.settings.domain.dr0;
     std::mt19937_64 rng(7);
