@@ -392,7 +392,7 @@ void check_probe_positions(const KeyReader& r, const Settings& s) {
 
 // About how many particles a case makes (its fluid lattice and wall particles), against
 // domain.max_particles: a dr0 typed a digit short must not start a run that fills the
-// memory. The sizes per particle are those measured at 92 k particles (perf/README.md).
+// memory. The sizes per particle are those measured at 350 k particles (perf/README.md, "Memory").
 void check_particle_count(KeyReader& r, const Settings& s) {
     const double dr0 = s.domain.dr0, cell = dr0 * dr0;
     double fluid = 0.0;
@@ -401,7 +401,7 @@ void check_particle_count(KeyReader& r, const Settings& s) {
     const double lines = s.dummy_layers + 1.0;
     const double walls = s.has_walls() ? lines * ((s.domain.tank_length + 2.0 * s.domain.tank_height) / dr0 + 2.0 * lines) : 0.0;
     if (fluid + walls <= s.domain.max_particles) return;
-    const double kb = s.method.scheme == SchemeKind::isph ? 1.9 : 0.8;
+    const double kb = s.method.scheme == SchemeKind::isph ? 1.9 : 0.5;
     std::ostringstream os;
     os.precision(3);
     os << "dr0 = " << dr0 << " m makes about " << fluid + walls << " particles (" << fluid << " fluid, " << walls
