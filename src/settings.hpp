@@ -104,7 +104,7 @@ struct Settings {
         double gamma = 7.0;
         DensityDiffusionKind density_diffusion = DensityDiffusionKind::fourtakas;   // continuity only (none with summation)
         double delta = 0.1;      // the diffusion coefficient is delta h c_s
-        bool zero_surface_pressure = false;   // surface_pressure = "zero" (Eq. 24: P = 0 where flagged) or "tait" (Eq. 4 everywhere)
+        bool zero_surface_pressure = false;   // surface_pressure = "zero" (Eq. 24: P = 0 where flagged) or "tait" (Eq. 4 on fluid)
     } wcsph;
 
     struct {
