@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "scheme.hpp"
@@ -223,19 +224,25 @@ TEST_CASE("still water from P = 0, 2 s: ISPH settles to rho0 g (H - z); WCSPH's 
             if (ps.kind[i] == fluid) u = std::max(u, std::hypot(ps.ux[i], ps.uz[i]));
         return u;
     };
+    // The deep particles' RMS error and the largest speed / sqrt(g H), sampled from `first`
+    // to t = 2 s every `every` s by running the simulation on.
+    const auto settled_samples = [&](Simulation& sim, double first, double every) {
+        World& w = sim.world();
+        std::pair<std::vector<double>, std::vector<double>> samples;
+        for (double t = first; t < 2.0 + 1e-9; t += every) {
+            w.settings.time.t_end = t;
+            sim.run(nullptr, false);
+            samples.first.push_back(test::hydrostatic_profile(w.ps, w.settings).rms);
+            samples.second.push_back(max_speed(w.ps) / sqrt_gH);
+        }
+        return samples;
+    };
     {
         Simulation sim(test::load("hydrostatic.toml", {"method.scheme=isph", "domain.dr0=0.005", "domain.initial_pressure=zero",
                                                        "time.t_end=1.75", "isph.variant=di", "isph.preconditioner=boomeramg",
                                                        "isph.tol=1e-6", "time.courant=0.05"}));
         sim.run(nullptr, false);
-        World& w = sim.world();
-        std::vector<double> rms, u;   // over 1.75-2 s, every 0.025 s
-        for (double t = 1.775; t < 2.0 + 1e-9; t += 0.025) {
-            w.settings.time.t_end = t;
-            sim.run(nullptr, false);
-            rms.push_back(test::hydrostatic_profile(w.ps, w.settings).rms);
-            u.push_back(max_speed(w.ps) / sqrt_gH);
-        }
+        const auto [rms, u] = settled_samples(sim, 1.775, 0.025);
         const double rms_median = median(rms), u_median = median(u);
         MESSAGE("ISPH (DI, converged solve) from P = 0, over 1.75-2 s: RMS median " << rms_median << ", largest "
                 << *std::max_element(rms.begin(), rms.end()) << " of rho0 g H; speed median " << u_median << ", largest "
@@ -246,14 +253,9 @@ TEST_CASE("still water from P = 0, 2 s: ISPH settles to rho0 g (H - z); WCSPH's 
     {
         Simulation sim(test::load("hydrostatic.toml", {"domain.initial_pressure=zero", "physics.gravity_ramp=0.5", "time.t_end=1.75"}));
         sim.run(nullptr, false);
-        World& w = sim.world();
-        double rms = 0.0, u = 0.0;   // at their largest over 1.75-2 s, sampled every 7 ms
-        for (double t = 1.75; t < 2.0 + 1e-9; t += 0.007) {
-            w.settings.time.t_end = t;
-            sim.run(nullptr, false);
-            rms = std::max(rms, test::hydrostatic_profile(w.ps, w.settings).rms);
-            u = std::max(u, max_speed(w.ps) / sqrt_gH);
-        }
+        const auto [rms_samples, u_samples] = settled_samples(sim, 1.75, 0.007);   // their largest
+        const double rms = *std::max_element(rms_samples.begin(), rms_samples.end());
+        const double u = *std::max_element(u_samples.begin(), u_samples.end());
         MESSAGE("WCSPH (fourtakas) from P = 0 with gravity raised over 0.5 s: RMS at its largest over 1.75-2 s " << rms
                 << " of rho0 g H, largest speed " << u << " sqrt(g H)");
         CHECK(rms < 0.02);
