@@ -176,7 +176,8 @@ private:
         ParticleStore& ps = w.ps;
         const std::uint32_t* nbr = w.neighbours.data();
         const double h2 = kernel_.h * kernel_.h;
-        const double gravity_x = w.gravity_scale() * gx_, gravity_z = w.gravity_scale() * gz_;
+        const double gravity_scale = w.gravity_scale();
+        const double gravity_x = gravity_scale * gx_, gravity_z = gravity_scale * gz_;
         for_each_particle(w.grid, fluid, fluid, [&](std::uint32_t i) {
             double ax = 0.0, az = 0.0;
             const double mu_i = rho0_ * (variable_viscosity ? nu_ + ps.nu_extra[i] : nu_);

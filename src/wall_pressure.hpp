@@ -20,7 +20,8 @@ template <class Kernel>
 void extrapolate_wall_pressure(World& w, const Kernel& kernel, double tait_b, double gamma) {
     ParticleStore& ps = w.ps;
     const std::uint32_t* nbr = w.neighbours.data();
-    const double gx = w.settings.physics.gx * w.gravity_scale(), gz = w.settings.physics.gz * w.gravity_scale();
+    const double gravity_scale = w.gravity_scale();
+    const double gx = w.settings.physics.gx * gravity_scale, gz = w.settings.physics.gz * gravity_scale;
     const double rho0 = w.settings.physics.rho0, inv_gamma = 1.0 / gamma;
     for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) {
         const double xi = ps.x[i], zi = ps.z[i];
