@@ -1,7 +1,9 @@
 cmake_minimum_required(VERSION 3.25)
 project(wisp VERSION 0.1.0 LANGUAGES C CXX)
 
-option(WISP_NATIVE "Optimise for this machine's CPU (-march=native); off so a build runs on any x86-64" OFF)
+# On by default, as GROMACS does: the build is for the machine it is built on (wider vectors;
+# 10-15 % off a WCSPH step here, perf/README.md). -DWISP_NATIVE=OFF builds for any x86-64.
+option(WISP_NATIVE "Optimise for the CPU of the building machine (-march=native); OFF: runs on any x86-64" ON)
 option(WISP_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -48,7 +50,16 @@ target_link_libraries(wisp_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5_C
 # No errno from sqrt: lets the kernel loops vectorise (wisp never reads errno).
 target_compile_options(wisp_core PUBLIC -Wall -Wextra -fno-math-errno)
 if(WISP_NATIVE)
-  target_compile_options(wisp_core PUBLIC -march=native)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native WISP_HAVE_MARCH_NATIVE)
+  if(WISP_HAVE_MARCH_NATIVE)
+    target_compile_options(wisp_core PUBLIC -march=native)
+    # GCC 12 warns inside its own AVX-512 header on Eigen's vector reductions (a false
+    # positive of -Wmaybe-uninitialized, Eigen's BiCGSTAB norms); only that file includes them.
+    set_source_files_properties(src/ppe_solver_eigen.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+  else()
+    message(WARNING "WISP_NATIVE: the compiler does not take -march=native; building for any CPU of its target")
+  endif()
 endif()
 if(WISP_SANITIZE)
   target_compile_options(wisp_core PUBLIC -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -43,6 +43,16 @@ struct CubicSpline {
         return {sigma * 0.25 * (t2 * t2 * t2 - 4.0 * t1 * t1 * t1),
                 sigma * inv_h * inv_h * (3.0 * t1 * t1 - 0.75 * t2 * t2) / (q + 1e-300)};
     }
+
+    // W_and_F in single precision (the density pass): twice as many lanes per vector and a
+    // faster square root and division; q = 0 gives F = 0 as above (1e-30 keeps q > 0).
+    KernelValuesF W_and_F(float r) const {
+        const float q = r * static_cast<float>(inv_h);
+        const float t2 = positive_part(2.0f - q);
+        const float t1 = positive_part(1.0f - q);
+        const float s = static_cast<float>(sigma), s_hh = static_cast<float>(sigma * inv_h * inv_h);
+        return {s * 0.25f * (t2 * t2 * t2 - 4.0f * t1 * t1 * t1), s_hh * (3.0f * t1 * t1 - 0.75f * t2 * t2) / (q + 1e-30f)};
+    }
 };
 
 }  // namespace wisp

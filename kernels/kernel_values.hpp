@@ -7,9 +7,15 @@ struct KernelValues {
     double W, F;
 };
 
+// The same in single precision, for the passes that evaluate the kernel per pair.
+struct KernelValuesF {
+    float W, F;
+};
+
 // max(v, 0), exactly, without a branch or a select: v + |v| is 2v or 0. Plain SSE2 has
 // no blend, so a select would keep GCC from vectorising the loops over neighbours.
 inline double positive_part(double v) { return 0.5 * (v + std::fabs(v)); }
+inline float positive_part(float v) { return 0.5f * (v + std::fabs(v)); }
 
 // sum_j W(|r_ij|) dr0^2 over a full square lattice of spacing dr0: the summation density of
 // a particle at rest spacing, over rho0 (0.99976 for the cubic spline at h = 1.2 dr0, 1.0180

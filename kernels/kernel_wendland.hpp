@@ -39,6 +39,14 @@ struct WendlandC2 {
         const double t3 = t * t * t;
         return {sigma * t3 * t * (2.0 * q + 1.0), -5.0 * sigma * inv_h * inv_h * t3};
     }
+
+    KernelValuesF W_and_F(float r) const {   // single precision, as the cubic's
+        const float q = r * static_cast<float>(inv_h);
+        const float t = positive_part(1.0f - 0.5f * q);
+        const float t3 = t * t * t;
+        const float s = static_cast<float>(sigma);
+        return {s * t3 * t * (2.0f * q + 1.0f), -5.0f * static_cast<float>(sigma * inv_h * inv_h) * t3};
+    }
 };
 
 }  // namespace wisp
