@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(wisp VERSION 0.1.0 LANGUAGES C CXX)
 
 # On by default, as GROMACS does: the build is for the machine it is built on (wider vectors;
-# 10-15 % off a WCSPH step here, perf/README.md). -DWISP_NATIVE=OFF builds for any x86-64.
+# about 10 % off a WCSPH step here, perf/README.md). -DWISP_NATIVE=OFF builds for any x86-64.
 option(WISP_NATIVE "Optimise for the CPU of the building machine (-march=native); OFF: runs on any x86-64" ON)
 option(WISP_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
