@@ -260,14 +260,19 @@ private:
         return pair::density_diffusion(mj / rhoj, F, psi_over_F);
     }
 
-    // Eq. 4, P = B ((rho / rho0)^gamma - 1); a whole gamma (the usual 7) by multiplication.
+    // Eq. 4, P = B ((rho / rho0)^gamma - 1); a whole gamma (the usual 7) by repeated
+    // squaring, for 7 a chain of three multiplications where one after another made seven
+    // (a profile put 7 % of the density pass on that chain, and as much on the division).
     double tait_pressure(double rho) const {
-        const double ratio = rho / rho0_;
+        const double ratio = rho * inv_rho0_;
         double power = 1.0;
-        if (gamma_whole_ > 0)
-            for (int k = 0; k < gamma_whole_; ++k) power *= ratio;
-        else
+        if (gamma_whole_ > 0) {
+            double base = ratio;   // ratio^(2^k) at the k-th bit of gamma
+            for (int n = gamma_whole_; n > 0; n >>= 1, base *= base)
+                if (n & 1) power *= base;
+        } else {
             power = std::pow(ratio, gamma_);
+        }
         return tait_b_ * (power - 1.0);
     }
 
@@ -297,6 +302,7 @@ private:
     double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction
     double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2
     double rho0_, gamma_, c_s_, tait_b_;
+    double inv_rho0_ = 1.0 / rho0_;
     FreeSurfaceTest surface_test_;
     double nu_, eta2_, alpha_cs_h_;
     double wall_av_ratio_;         // viscosity.alpha_wall / alpha: artificial viscosity against wall, dummy and image particles
