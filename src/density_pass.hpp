@@ -56,7 +56,7 @@ void summation_density(World& w, const Kernel& kernel, PairFactors& pair_F, Fini
                 if (W_all) W_all[k0 + c] = k.W;   // loop-invariant tests: the compiler unswitches them
                 if (div_out) div_term[c] = -m[c] * k.F * r2[c];
             }
-            for (std::uint32_t c = 0; c < count; ++c) sum += term[c];   // in order: the same sum on any build
+            for (std::uint32_t c = 0; c < count; ++c) sum += term[c];   // in order: the same sum for any thread count
             if (div_out)
                 for (std::uint32_t c = 0; c < count; ++c) div += div_term[c];
         }
