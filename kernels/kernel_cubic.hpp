@@ -34,24 +34,18 @@ struct CubicSpline {
     // which F r_ij (proportional to q) turns into an absolute error below 1e-15 h.
     double F(double r) const { return W_and_F(r).F; }
 
-    // Both at once, sharing q, t1 and t2 (the density pass needs both). Returned by
-    // value so that a loop over neighbours calling it still vectorises.
-    KernelValues W_and_F(double r) const {
-        const double q = r * inv_h;
-        const double t2 = positive_part(2.0 - q);
-        const double t1 = positive_part(1.0 - q);
-        return {sigma * 0.25 * (t2 * t2 * t2 - 4.0 * t1 * t1 * t1),
-                sigma * inv_h * inv_h * (3.0 * t1 * t1 - 0.75 * t2 * t2) / (q + 1e-300)};
-    }
-
-    // W_and_F in single precision (the density pass): twice as many lanes per vector and a
-    // faster square root and division; q = 0 gives F = 0 as above (1e-30 keeps q > 0).
-    KernelValuesF W_and_F(float r) const {
-        const float q = r * static_cast<float>(inv_h);
-        const float t2 = positive_part(2.0f - q);
-        const float t1 = positive_part(1.0f - q);
-        const float s = static_cast<float>(sigma), s_hh = static_cast<float>(sigma * inv_h * inv_h);
-        return {s * 0.25f * (t2 * t2 * t2 - 4.0f * t1 * t1 * t1), s_hh * (3.0f * t1 * t1 - 0.75f * t2 * t2) / (q + 1e-30f)};
+    // Both at once, sharing q, t1 and t2 (the density pass needs both), in double or in
+    // float (the density pass: twice as many lanes per vector and a faster square root and
+    // division). Returned by value so that a loop over neighbours calling it still
+    // vectorises. The tiny term keeps q > 0 in either precision.
+    template <class Real>
+    KernelValues<Real> W_and_F(Real r) const {
+        const Real tiny = sizeof(Real) == sizeof(float) ? Real(1e-30) : Real(1e-300);
+        const Real q = r * Real(inv_h);
+        const Real t2 = positive_part(Real(2) - q);
+        const Real t1 = positive_part(Real(1) - q);
+        return {Real(sigma) * Real(0.25) * (t2 * t2 * t2 - Real(4) * t1 * t1 * t1),
+                Real(sigma * inv_h * inv_h) * (Real(3) * t1 * t1 - Real(0.75) * t2 * t2) / (q + tiny)};
     }
 };
 

@@ -2,14 +2,11 @@
 #include <cmath>
 
 namespace wisp {
-// A kernel's value W(r) and gradient factor F(r) = (1/r) dW/dr at one distance.
+// A kernel's value W(r) and gradient factor F(r) = (1/r) dW/dr at one distance, in the
+// precision the kernel was evaluated in (float in the density pass, docs: density_pass.hpp).
+template <class Real>
 struct KernelValues {
-    double W, F;
-};
-
-// The same in single precision, for the passes that evaluate the kernel per pair.
-struct KernelValuesF {
-    float W, F;
+    Real W, F;
 };
 
 // max(v, 0), exactly, without a branch or a select: v + |v| is 2v or 0. Plain SSE2 has

@@ -33,19 +33,13 @@ struct WendlandC2 {
         return -5.0 * sigma * inv_h * inv_h * t * t * t;
     }
 
-    KernelValues W_and_F(double r) const {
-        const double q = r * inv_h;
-        const double t = positive_part(1.0 - 0.5 * q);
-        const double t3 = t * t * t;
-        return {sigma * t3 * t * (2.0 * q + 1.0), -5.0 * sigma * inv_h * inv_h * t3};
-    }
-
-    KernelValuesF W_and_F(float r) const {   // single precision, as the cubic's
-        const float q = r * static_cast<float>(inv_h);
-        const float t = positive_part(1.0f - 0.5f * q);
-        const float t3 = t * t * t;
-        const float s = static_cast<float>(sigma);
-        return {s * t3 * t * (2.0f * q + 1.0f), -5.0f * static_cast<float>(sigma * inv_h * inv_h) * t3};
+    // Both at once, in double or float, as the cubic's.
+    template <class Real>
+    KernelValues<Real> W_and_F(Real r) const {
+        const Real q = r * Real(inv_h);
+        const Real t = positive_part(Real(1) - Real(0.5) * q);
+        const Real t3 = t * t * t;
+        return {Real(sigma) * t3 * t * (Real(2) * q + Real(1)), Real(-5) * Real(sigma * inv_h * inv_h) * t3};
     }
 };
 

@@ -50,7 +50,7 @@ void summation_density(World& w, const Kernel& kernel, PairFactors& pair_F, Fini
             }
             float* F_out = F_all + k0;
             for (std::uint32_t c = 0; c < count; ++c) {
-                const KernelValuesF k = kernel.W_and_F(std::sqrt(static_cast<float>(r2[c])));
+                const KernelValues<float> k = kernel.W_and_F(std::sqrt(static_cast<float>(r2[c])));
                 term[c] = pair::density(m[c], k.W);
                 F_out[c] = k.F;
                 if (W_all) W_all[k0 + c] = k.W;   // loop-invariant tests: the compiler unswitches them
