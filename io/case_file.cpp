@@ -554,19 +554,24 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     read_surface_pressure(r, s);
 
     if (s.method.scheme != SchemeKind::isph)
-        for (const char* key : {"isph.variant", "isph.di_relaxation", "isph.negative_pressure", "isph.surface_correction",
+        for (const char* key : {"isph.variant", "isph.di_relaxation", "isph.di_smoothing", "isph.di_timescale",
+                                "isph.negative_pressure", "isph.surface_correction",
                                 "isph.surface_laplacian",
                                 "isph.solver", "isph.preconditioner", "isph.tol", "isph.max_iter", "isph.amg_reuse_steps",
                                 "isph.on_no_converge",
                                 "isph.shifting", "isph.shifting_a", "isph.shifting_cap"})
             if (r.has(key)) r.fail(key, "applies to method.scheme = \"isph\" only");
-    s.isph.variant = r.choice("isph.variant", IsphVariant::dv, {{"dv", IsphVariant::dv}, {"di", IsphVariant::di}});
+    s.isph.variant = r.choice("isph.variant", s.isph.variant, {{"dv", IsphVariant::dv}, {"di", IsphVariant::di}});
     s.isph.di_relaxation = r.number_at_least("isph.di_relaxation", s.isph.di_relaxation, 0.0, true);
     if (s.isph.di_relaxation > 1.0) r.fail("isph.di_relaxation", "expected a number in (0, 1]");
-    if (r.has("isph.di_relaxation") && s.isph.variant != IsphVariant::di)
-        r.fail("isph.di_relaxation", "applies to isph.variant = \"di\" only");
+    s.isph.di_smoothing = static_cast<int>(r.integer("isph.di_smoothing", s.isph.di_smoothing, 0));
+    if (s.isph.di_smoothing > 4) r.fail("isph.di_smoothing", "expected 0 to 4 passes");
+    s.isph.di_gravity_timescale = r.choice("isph.di_timescale", s.isph.di_gravity_timescale, {{"gravity", true}, {"step", false}});
+    for (const char* key : {"isph.di_relaxation", "isph.di_smoothing", "isph.di_timescale"})
+        if (r.has(key) && s.isph.variant != IsphVariant::di) r.fail(key, "applies to isph.variant = \"di\" only");
     s.isph.surface_correction = r.boolean("isph.surface_correction", true);
-    s.isph.consistent_laplacian = r.choice("isph.surface_laplacian", false, {{"consistent", true}, {"brookshaw", false}});
+    s.isph.consistent_laplacian =
+        r.choice("isph.surface_laplacian", s.isph.consistent_laplacian, {{"consistent", true}, {"brookshaw", false}});
     s.isph.zero_negative_pressure = r.choice("isph.negative_pressure", true, {{"zero", true}, {"keep", false}});
     s.isph.solver = r.choice("isph.solver", PpeBackendKind::hypre_bicgstab,
                              {{"hypre-bicgstab", PpeBackendKind::hypre_bicgstab}, {"eigen-bicgstab", PpeBackendKind::eigen_bicgstab}});
@@ -751,7 +756,10 @@ std::string settings_to_toml(const Settings& s) {
        << "\n";
     if (s.method.scheme == SchemeKind::isph)
         os << "[isph]\nvariant = \"" << (s.isph.variant == IsphVariant::dv ? "dv" : "di") << "\"\n"
-           << (s.isph.variant == IsphVariant::di ? "di_relaxation = " + num(s.isph.di_relaxation) + "\n" : std::string())
+           << (s.isph.variant == IsphVariant::di
+                   ? "di_relaxation = " + num(s.isph.di_relaxation) + "\ndi_smoothing = " + std::to_string(s.isph.di_smoothing) +
+                         "\ndi_timescale = \"" + (s.isph.di_gravity_timescale ? "gravity" : "step") + "\"\n"
+                   : std::string())
            << "surface_correction = " << (s.isph.surface_correction ? "true" : "false") << "\nsurface_laplacian = \""
            << (s.isph.consistent_laplacian ? "consistent" : "brookshaw") << "\"\nnegative_pressure = \""
            << (s.isph.zero_negative_pressure ? "zero" : "keep") << "\"\nsolver = \""

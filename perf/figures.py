@@ -38,7 +38,9 @@ from study import (Runner, arguments, fmt, observed_order, pyplot, run_columns, 
 from wisp_reader import FLUID  # noqa: E402
 
 RHO0, G = 1000.0, 9.81
-PAPER_ISPH = ["isph.shifting=none"]   # the paper's ISPH had no shifting (the engine's default has)
+# The paper's ISPH: DV's source, Brookshaw's rows beside the surface, no shifting (the
+# engine's defaults: DI, the consistent rows, Lind's shifting).
+PAPER_ISPH = ["isph.variant=dv", "isph.surface_laplacian=brookshaw", "isph.shifting=none"]
 
 # Each figure: (name, case file, snapshot time or None, [(panel, --set list)], the paper's finding).
 FIGURES = [

@@ -32,7 +32,7 @@ from wisp_runs import add_common_arguments, output_dir, run_case  # noqa: E402
 A = 0.146  # column width, m
 SCHEMES = {
     "wcsph": [],
-    "isph-dv": ["method.scheme=isph", "isph.variant=dv"],
+    "isph-dv": ["method.scheme=isph", "isph.variant=dv", "isph.surface_laplacian=brookshaw"],   # the paper's
     "isph-di": ["method.scheme=isph", "isph.variant=di"],
 }
 

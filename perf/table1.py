@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The paper's Table 1: case A (cases/dambreak_wet.toml) to 3.2 s at dr0 = 0.012, 0.01, 0.0075,
 0.005 and 0.0025 m, by both schemes with the paper's settings (the case file's; ISPH with
-hypre BiCGSTAB, Jacobi, tolerance 0.01 and no shifting, which the paper did not have), plus
+hypre BiCGSTAB, Jacobi, tolerance 0.01, DV's source, Brookshaw's rows and no shifting, which
+the paper did not have), plus
 ISPH with BoomerAMG and with Eigen's BiCGSTAB. The paper's columns (particles, CPU time,
 mean dt, the WCSPH / ISPH ratio) with the paper's numbers beside ours (a Core2 Duo T7500),
 and the fitted exponent of cost against particle count per scheme (the paper: ISPH 1.7,
@@ -30,11 +31,14 @@ PAPER = {
     0.0025: (11861, 15520, 77102, 1.8e-4, 1.6e-5),
 }
 PAPER_EXPONENT = {"isph": 1.7, "wcsph": 1.5}
+# The paper's ISPH: DV's source and Brookshaw's rows beside the surface (the engine's
+# defaults are DI and the consistent rows), no shifting.
+PAPER_ISPH = ["method.scheme=isph", "isph.variant=dv", "isph.surface_laplacian=brookshaw", "isph.shifting=none"]
 SCHEMES = {
-    "isph": ["method.scheme=isph", "isph.shifting=none"],
+    "isph": PAPER_ISPH,
     "wcsph": ["method.scheme=wcsph"],
-    "isph-boomeramg": ["method.scheme=isph", "isph.shifting=none", "isph.preconditioner=boomeramg"],
-    "isph-eigen": ["method.scheme=isph", "isph.shifting=none", "isph.solver=eigen-bicgstab"],
+    "isph-boomeramg": PAPER_ISPH + ["isph.preconditioner=boomeramg"],
+    "isph-eigen": PAPER_ISPH + ["isph.solver=eigen-bicgstab"],
 }
 
 

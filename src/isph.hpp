@@ -29,6 +29,7 @@
 #include <utility>
 #include <vector>
 
+#include "density_error_source.hpp"
 #include "density_pass.hpp"
 #include "effective_viscosity.hpp"
 #include "errors.hpp"
@@ -59,7 +60,7 @@ public:
           wall_av_ratio_(s.viscosity.alpha > 0 ? s.viscosity.alpha_wall / s.viscosity.alpha : 0.0),
           no_slip_images_(s.boundary.treatment == BoundaryTreatment::mirror && s.boundary.no_slip), gx_(s.physics.gx),
           gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max),
-          di_relaxation_(s.isph.di_relaxation), rho_rest_(s.physics.rho0 * lattice_density_ratio(kernel_, s.domain.dr0)),
+          density_error_(s, s.physics.rho0 * lattice_density_ratio(kernel_, s.domain.dr0)),
           density_invariant_(s.isph.variant == IsphVariant::di),
           clamp_negative_(s.isph.zero_negative_pressure), surface_correction_(s.isph.surface_correction),
           consistent_laplacian_(s.isph.consistent_laplacian),
@@ -83,7 +84,7 @@ public:
             for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) { ps.p[i] = 0.0, ps.surface[i] = 1; });
         copy_to_dummies(w);
         if constexpr (kernel_corrected) correction_matrices(w);
-        if (density_invariant_) density_error_source(w);
+        if (density_invariant_) density_error_.compute(w, pair_W_);
         w.times.density += omp_get_wtime() - t0;
     }
 
@@ -108,7 +109,7 @@ public:
         w.times.integration += omp_get_wtime() - t0;
 
         t0 = omp_get_wtime();
-        const std::vector<double>* density_source = density_invariant_ ? &density_source_ : nullptr;
+        const std::vector<double>* density_source = density_invariant_ ? &density_error_.for_step(w, dt) : nullptr;
         if (consistent_laplacian_) ppe_.assemble<kernel_corrected, true>(w, pair_F_, rho0_, eta2_, dt, density_source, system_);
         else ppe_.assemble<kernel_corrected, false>(w, pair_F_, rho0_, eta2_, dt, density_source, system_);
         w.times.ppe_assemble += omp_get_wtime() - t0;
@@ -171,7 +172,7 @@ private:
         summation_density(w, kernel_, pair_F_, [&](std::uint32_t i, double sum) {
             ps.rho[i] = sum;
             ps.surface[i] = surface_test_(ps, i, sum);
-        }, tensile || shifting_ ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
+        }, tensile || shifting_ || (density_invariant_ && density_error_.needs_pair_W()) ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
     }
 
     // g plus the viscous term at u^n into ax, az: laminar (Eq. 17 with rho = rho0, nu plus
@@ -232,26 +233,6 @@ private:
         compute_kernel_correction(w, pair_F_, [&](std::uint32_t j) { return ps.mass[j] / rho0_; });
     }
 
-    // DI variant: the density-error part of (rho0 - rho*) / (rho0 dt^2), with rho* = rho^n -
-    // rho0 dt div(u*) (Eq. 14 over the step), is (rho0 - rho^n) / rho0 per unit dt^2; the
-    // assembly divides by dt^2 and adds div(u*) / dt. Near the free surface (a surface
-    // particle in the support) the summation density is low from kernel truncation, not
-    // expansion, so those rows keep the DV source alone. The error is scaled by
-    // isph.di_relaxation: at 1 (the bare formula, which undoes the whole error in one
-    // step) the dry dam break diverges at t = 0.08 s, at 0.5 at 0.21 s, at 0.3 at 0.28 s;
-    // at 0.1 (the default) it runs.
-    void density_error_source(World& w) {
-        ParticleStore& ps = w.ps;
-        const std::uint32_t* nbr = w.neighbours.data();
-        density_source_.assign(ps.size(), 0.0);
-        for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
-            bool near_surface = ps.surface[i];
-            for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e && !near_surface; ++k)
-                near_surface = ps.surface[nbr[k]] && ps.kind[nbr[k]] != dummy;
-            density_source_[i] = near_surface ? 0.0 : di_relaxation_ * (rho_rest_ - ps.rho[i]) / rho_rest_;
-        });
-    }
-
     // Correction (Eq. 10 with Eq. 15) and move (Eq. 11).
     void correct(World& w, double dt) {
         ParticleStore& ps = w.ps;
@@ -307,19 +288,18 @@ private:
     double nu_, eta2_, alpha_cs_h_;
     double wall_av_ratio_;   // viscosity.alpha_wall / alpha
     bool no_slip_images_;    // mirror walls with no slip: the viscous terms add ps.noslip_u*
-    double gx_, gz_, courant_, dt_max_, di_relaxation_;
-    // The DI source's target: the summation density at rest spacing dr0, not rho0 itself
-    // (Wendland's lattice sums to 1.8 % above rho0; aimed at rho0, DI expanded case A's
-    // fluid until it diverged at step 5).
-    double rho_rest_;
+    double gx_, gz_, courant_, dt_max_;
+    // DI's source (isph.variant = "di"). Its target is the summation density at rest
+    // spacing dr0, not rho0 itself (Wendland's lattice sums to 1.8 % above rho0; aimed at
+    // rho0, DI expanded case A's fluid until it diverged at step 5).
+    DensityErrorSource density_error_;
     bool density_invariant_, clamp_negative_, surface_correction_, consistent_laplacian_, fail_on_no_converge_;
     std::unique_ptr<PpeSolver> solver_;
     PressurePoisson ppe_;
     LinearSystem system_;
     SolveReport report_;
     PairFactors pair_F_;
-    std::vector<double> density_source_;
-    PairFactors pair_W_;   // W per entry, kept only for the tensile correction and shifting
+    PairFactors pair_W_;   // W per entry, kept only for the tensile correction, shifting and DI's smoothing
     double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction
     double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2
     double last_accel_ = 0.0;

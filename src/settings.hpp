@@ -108,11 +108,13 @@ struct Settings {
     } wcsph;
 
     struct {
-        IsphVariant variant = IsphVariant::dv;
-        double di_relaxation = 0.1;           // share of the density error the DI source undoes per step
+        IsphVariant variant = IsphVariant::di;
+        double di_relaxation = 0.1;           // share of the density error the DI source undoes per step (see di_timescale)
+        int di_smoothing = 1;                 // kernel-weighted averages of the density error before it is used (0 = none)
+        bool di_gravity_timescale = true;     // di_timescale = "gravity" (the share per C_t sqrt(h / g) of time) | "step"
         bool zero_negative_pressure = true;   // negative_pressure = "zero" | "keep"
         bool surface_correction = true;       // Eq. 19 on the free surface's pressure gradient
-        bool consistent_laplacian = false;    // surface_laplacian = "consistent" | "brookshaw" (PPE rows near the surface)
+        bool consistent_laplacian = true;     // surface_laplacian = "consistent" | "brookshaw" (PPE rows near the surface)
         PpeBackendKind solver = PpeBackendKind::hypre_bicgstab;
         Preconditioner preconditioner = Preconditioner::jacobi;
         double tol = 0.01;           // ||r|| / ||b|| at which BiCGSTAB stops (the paper's 0.01)

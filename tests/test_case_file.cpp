@@ -197,6 +197,21 @@ TEST_CASE("every option combines with either scheme; options of another choice a
     CHECK(error_of({"method.scheme=isph", "isph.preconditioner=boomeramg", "isph.amg_reuse_steps=1"}).empty());
     // ISPH settings belong to ISPH.
     CHECK(error_of({"isph.tol=0.01"}).find("applies to method.scheme = \"isph\" only") != std::string::npos);
+    // DI's settings belong to DI (the default variant), with their ranges.
+    const Settings di = test::load("dambreak_wet.toml", {"method.scheme=isph"});
+    CHECK(di.isph.variant == IsphVariant::di);
+    CHECK(di.isph.di_smoothing == 1);
+    CHECK(di.isph.di_gravity_timescale);
+    CHECK(test::load("dambreak_wet.toml", {"method.scheme=isph", "isph.di_smoothing=0", "isph.di_timescale=step"}).isph.di_smoothing == 0);
+    for (const char* key : {"isph.di_relaxation=0.2", "isph.di_smoothing=2", "isph.di_timescale=step"}) {
+        CAPTURE(key);
+        CHECK(error_of({"method.scheme=isph", "isph.variant=dv", key}).find("applies to isph.variant = \"di\" only") !=
+              std::string::npos);
+        CHECK(error_of({key}).find("applies to method.scheme = \"isph\" only") != std::string::npos);
+    }
+    CHECK(error_of({"method.scheme=isph", "isph.di_smoothing=5"}).find("isph.di_smoothing") != std::string::npos);
+    CHECK(error_of({"method.scheme=isph", "isph.di_smoothing=-1"}).find("isph.di_smoothing") != std::string::npos);
+    CHECK(error_of({"method.scheme=isph", "isph.di_timescale=hours"}).find("isph.di_timescale") != std::string::npos);
     // Their off values are accepted.
     CHECK(error_of({"corrections.kernel_gradient=false", "viscosity.turbulence=none"}).empty());
     CHECK(error_of({"corrections.kernel_gradient=true"}).empty());

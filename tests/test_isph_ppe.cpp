@@ -14,6 +14,7 @@
 
 #include <cmath>
 
+#include "density_error_source.hpp"
 #include "isph.hpp"
 #include "ppe_solver.hpp"
 #include "pressure_poisson.hpp"
@@ -267,4 +268,84 @@ TEST_CASE("a BoomerAMG set-up reused over changing systems gives the fresh set-u
     // Moves of a fifth of dr0 each time: the kept hierarchy fails its bounded try, and the
     // set-up is redone and the solve repeated.
     compare_reuse(0.2, 6);
+}
+
+// DI's density-error source (src/density_error_source.hpp) on the still tank's lattice.
+// Exact answers: Shepard's average of a uniform error is that error; of an error that
+// alternates from particle to particle (the particle-scale noise the smoothing is for) it
+// is the kernel's own ratio kappa = sum_o W(|o|) (-1)^(o_x + o_z) / sum_o W(|o|) over the
+// lattice offsets o within 2h, per pass, where the support holds only rows that carry it;
+// and the share of a step dt shorter than C_t sqrt(h / g) is dt over that step.
+TEST_CASE("DI's source: a uniform error passes the smoothing, a particle-scale one is damped by the kernel's ratio") {
+    const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", "isph.variant=di"});
+    World w(s);
+    ParticleStore& ps = w.ps;
+    w.sort();
+    w.find_neighbours(0.0);
+    const CubicSpline kernel(s.h());
+    PairFactors pair_F, pair_W;
+    const FreeSurfaceTest surface(s);
+    summation_density(w, kernel, pair_F, [&](std::uint32_t i, double sum) { ps.surface[i] = surface(ps, i, sum); }, &pair_W);
+    const double dr0 = s.domain.dr0, h = s.h(), rho_rest = 1000.0, relaxation = s.isph.di_relaxation;
+    DensityErrorSource source(s, rho_rest);
+    REQUIRE(source.needs_pair_W());   // the default: one pass
+
+    SUBCASE("a uniform error, in every row that carries it") {
+        const double error = 0.01;
+        for (std::size_t i = 0; i < ps.size(); ++i) ps.rho[i] = rho_rest * (1.0 - error);
+        source.compute(w, pair_W);
+        const std::vector<double> smoothed = source.for_step(w, 1.0);   // a long step: the whole share
+        int carrying = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            if (smoothed[i] == 0.0) continue;   // near the surface, or a dummy
+            ++carrying;
+            CHECK(std::abs(smoothed[i] / (relaxation * error) - 1.0) < 1e-13);
+        }
+        CHECK(carrying > 900);   // of 1,200 fluid rows and the walls' beside them
+        // A step a quarter of C_t sqrt(h / g) undoes a quarter of the share.
+        const double reference = DensityErrorSource::reference_step(s);
+        CHECK(reference == doctest::Approx(s.time.courant * std::sqrt(h / 9.81)).epsilon(1e-12));
+        source.compute(w, pair_W);
+        const std::vector<double>& quarter = source.for_step(w, 0.25 * reference);
+        for (std::size_t i = 0; i < ps.size(); ++i)
+            if (smoothed[i] != 0.0) CHECK(std::abs(quarter[i] / (0.25 * smoothed[i]) - 1.0) < 1e-13);
+    }
+
+    SUBCASE("an error alternating from particle to particle") {
+        // Small, so that the volumes m_j / rho_j stay uniform: they vary by the error, which
+        // over a sum kappa times smaller leaves about 2e-5 of it.
+        const double error = 1e-7;
+        auto sign = [&](std::size_t i) {
+            const long ix = std::lround(ps.x[i] / dr0 - 0.5), iz = std::lround(ps.z[i] / dr0 - 0.5);
+            return (ix + iz) % 2 == 0 ? 1.0 : -1.0;
+        };
+        for (std::size_t i = 0; i < ps.size(); ++i) ps.rho[i] = rho_rest * (1.0 + error * sign(i));
+        double num = 0.0, den = 0.0;
+        for (int a = -3; a <= 3; ++a)
+            for (int b = -3; b <= 3; ++b) {
+                const double r = std::hypot(a, b) * dr0;
+                if (r >= 2.0 * h) continue;
+                num += kernel.W(r) * ((a + b) % 2 == 0 ? 1.0 : -1.0), den += kernel.W(r);
+            }
+        const double kappa = num / den;
+        MESSAGE("kappa of the cubic spline at h = 1.2 dr0: " << kappa);
+        source.compute(w, pair_W);
+        const std::vector<double>& smoothed = source.for_step(w, 1.0);
+        int interior = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            // Rows whose support carries the error throughout: 4h from the walls and the surface.
+            if (ps.kind[i] != fluid || ps.x[i] < 4 * h || ps.x[i] > 0.4 - 4 * h || ps.z[i] < 4 * h || ps.z[i] > 0.3 - 5 * h) continue;
+            ++interior;
+            CHECK(std::abs(smoothed[i] / (-relaxation * error * sign(i) * kappa) - 1.0) < 1e-4);
+        }
+        CHECK(interior > 100);
+        CHECK(std::abs(kappa) < 0.1);   // what the smoothing is for: particle-scale noise mostly goes
+    }
+}
+
+TEST_CASE("DI's share per step: C_t sqrt(h / g) with isph.di_timescale = \"gravity\", every step alike otherwise") {
+    CHECK(DensityErrorSource::reference_step(test::load("hydrostatic.toml", {"method.scheme=isph"})) > 0.0);
+    CHECK(DensityErrorSource::reference_step(
+              test::load("hydrostatic.toml", {"method.scheme=isph", "isph.di_timescale=step"})) == 0.0);
+    CHECK(DensityErrorSource::reference_step(test::load("elliptical_drop.toml", {"method.scheme=isph"})) == 0.0);   // no gravity
 }
