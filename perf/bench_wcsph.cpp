@@ -136,9 +136,11 @@ void option_costs(const std::string& case_file, double dr0, int threads, long st
         {"method.kernel=wendland", {"method.kernel=wendland"}},
     };
     if (isph) {
-        variants.push_back({"isph.variant=di", {"isph.variant=di"}});
-        variants.push_back({"isph.surface_laplacian=consistent", {"isph.surface_laplacian=consistent"}});
-        variants.push_back({"di + consistent", {"isph.variant=di", "isph.surface_laplacian=consistent"}});
+        variants.push_back({"isph.di_smoothing=0", {"isph.di_smoothing=0"}});
+        variants.push_back({"isph.di_timescale=step", {"isph.di_timescale=step"}});
+        variants.push_back({"isph.variant=dv", {"isph.variant=dv"}});
+        variants.push_back({"isph.surface_laplacian=brookshaw", {"isph.surface_laplacian=brookshaw"}});
+        variants.push_back({"dv + brookshaw (the paper's)", {"isph.variant=dv", "isph.surface_laplacian=brookshaw"}});
         variants.push_back({"isph.surface_correction=false", {"isph.surface_correction=false"}});
         variants.push_back({"isph.negative_pressure=keep", {"isph.negative_pressure=keep"}});
         variants.push_back({"isph.shifting=none", {"isph.shifting=none"}});
