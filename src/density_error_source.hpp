@@ -5,7 +5,7 @@
 // adds div(u*) / dt. rho_rest is the kernel's own summation density on a lattice of
 // spacing dr0. Near the free surface (a surface particle in the support) the summation
 // density is low from kernel truncation, not expansion, so those rows keep the DV source
-// alone.
+// alone; so do massless rows (the paper's repulsive walls, whose density is not summed).
 //
 // Three settings shape it:
 // - isph.di_relaxation scales the error: at 1 (the bare formula, which undoes the whole
@@ -51,8 +51,8 @@ public:
             bool near_surface = ps.surface[i];
             for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e && !near_surface; ++k)
                 near_surface = ps.surface[nbr[k]] && ps.kind[nbr[k]] != dummy;
-            carries_[i] = !near_surface;
-            source_[i] = near_surface ? 0.0 : relaxation_ * (rho_rest_ - ps.rho[i]) / rho_rest_;
+            carries_[i] = !near_surface && ps.mass[i] > 0;   // the paper's repulsive walls are massless
+            source_[i] = carries_[i] ? relaxation_ * (rho_rest_ - ps.rho[i]) / rho_rest_ : 0.0;
         });
         for (int pass = 0; pass < passes_; ++pass) {
             unsmoothed_.assign(source_.begin(), source_.end());
@@ -61,7 +61,7 @@ public:
                 double sum = 0.0, weight = 0.0;   // i is its own neighbour, so weight > 0
                 for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
                     const std::uint32_t j = nbr[k];
-                    if (!carries_[j]) continue;   // dummies, spilled particles, rows near the surface
+                    if (!carries_[j]) continue;   // dummies, spilled and massless particles, rows near the surface
                     const double wj = pair_W[k] * ps.mass[j] / ps.rho[j];
                     sum += wj * unsmoothed_[j], weight += wj;
                 }
