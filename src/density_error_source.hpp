@@ -70,7 +70,8 @@ public:
         }
     }
 
-    // The step's source: compute()'s scaled by its share for a step dt (di_timescale).
+    // The step's source: compute()'s scaled by its share for a step dt (di_timescale), in
+    // place, so once per compute().
     const std::vector<double>& for_step(const World& w, double dt) {
         if (dt < reference_step_) {
             const double share = dt / reference_step_;
