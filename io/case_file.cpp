@@ -564,8 +564,9 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     s.isph.variant = r.choice("isph.variant", s.isph.variant, {{"dv", IsphVariant::dv}, {"di", IsphVariant::di}});
     s.isph.di_relaxation = r.number_at_least("isph.di_relaxation", s.isph.di_relaxation, 0.0, true);
     if (s.isph.di_relaxation > 1.0) r.fail("isph.di_relaxation", "expected a number in (0, 1]");
-    s.isph.di_smoothing = static_cast<int>(r.integer("isph.di_smoothing", s.isph.di_smoothing, 0));
-    if (s.isph.di_smoothing > 4) r.fail("isph.di_smoothing", "expected 0 to 4 passes");
+    const long di_passes = r.integer("isph.di_smoothing", s.isph.di_smoothing, 0);
+    if (di_passes > 4) r.fail("isph.di_smoothing", "expected 0 to 4 passes, got " + std::to_string(di_passes));
+    s.isph.di_smoothing = static_cast<int>(di_passes);   // checked before the narrowing
     s.isph.di_gravity_timescale = r.choice("isph.di_timescale", s.isph.di_gravity_timescale, {{"gravity", true}, {"step", false}});
     for (const char* key : {"isph.di_relaxation", "isph.di_smoothing", "isph.di_timescale"})
         if (r.has(key) && s.isph.variant != IsphVariant::di) r.fail(key, "applies to isph.variant = \"di\" only");

@@ -210,6 +210,7 @@ TEST_CASE("every option combines with either scheme; options of another choice a
         CHECK(error_of({key}).find("applies to method.scheme = \"isph\" only") != std::string::npos);
     }
     CHECK(error_of({"method.scheme=isph", "isph.di_smoothing=5"}).find("isph.di_smoothing") != std::string::npos);
+    CHECK(error_of({"method.scheme=isph", "isph.di_smoothing=4294967297"}).find("isph.di_smoothing") != std::string::npos);
     CHECK(error_of({"method.scheme=isph", "isph.di_smoothing=-1"}).find("isph.di_smoothing") != std::string::npos);
     CHECK(error_of({"method.scheme=isph", "isph.di_timescale=hours"}).find("isph.di_timescale") != std::string::npos);
     // Their off values are accepted.
