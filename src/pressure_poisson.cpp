@@ -19,18 +19,18 @@ inline double laplacian_weight(double coefficient, double m_j, double F, double 
     return -coefficient * m_j * F * r2 / (r2 + eta2);
 }
 
+// Below this determinant of the moment matrix (1 in a full lattice support) a row keeps
+// Brookshaw's form. At the kernel correction's 0.1, a thin jet up a mirror wall (test_walls,
+// 60 particles) diverged at step 196 with DV or DI: the correction, fitted to a few
+// neighbours, turned coefficients negative enough to break the solve; 0.2-0.5 ran it, and
+// the still tank is the same at 0.3 (its rows all lie above).
+constexpr double consistent_rows_min_det = 0.3;
+
 // isph.surface_laplacian = "consistent", for row i: q_i = L_i^T b_i with b_i = sum_j a_ij r_ij,
 // where i has a fluid free-surface neighbour (else 0). The row's operator sum_j a_ij (P_i - P_j)
 // gives b_i . grad P on a linear field where the support is cut off (zero where it is full);
 // taking b_i . (L_i sum_j V_j (P_j - P_i) grad W_ij), the corrected gradient (Eq. 19), away
 // turns each a_ij into a_ij + V_j F_ij q_i . r_ij, with the same columns.
-// Below this determinant of the moment matrix (1 in a full lattice support) a row keeps
-// Brookshaw's form. At the kernel correction's 0.1, a
-// thin jet up a mirror wall (test_walls, 60 particles) diverged at step 196 with DV or DI:
-// the correction, fitted to a few neighbours, turned coefficients negative enough to break
-// the solve; 0.2-0.5 ran it, and the still tank is the same at 0.3 (its rows all lie above).
-constexpr double consistent_rows_min_det = 0.3;
-
 std::pair<double, double> surface_consistency(const World& w, const PairFactors& pair_F, std::uint32_t i,
                                               double coefficient, double rho0, double eta2) {
     const ParticleStore& ps = w.ps;
