@@ -34,10 +34,11 @@ namespace wisp {
 class DensityErrorSource {
 public:
     DensityErrorSource(const Settings& s, double rho_rest)
-        : rho_rest_(rho_rest), relaxation_(s.isph.di_relaxation), passes_(s.isph.di_smoothing),
+        : rho_rest_(rho_rest), relaxation_(s.isph.di_relaxation),
+          passes_(s.isph.variant == IsphVariant::di ? s.isph.di_smoothing : 0),
           reference_step_(reference_step(s)) {}
 
-    // Whether compute() needs W per list entry (the smoothing's weights).
+    // Whether compute() needs W per list entry (the smoothing's weights; never with DV).
     bool needs_pair_W() const { return passes_ > 0; }
 
     // The source of every fluid and wall row at the current positions and summation

@@ -172,7 +172,7 @@ private:
         summation_density(w, kernel_, pair_F_, [&](std::uint32_t i, double sum) {
             ps.rho[i] = sum;
             ps.surface[i] = surface_test_(ps, i, sum);
-        }, tensile || shifting_ || (density_invariant_ && density_error_.needs_pair_W()) ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
+        }, tensile || shifting_ || density_error_.needs_pair_W() ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
     }
 
     // g plus the viscous term at u^n into ax, az: laminar (Eq. 17 with rho = rho0, nu plus
