@@ -32,7 +32,7 @@ struct ParticleStore {
     // them has called use() on them (a run that never needs one never allocates it).
     std::vector<double> ax, az;        // acceleration
     std::vector<double> drho;          // D rho / Dt (continuity)
-    std::vector<double> x_n, z_n, ux_n, uz_n, rho_n;  // state at the start of the step
+    std::vector<double> ux_n, uz_n, rho_n;  // state at the start of the step
     std::vector<double> p_rho2;        // P / rho^2, per particle once per pass
     std::vector<double> rho_sum;       // Eq. 13 summation density (the surface test of Eq. 24)
     std::vector<double> div_r;         // divergence of position (method.surface_detection = "divergence")
@@ -51,7 +51,7 @@ struct ParticleStore {
     void resize(std::size_t n) {
         for_each_state_field([n](auto& v) { v.resize(n); });
         for (auto* v : {&ax, &az, &ux_n, &uz_n, &p_rho2}) v->resize(n);
-        for (auto* v : {&drho, &x_n, &z_n, &rho_n, &rho_sum, &div_r, &L_xx, &L_xz, &L_zx, &L_zz, &nu_extra, &noslip_ux, &noslip_uz})
+        for (auto* v : {&drho, &rho_n, &rho_sum, &div_r, &L_xx, &L_xz, &L_zx, &L_zz, &nu_extra, &noslip_ux, &noslip_uz})
             if (!v->empty()) v->resize(n);   // the options' fields: kept in step once in use
         index_of_id.resize(n);
     }

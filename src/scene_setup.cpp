@@ -89,6 +89,33 @@ void set_hydrostatic(const Settings& s, double tank_length, ParticleStore& ps) {
     }
 }
 
+// Calls add(x, z, kind) for every particle of the scene, in the order of their ids.
+// Fluid: lattice points (i + 1/2, k + 1/2) dr0 strictly inside a fluid rectangle or circle,
+// row by row. Walls: the same lattice continued outside the tank (left, right, floor) of
+// nx x nz cells; the first line outside is the wall line, `layers` lines of dummies lie
+// behind it. The level of a point is its lattice distance from the tank interior
+// (Chebyshev, so corners fill). Mirror walls have no particles of their own: their images
+// are made each step (mirror_walls.hpp).
+template <class Add>
+void for_each_scene_particle(const Settings& s, long nx, long nz, Add&& add) {
+    const double dr0 = s.domain.dr0;
+    const LatticeRange lattice = fluid_lattice(s);
+    for (long k = lattice.k0; k < lattice.k1; ++k)
+        for (long i = lattice.i0; i < lattice.i1; ++i) {
+            const double x = (i + 0.5) * dr0, z = (k + 0.5) * dr0;
+            if (inside_fluid(s, x, z)) add(x, z, fluid);
+        }
+    const long layers = s.dummy_layers;
+    const bool mirror = s.boundary.treatment == BoundaryTreatment::mirror;
+    for (long k = -(layers + 1); k < nz && !mirror && s.has_walls(); ++k)
+        for (long i = -(layers + 1); i < nx + layers + 1; ++i) {
+            const long out_x = i < 0 ? -i - 1 : (i >= nx ? i - nx : -1);
+            const long out_z = k < 0 ? -k - 1 : -1;
+            const long level = std::max(out_x, out_z);
+            if (level >= 0) add((i + 0.5) * dr0, (k + 0.5) * dr0, level == 0 ? wall : dummy);   // level < 0: inside the tank
+        }
+}
+
 }  // namespace
 
 SceneExtent build_scene(const Settings& s, ParticleStore& ps) {
@@ -100,47 +127,31 @@ SceneExtent build_scene(const Settings& s, ParticleStore& ps) {
     e.tank_height = nz * dr0;
     const double mass = s.physics.rho0 * dr0 * dr0;
     ps = ParticleStore{};
-
-    // Fluid: lattice points (i + 1/2, k + 1/2) dr0 strictly inside a fluid rectangle or
-    // circle, row by row; each moving with u = G r (domain.initial_velocity_gradient).
-    const LatticeRange lattice = fluid_lattice(s);
-    for (long k = lattice.k0; k < lattice.k1; ++k)
-        for (long i = lattice.i0; i < lattice.i1; ++i) {
-            const double x = (i + 0.5) * dr0, z = (k + 0.5) * dr0;
-            if (!inside_fluid(s, x, z)) continue;
-            push(ps, x, z, fluid, mass, s.physics.rho0);
-            ps.ux.back() = s.domain.gxx * x + s.domain.gxz * z;
-            ps.uz.back() = s.domain.gzx * x + s.domain.gzz * z;
-        }
-
-    // Walls: the same lattice continued outside the tank (left, right, floor). The first
-    // line outside is the wall line; `layers` lines of dummies lie behind it. The level of
-    // a point is its lattice distance from the tank interior (Chebyshev, so corners fill).
-    // Mirror walls have no particles of their own: their images are made each step
-    // (mirror_walls.hpp); the extent below still leaves room for them.
-    const long layers = s.dummy_layers;
-    const bool mirror = s.boundary.treatment == BoundaryTreatment::mirror;
-    for (long k = -(layers + 1); k < nz && !mirror && s.has_walls(); ++k)
-        for (long i = -(layers + 1); i < nx + layers + 1; ++i) {
-            const long out_x = i < 0 ? -i - 1 : (i >= nx ? i - nx : -1);
-            const long out_z = k < 0 ? -k - 1 : -1;
-            const long level = std::max(out_x, out_z);
-            if (level < 0) continue;  // inside the tank
-            // Repulsive walls (Eq. 25) act by their force alone: massless, they add nothing
-            // to the density, pressure or viscous sums of the fluid.
-            const bool repulsive = s.boundary.treatment == BoundaryTreatment::repulsive;
-            push(ps, (i + 0.5) * dr0, (k + 0.5) * dr0, level == 0 ? wall : dummy, repulsive ? 0.0 : mass, s.physics.rho0);
-        }
+    // Counted first, so that the store is allocated once at its size: grown by push_back,
+    // its fields held half as much again, resident, from the freed buffers of each growth.
+    std::size_t count = 0;
+    for_each_scene_particle(s, nx, nz, [&](double, double, Kind) { ++count; });
+    ps.for_each_state_field([count](auto& field) { field.reserve(count); });
+    for_each_scene_particle(s, nx, nz, [&](double x, double z, Kind kind) {
+        // Repulsive walls (Eq. 25) act by their force alone: massless, they add nothing
+        // to the density, pressure or viscous sums of the fluid.
+        const bool massless = kind != fluid && s.boundary.treatment == BoundaryTreatment::repulsive;
+        push(ps, x, z, kind, massless ? 0.0 : mass, s.physics.rho0);
+        if (kind != fluid) return;
+        ps.ux.back() = s.domain.gxx * x + s.domain.gxz * z;
+        ps.uz.back() = s.domain.gzx * x + s.domain.gzz * z;
+    });
     anchor_dummies(ps);
     if (s.domain.hydrostatic_start) set_hydrostatic(s, e.tank_length, ps);
     ps.resize(ps.x.size());
     ps.rebuild_index_of_id();
 
     if (!s.has_walls()) {   // an open domain: the fluid's lattice box (World's grid follows the particles)
+        const LatticeRange lattice = fluid_lattice(s);
         e.xmin = lattice.i0 * dr0, e.xmax = lattice.i1 * dr0, e.zmin = lattice.k0 * dr0, e.zmax = lattice.k1 * dr0;
         return e;
     }
-    const double margin = (layers + 1) * dr0;
+    const double margin = (s.dummy_layers + 1) * dr0;
     e.xmin = -margin;
     e.zmin = -margin;
     e.xmax = e.tank_length + margin;

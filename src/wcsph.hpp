@@ -57,7 +57,6 @@ public:
         // the grid allows: dt is then shortened so that it cannot close the skin it has.
         const double dt_bound = courant_ * kernel_.h / c_s_;
         w.sort();
-        w.ps.use(w.ps.x_n), w.ps.use(w.ps.z_n);
         if constexpr (density_mode == DensityMode::continuity) w.ps.use(w.ps.drho), w.ps.use(w.ps.rho_n), w.ps.use(w.ps.rho_sum);
         const double u_max = w.max_fluid_norm(w.ps.ux, w.ps.uz);
         const double skin = std::min(1.05 * dt_bound * u_max + 1e-9 * kernel_.h, w.max_skin());
@@ -75,7 +74,7 @@ public:
         for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
             for (std::uint32_t i = begin; i < end; ++i) {
                 if (ps.kind[i] == fluid) {
-                    ps.x_n[i] = ps.x[i], ps.z_n[i] = ps.z[i], ps.ux_n[i] = ps.ux[i], ps.uz_n[i] = ps.uz[i];
+                    ps.ux_n[i] = ps.ux[i], ps.uz_n[i] = ps.uz[i];
                     ps.x[i] += 0.5 * dt * ps.ux[i];
                     ps.z[i] += 0.5 * dt * ps.uz[i];
                     ps.ux[i] += 0.5 * dt * ps.ax[i];
@@ -94,14 +93,15 @@ public:
 
         const double t1 = omp_get_wtime();
         // Corrector: phi^(n+1) = 2 phi^(n+1/2) - phi^n = phi^n + dt (D phi/Dt)^(n+1/2);
-        // positions with the averaged velocity (Eq. 11).
+        // positions with the averaged velocity (Eq. 11), r^n + dt/2 (u^n + u^(n+1)), taken
+        // from r^(n+1/2) = r^n + dt/2 u^n, so that r^n need not be kept.
         for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
             for (std::uint32_t i = begin; i < end; ++i) {
                 if (ps.kind[i] == fluid) {
                     ps.ux[i] = ps.ux_n[i] + dt * ps.ax[i];
                     ps.uz[i] = ps.uz_n[i] + dt * ps.az[i];
-                    ps.x[i] = ps.x_n[i] + 0.5 * dt * (ps.ux_n[i] + ps.ux[i]);
-                    ps.z[i] = ps.z_n[i] + 0.5 * dt * (ps.uz_n[i] + ps.uz[i]);
+                    ps.x[i] += 0.5 * dt * ps.ux[i];
+                    ps.z[i] += 0.5 * dt * ps.uz[i];
                 }
                 if constexpr (density_mode == DensityMode::continuity)
                     if (ps.kind[i] == fluid || (ps.kind[i] == wall && !extrapolated_walls_)) ps.rho[i] = ps.rho_n[i] + dt * ps.drho[i];
