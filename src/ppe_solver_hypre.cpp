@@ -129,7 +129,11 @@ SolveReport HypreBicgstab::solve(LinearSystem& system) {
     HYPRE_IJMatrix A;
     HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &A);
     HYPRE_IJMatrixSetObjectType(A, HYPRE_PARCSR);
-    HYPRE_IJMatrixSetRowSizes(A, stable_row_sizes_.data());   // indexed by row number
+    // Exact row sizes (the assembly writes one entry per column) for the diagonal block, and
+    // none off it (one rank): hypre then writes the values straight into its ParCSR matrix,
+    // where with row sizes alone it kept an auxiliary copy of every row until the assembly.
+    no_offd_sizes_.assign(n, 0);
+    HYPRE_IJMatrixSetDiagOffdSizes(A, stable_row_sizes_.data(), no_offd_sizes_.data());   // indexed by row number
     HYPRE_IJMatrixInitialize(A);
     HYPRE_IJMatrixSetValues(A, n, row_sizes_.data(), rows.data(), columns_.data(), system.value.data());
     HYPRE_IJMatrixAssemble(A);

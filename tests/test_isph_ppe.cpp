@@ -12,6 +12,7 @@
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "density_error_source.hpp"
@@ -221,6 +222,30 @@ TEST_CASE("the PPE's rows are numbered by particle id, so the numbering survives
     CHECK(std::vector<std::uint32_t>(w.ps.id.begin(), w.ps.id.end()) != order_before);
     ppe.assemble(w, pair_F, s.physics.rho0, 0.01 * s.h() * s.h(), 1e-3, nullptr, second);
     CHECK(ids_and_stable_rows(w, second) == numbered);
+}
+
+TEST_CASE("each PPE row holds its diagonal first and one entry per column, as hypre takes the rows unchanged") {
+    // hypre is given exact row sizes and no copy of its own (ppe_solver_hypre.cpp), so it
+    // neither merges repeated columns nor moves the diagonal to the front, where its Jacobi
+    // scaling and BoomerAMG's smoothers read it.
+    const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", "method.density=summation"});
+    World w(s);
+    PairFactors pair_F;
+    PressurePoisson ppe;
+    LinearSystem system;
+    test::perturb_and_prepare(w, pair_F);
+    ppe.assemble(w, pair_F, s.physics.rho0, 0.01 * s.h() * s.h(), 1e-3, nullptr, system);
+    int misplaced = 0, repeated = 0;
+    for (int row = 0; row < system.rows(); ++row) {
+        const int begin = system.row_start[row], end = system.row_start[row + 1];
+        misplaced += end == begin || system.col[begin] != row;
+        std::vector<int> cols(system.col.begin() + begin, system.col.begin() + end);
+        std::sort(cols.begin(), cols.end());
+        repeated += std::adjacent_find(cols.begin(), cols.end()) != cols.end();
+    }
+    CHECK(system.rows() > 1000);
+    CHECK(misplaced == 0);
+    CHECK(repeated == 0);
 }
 
 // Solves systems of particles moved by `jitter` dr0 each (new sparsity and cell order each
