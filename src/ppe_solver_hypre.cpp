@@ -123,8 +123,11 @@ SolveReport HypreBicgstab::solve(LinearSystem& system) {
         row_sizes_[i] = system.row_start[i + 1] - system.row_start[i];
         stable_row_sizes_[rows[i]] = row_sizes_[i];
     }
-    columns_.resize(system.col.size());
-    for (std::size_t k = 0; k < system.col.size(); ++k) columns_[k] = rows[system.col[k]];
+    // hypre reads the columns in that numbering too: system.col is renumbered in place for
+    // the copy into hypre and put back right after, so no second array of columns is held.
+    row_of_stable_.resize(n);
+    for (int i = 0; i < n; ++i) row_of_stable_[rows[i]] = i;
+    for (int& c : system.col) c = rows[c];
 
     HYPRE_IJMatrix A;
     HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &A);
@@ -135,7 +138,8 @@ SolveReport HypreBicgstab::solve(LinearSystem& system) {
     no_offd_sizes_.assign(n, 0);
     HYPRE_IJMatrixSetDiagOffdSizes(A, stable_row_sizes_.data(), no_offd_sizes_.data());   // indexed by row number
     HYPRE_IJMatrixInitialize(A);
-    HYPRE_IJMatrixSetValues(A, n, row_sizes_.data(), rows.data(), columns_.data(), system.value.data());
+    HYPRE_IJMatrixSetValues(A, n, row_sizes_.data(), rows.data(), system.col.data(), system.value.data());
+    for (int& c : system.col) c = row_of_stable_[c];
     HYPRE_IJMatrixAssemble(A);
     HYPRE_ParCSRMatrix parA;
     HYPRE_IJMatrixGetObject(A, reinterpret_cast<void**>(&parA));

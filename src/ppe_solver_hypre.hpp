@@ -47,7 +47,7 @@ private:
     Preconditioner preconditioner_;
     double tol_;
     long max_iter_, amg_reuse_steps_;
-    std::vector<int> row_sizes_, stable_row_sizes_, no_offd_sizes_, columns_;
+    std::vector<int> row_sizes_, stable_row_sizes_, no_offd_sizes_, row_of_stable_;
     HYPRE_Solver solver_ = nullptr, amg_ = nullptr;
     int solver_rows_ = -1;              // rows the BiCGSTAB work vectors were made for
     long solves_since_setup_ = 0;
