@@ -138,7 +138,7 @@ SceneExtent build_scene(const Settings& s, ParticleStore& ps) {
         const bool massless = kind != fluid && s.boundary.treatment == BoundaryTreatment::repulsive;
         push(ps, x, z, kind, massless ? 0.0 : mass, s.physics.rho0);
         if (kind != fluid) return;
-        ps.ux.back() = s.domain.gxx * x + s.domain.gxz * z;
+        ps.ux.back() = s.domain.gxx * x + s.domain.gxz * z;   // u = G r (domain.initial_velocity_gradient)
         ps.uz.back() = s.domain.gzx * x + s.domain.gzz * z;
     });
     anchor_dummies(ps);
@@ -151,7 +151,7 @@ SceneExtent build_scene(const Settings& s, ParticleStore& ps) {
         e.xmin = lattice.i0 * dr0, e.xmax = lattice.i1 * dr0, e.zmin = lattice.k0 * dr0, e.zmax = lattice.k1 * dr0;
         return e;
     }
-    const double margin = (s.dummy_layers + 1) * dr0;
+    const double margin = (s.dummy_layers + 1) * dr0;   // the wall lines, or room for mirror walls' images
     e.xmin = -margin;
     e.zmin = -margin;
     e.xmax = e.tank_length + margin;
