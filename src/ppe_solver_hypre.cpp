@@ -113,6 +113,43 @@ int HypreBicgstab::attempt(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, const std::v
     return static_cast<int>(iterations);
 }
 
+// hypre takes the rows as given (exact sizes, no copy of its own): each with its diagonal
+// first, where its Jacobi scaling and BoomerAMG's smoothers read it, and the columns in
+// the numbering by particle id. The assembly writes rows in column order, numbered by the
+// cell sort; they are put in hypre's form in place for the copy and back right after, so
+// the matrix is not held a second time.
+void HypreBicgstab::to_hypre_layout(LinearSystem& system) {
+    const int n = system.rows();
+    const std::vector<int>& rows = system.stable_row;
+    row_of_stable_.resize(n), diagonal_at_.resize(n);
+    int* col = system.col.data();
+    double* value = system.value.data();
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+        row_of_stable_[rows[i]] = i;
+        const int begin = system.row_start[i], end = system.row_start[i + 1];
+        const int d = static_cast<int>(std::find(col + begin, col + end, i) - col);   // the assembly writes every diagonal
+        diagonal_at_[i] = d - begin;
+        std::rotate(col + begin, col + d, col + d + 1);
+        std::rotate(value + begin, value + d, value + d + 1);
+        for (int k = begin; k < end; ++k) col[k] = rows[col[k]];
+    }
+}
+
+void HypreBicgstab::from_hypre_layout(LinearSystem& system) const {
+    const int n = system.rows();
+    int* col = system.col.data();
+    double* value = system.value.data();
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < n; ++i) {
+        const int begin = system.row_start[i], end = system.row_start[i + 1];
+        for (int k = begin; k < end; ++k) col[k] = row_of_stable_[col[k]];
+        const int d = begin + diagonal_at_[i];
+        std::rotate(col + begin, col + begin + 1, col + d + 1);
+        std::rotate(value + begin, value + begin + 1, value + d + 1);
+    }
+}
+
 SolveReport HypreBicgstab::solve(LinearSystem& system) {
     const int n = system.rows();
     if (n == 0) return {0, 0.0, true};
@@ -123,11 +160,7 @@ SolveReport HypreBicgstab::solve(LinearSystem& system) {
         row_sizes_[i] = system.row_start[i + 1] - system.row_start[i];
         stable_row_sizes_[rows[i]] = row_sizes_[i];
     }
-    // hypre reads the columns in that numbering too: system.col is renumbered in place for
-    // the copy into hypre and put back right after, so no second array of columns is held.
-    row_of_stable_.resize(n);
-    for (int i = 0; i < n; ++i) row_of_stable_[rows[i]] = i;
-    for (int& c : system.col) c = rows[c];
+    to_hypre_layout(system);
 
     HYPRE_IJMatrix A;
     HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &A);
@@ -139,7 +172,7 @@ SolveReport HypreBicgstab::solve(LinearSystem& system) {
     HYPRE_IJMatrixSetDiagOffdSizes(A, stable_row_sizes_.data(), no_offd_sizes_.data());   // indexed by row number
     HYPRE_IJMatrixInitialize(A);
     HYPRE_IJMatrixSetValues(A, n, row_sizes_.data(), rows.data(), system.col.data(), system.value.data());
-    for (int& c : system.col) c = row_of_stable_[c];
+    from_hypre_layout(system);
     HYPRE_IJMatrixAssemble(A);
     HYPRE_ParCSRMatrix parA;
     HYPRE_IJMatrixGetObject(A, reinterpret_cast<void**>(&parA));

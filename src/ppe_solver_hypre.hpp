@@ -38,6 +38,8 @@ public:
     SolveReport solve(LinearSystem& system) override;
 
 private:
+    void to_hypre_layout(LinearSystem& system);
+    void from_hypre_layout(LinearSystem& system) const;
     void create_solver(int rows);
     void destroy_solver();
     bool needs_setup() const;   // a solver already made for this many rows
@@ -47,7 +49,8 @@ private:
     Preconditioner preconditioner_;
     double tol_;
     long max_iter_, amg_reuse_steps_;
-    std::vector<int> row_sizes_, stable_row_sizes_, no_offd_sizes_, row_of_stable_;
+    std::vector<int> row_sizes_, stable_row_sizes_, no_offd_sizes_;
+    std::vector<int> row_of_stable_, diagonal_at_;   // to_hypre_layout's, for from_hypre_layout
     HYPRE_Solver solver_ = nullptr, amg_ = nullptr;
     int solver_rows_ = -1;              // rows the BiCGSTAB work vectors were made for
     long solves_since_setup_ = 0;

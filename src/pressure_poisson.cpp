@@ -154,21 +154,13 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
             entries.emplace_back(row, diagonal);
             // One entry per column: several dummies can stand for one wall particle.
             std::sort(entries.begin(), entries.end());
-            const int row_begin = count;
-            int diagonal_at = count;
             for (std::size_t e = 0; e < entries.size(); ++e) {
                 if (e > 0 && entries[e].first == entries[e - 1].first) {
                     values[count - 1] += entries[e].second;
                 } else {
-                    if (entries[e].first == row) diagonal_at = count;
                     cols[count] = entries[e].first, values[count] = entries[e].second, ++count;
                 }
             }
-            // The diagonal first, the others in column order: where hypre's ParCSR rows keep
-            // it (its Jacobi scaling and BoomerAMG's smoothers read it there), so that hypre
-            // can take the rows as they are, with no copy of its own to reorder.
-            std::rotate(cols + row_begin, cols + diagonal_at, cols + diagonal_at + 1);
-            std::rotate(values + row_begin, values + diagonal_at, values + diagonal_at + 1);
             double source = divergence / dt;
             if (density_source) source += (*density_source)[i] / (dt * dt);
             system.rhs[row] = -source;

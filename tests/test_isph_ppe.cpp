@@ -224,10 +224,9 @@ TEST_CASE("the PPE's rows are numbered by particle id, so the numbering survives
     CHECK(ids_and_stable_rows(w, second) == numbered);
 }
 
-TEST_CASE("each PPE row holds its diagonal first and one entry per column, as hypre takes the rows unchanged") {
-    // hypre is given exact row sizes and no copy of its own (ppe_solver_hypre.cpp), so it
-    // neither merges repeated columns nor moves the diagonal to the front, where its Jacobi
-    // scaling and BoomerAMG's smoothers read it.
+TEST_CASE("each PPE row holds its diagonal and one entry per column, and a hypre solve leaves the rows as they were") {
+    // hypre is given exact row sizes and no copy of its own (ppe_solver_hypre.cpp): it merges
+    // no repeated columns, and the rows are put in its layout in place and back after.
     const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", "method.density=summation"});
     World w(s);
     PairFactors pair_F;
@@ -235,17 +234,24 @@ TEST_CASE("each PPE row holds its diagonal first and one entry per column, as hy
     LinearSystem system;
     test::perturb_and_prepare(w, pair_F);
     ppe.assemble(w, pair_F, s.physics.rho0, 0.01 * s.h() * s.h(), 1e-3, nullptr, system);
-    int misplaced = 0, repeated = 0;
+    int without_diagonal = 0, repeated = 0;
     for (int row = 0; row < system.rows(); ++row) {
-        const int begin = system.row_start[row], end = system.row_start[row + 1];
-        misplaced += end == begin || system.col[begin] != row;
-        std::vector<int> cols(system.col.begin() + begin, system.col.begin() + end);
+        std::vector<int> cols(system.col.begin() + system.row_start[row], system.col.begin() + system.row_start[row + 1]);
         std::sort(cols.begin(), cols.end());
+        without_diagonal += !std::binary_search(cols.begin(), cols.end(), row);
         repeated += std::adjacent_find(cols.begin(), cols.end()) != cols.end();
     }
     CHECK(system.rows() > 1000);
-    CHECK(misplaced == 0);
+    CHECK(without_diagonal == 0);
     CHECK(repeated == 0);
+    const std::vector<int> cols_before = system.col;
+    const std::vector<double> values_before = system.value;
+    for (const Preconditioner preconditioner : {Preconditioner::jacobi, Preconditioner::boomeramg}) {
+        const auto solver = make_ppe_solver(PpeBackendKind::hypre_bicgstab, preconditioner, 1e-6, 500, 1);
+        CHECK(solver->solve(system).iterations > 0);
+        CHECK(system.col == cols_before);
+        CHECK(system.value == values_before);
+    }
 }
 
 // Solves systems of particles moved by `jitter` dr0 each (new sparsity and cell order each
