@@ -4,9 +4,42 @@
 
 #include <algorithm>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 namespace wisp {
 
 namespace {
+// Entries a row scan may write past its last candidate: the vector scan stores whole
+// vectors of indices, so a region keeps this much room beyond a row's candidates.
+constexpr std::size_t row_overhang = 8;
+
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+// One row of candidate cells, [begin, end): writes from out[next] on every candidate
+// within sqrt(r2) of (px, pz) and returns the new next. Eight candidates at a time: their
+// distances in one vector, the indices of those inside packed to the front of a vector
+// (compress in a register, then one plain store of all eight) and next advanced by their
+// count. The row's positions are contiguous, so they load without a gather. The same test
+// in the same arithmetic as the scalar scan below.
+[[gnu::noinline]] std::size_t scan_row(const double* x, const double* z, double px, double pz, double r2,
+                                       std::uint32_t begin, std::uint32_t end, std::uint32_t* out, std::size_t next) {
+    const __m512d vpx = _mm512_set1_pd(px), vpz = _mm512_set1_pd(pz), vr2 = _mm512_set1_pd(r2);
+    const __m256i step = _mm256_set1_epi32(8);
+    __m256i index = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(begin)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    for (std::uint32_t j = begin; j < end; j += 8) {
+        const __mmask8 valid = end - j >= 8 ? __mmask8(0xff) : __mmask8((1u << (end - j)) - 1);
+        const __m512d dx = _mm512_sub_pd(vpx, _mm512_maskz_loadu_pd(valid, x + j));
+        const __m512d dz = _mm512_sub_pd(vpz, _mm512_maskz_loadu_pd(valid, z + j));
+        const __m512d d2 = _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dz, dz));
+        const __mmask8 inside = _mm512_mask_cmp_pd_mask(valid, d2, vr2, _CMP_LT_OQ);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + next), _mm256_maskz_compress_epi32(inside, index));
+        next += static_cast<std::size_t>(__builtin_popcount(inside));
+        index = _mm256_add_epi32(index, step);
+    }
+    return next;
+}
+#else
 // One row of candidate cells, [begin, end): writes from out[next] on every candidate
 // within sqrt(r2) of (px, pz) and returns the new next. The compaction is branch-free
 // (write always, advance when inside), as whether a candidate is inside is close to a
@@ -21,6 +54,7 @@ namespace {
     }
     return next;
 }
+#endif
 
 // The same, counting only (a region that is full).
 [[gnu::noinline]] std::size_t count_row(const double* x, const double* z, double px, double pz, double r2,
@@ -43,7 +77,7 @@ std::size_t gather_neighbours(const ParticleStore& ps, const CellGrid& grid, std
     const double* z = ps.z.data();
     grid.for_each_candidate(xi, zi, [&](std::uint32_t begin, std::uint32_t end) {
         widest_row = std::max<std::size_t>(widest_row, end - begin);
-        full = full || k + (end - begin) > limit;
+        full = full || k + (end - begin) + row_overhang > limit;
         k = full ? count_row(x, z, xi, zi, radius2, begin, end, k) : scan_row(x, z, xi, zi, radius2, begin, end, slot, k);
     });
     return k;
@@ -63,13 +97,14 @@ void NeighbourList::build(const ParticleStore& ps, const CellGrid& grid, double 
     // Each block fills a region of its own of the one list; the regions follow the blocks,
     // which are contiguous in index, so the list is the same for any thread count. A
     // region is what the block needed last time, a tenth more, and its widest row of
-    // candidate cells (a row is written whole before it is compacted). A block that
+    // candidate cells (a row is written whole before it is compacted) with the vector scan's
+    // overhang. A block that
     // outgrows its region counts what it needs, and the build is done again with regions
     // of that size, which then fit (so the first build runs twice).
     for (bool fits = false; !fits;) {
         region_[0] = 0;
         for (int b = 0; b < blocks; ++b)
-            region_[b + 1] = region_[b] + block_needed_[b] + block_needed_[b] / 10 + block_widest_row_[b];
+            region_[b + 1] = region_[b] + block_needed_[b] + block_needed_[b] / 10 + block_widest_row_[b] + row_overhang;
         nbr_.resize(region_[blocks]);
         std::uint32_t* slot = nbr_.data();
         for_each_block_index(blocks, [&](int b) {
