@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "cell_grid.hpp"
@@ -34,35 +35,43 @@ void summation_density(World& w, const Kernel& kernel, PairFactors& pair_F, Fini
     if (div_r) div_r->resize(ps.size());
     double* div_out = div_r ? div_r->data() : nullptr;
     const double inv_rho0 = 1.0 / w.settings.physics.rho0;
-    for_each_particle(w.grid, fluid, last_target, [&](std::uint32_t i) {
-        const double xi = ps.x[i], zi = ps.z[i];
-        double sum = 0.0, div = 0.0;
-        // Gather the neighbours' values into small contiguous buffers, then evaluate the
-        // kernel over them in a loop the compiler vectorises (sqrt and division dominate).
-        double r2[neighbour_chunk], m[neighbour_chunk], term[neighbour_chunk], div_term[neighbour_chunk];
-        for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += neighbour_chunk) {
-            const std::uint32_t count = std::min<std::uint32_t>(neighbour_chunk, e - k0);
-            for (std::uint32_t c = 0; c < count; ++c) {
-                const std::uint32_t j = nbr[k0 + c];
-                const double dx = xi - ps.x[j], dz = zi - ps.z[j];
-                r2[c] = dx * dx + dz * dz;
-                m[c] = ps.mass[j];
+    // With one mass for every particle it is a constant of the pass, not gathered.
+    const double common_mass = w.common_mass();
+    const auto pass = [&](auto uniform_mass) {
+        constexpr bool uniform = decltype(uniform_mass)::value;
+        for_each_particle(w.grid, fluid, last_target, [&](std::uint32_t i) {
+            const double xi = ps.x[i], zi = ps.z[i];
+            double sum = 0.0, div = 0.0;
+            // Gather the neighbours' values into small contiguous buffers, then evaluate the
+            // kernel over them in a loop the compiler vectorises (sqrt and division dominate).
+            double r2[neighbour_chunk], m[neighbour_chunk], term[neighbour_chunk], div_term[neighbour_chunk];
+            for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += neighbour_chunk) {
+                const std::uint32_t count = std::min<std::uint32_t>(neighbour_chunk, e - k0);
+                for (std::uint32_t c = 0; c < count; ++c) {
+                    const std::uint32_t j = nbr[k0 + c];
+                    const double dx = xi - ps.x[j], dz = zi - ps.z[j];
+                    r2[c] = dx * dx + dz * dz;
+                    if constexpr (!uniform) m[c] = ps.mass[j];
+                }
+                float* F_out = F_all + k0;
+                for (std::uint32_t c = 0; c < count; ++c) {
+                    const KernelValues<float> k = kernel.W_and_F(std::sqrt(static_cast<float>(r2[c])));
+                    const double m_j = uniform ? common_mass : m[c];
+                    term[c] = pair::density(m_j, k.W);
+                    F_out[c] = k.F;
+                    if (W_all) W_all[k0 + c] = k.W;   // loop-invariant tests: the compiler unswitches them
+                    if (div_out) div_term[c] = -m_j * k.F * r2[c];
+                }
+                for (std::uint32_t c = 0; c < count; ++c) sum += term[c];   // in order: the same sum for any thread count
+                if (div_out)
+                    for (std::uint32_t c = 0; c < count; ++c) div += div_term[c];
             }
-            float* F_out = F_all + k0;
-            for (std::uint32_t c = 0; c < count; ++c) {
-                const KernelValues<float> k = kernel.W_and_F(std::sqrt(static_cast<float>(r2[c])));
-                term[c] = pair::density(m[c], k.W);
-                F_out[c] = k.F;
-                if (W_all) W_all[k0 + c] = k.W;   // loop-invariant tests: the compiler unswitches them
-                if (div_out) div_term[c] = -m[c] * k.F * r2[c];
-            }
-            for (std::uint32_t c = 0; c < count; ++c) sum += term[c];   // in order: the same sum for any thread count
-            if (div_out)
-                for (std::uint32_t c = 0; c < count; ++c) div += div_term[c];
-        }
-        if (div_out) div_out[i] = div * inv_rho0;
-        finish(i, sum);
-    });
+            if (div_out) div_out[i] = div * inv_rho0;
+            finish(i, sum);
+        });
+    };
+    if (common_mass > 0) pass(std::true_type{});
+    else pass(std::false_type{});
 }
 
 // The free-surface test of method.surface_detection: Eq. 24, rho_sum < beta rho0

@@ -147,7 +147,16 @@ private:
     // walls' pressure is extrapolated: their density follows from it).
     void compute_forces(World& w) {
         const double t0 = omp_get_wtime();
+        if (w.common_mass() > 0) force_pass<true>(w);
+        else force_pass<false>(w);
+        w.times.forces += omp_get_wtime() - t0;
+    }
+
+    // With uniform_mass, every particle has w.common_mass(): a constant, not gathered.
+    template <bool uniform_mass>
+    void force_pass(World& w) {
         ParticleStore& ps = w.ps;
+        const double common_mass = w.common_mass();
         const std::uint32_t* nbr = w.neighbours.data();
         const double h2 = kernel_.h * kernel_.h;
         const float* pair_F = pair_F_.data();
@@ -180,7 +189,8 @@ private:
                     const std::uint32_t j = nbr[k0 + c];
                     dx[c] = xi - ps.x[j], dz[c] = zi - ps.z[j];
                     dux[c] = uxi - ps.ux[j], duz[c] = uzi - ps.uz[j];
-                    rhoj[c] = ps.rho[j], pr2j[c] = ps.p_rho2[j], mj[c] = ps.mass[j];
+                    rhoj[c] = ps.rho[j], pr2j[c] = ps.p_rho2[j];
+                    if constexpr (!uniform_mass) mj[c] = ps.mass[j];
                     if constexpr (variable_viscosity) nuj_extra[c] = ps.nu_extra[j], nuj[c] = nu_ + nuj_extra[c];
                     if constexpr (repulsive_walls) is_wall[c] = ps.kind[j] == wall ? 1.0 : 0.0;
                     if constexpr (diffusive) is_fluid[c] = ps.kind[j] == fluid ? 1.0 : 0.0;
@@ -192,29 +202,30 @@ private:
                 const float* F = pair_F + k0;
                 for (std::uint32_t c = 0; c < count; ++c) {
                     const double r2 = dx[c] * dx[c] + dz[c] * dz[c];
+                    const double m_j = uniform_mass ? common_mass : mj[c];
                     double cx = dx[c], cz = dz[c];
                     if constexpr (kernel_corrected) cx = l_xx * dx[c] + l_xz * dz[c], cz = l_zx * dx[c] + l_zz * dz[c];
                     const double u_dot_c = dux[c] * cx + duz[c] * cz;   // u_ij . grad W / F
-                    double s = pair::pressure_gradient(mj[c], pr2i, pr2j[c], F[c]);
+                    double s = pair::pressure_gradient(m_j, pr2i, pr2j[c], F[c]);
                     if constexpr (tensile)
-                        s += mj[c] * F[c] * pair::tensile_term(pr2i, pr2j[c], pair_W_[k0 + c] * inv_W_dr0_);
+                        s += m_j * F[c] * pair::tensile_term(pr2i, pr2j[c], pair_W_[k0 + c] * inv_W_dr0_);
                     double fx = -s * cx, fz = -s * cz;
                     if constexpr (viscosity_model == ViscosityModel::laminar) {
                         const double r_dot_grad = F[c] * (dx[c] * cx + dz[c] * cz);
                         const double muj = rhoj[c] * (variable_viscosity ? nuj[c] : nu_);
-                        const double v = pair::laminar_viscosity(mj[c], mui, muj, rhoi, rhoj[c], r_dot_grad, r2, eta2_);
+                        const double v = pair::laminar_viscosity(m_j, mui, muj, rhoi, rhoj[c], r_dot_grad, r2, eta2_);
                         fx += v * (dux[c] - (no_slip_images_ ? ox[c] : 0.0));
                         fz += v * (duz[c] - (no_slip_images_ ? oz[c] : 0.0));
                     } else {
                         // mu_ij keeps u_ij . r_ij (Eq. 21); only grad W is corrected.
                         const double u_dot_r = dux[c] * dx[c] + duz[c] * dz[c];
                         const double v =
-                            av_scale[c] * pair::artificial_viscosity(mj[c], alpha_cs_h_, rhoi, rhoj[c], F[c], u_dot_r, r2, h2);
+                            av_scale[c] * pair::artificial_viscosity(m_j, alpha_cs_h_, rhoi, rhoj[c], F[c], u_dot_r, r2, h2);
                         fx -= v * cx;
                         fz -= v * cz;
                         if constexpr (variable_viscosity) {   // turbulent / surface viscosity beside it
                             const double r_dot_grad = F[c] * (dx[c] * cx + dz[c] * cz);
-                            const double l = pair::laminar_viscosity(mj[c], mui_extra, rhoj[c] * nuj_extra[c], rhoi, rhoj[c],
+                            const double l = pair::laminar_viscosity(m_j, mui_extra, rhoj[c] * nuj_extra[c], rhoi, rhoj[c],
                                                                      r_dot_grad, r2, eta2_);
                             fx += l * (dux[c] - (no_slip_images_ ? ox[c] : 0.0));
                             fz += l * (duz[c] - (no_slip_images_ ? oz[c] : 0.0));
@@ -226,11 +237,11 @@ private:
                         fz += rep * dz[c];
                     }
                     tx[c] = fx, tz[c] = fz;
-                    if constexpr (density_mode == DensityMode::continuity) tr[c] = pair::continuity(mj[c], F[c], u_dot_c);
+                    if constexpr (density_mode == DensityMode::continuity) tr[c] = pair::continuity(m_j, F[c], u_dot_c);
                     if constexpr (diffusive) {
                         const bool antuono = diffusion == DensityDiffusionKind::antuono;
                         tr[c] += diffusion_i * is_fluid[c] *
-                                 diffusion_term(dx[c], dz[c], rhoi, rhoj[c], mj[c], F[c], antuono ? grad_rho_xi + gjx[c] : 0.0,
+                                 diffusion_term(dx[c], dz[c], rhoi, rhoj[c], m_j, F[c], antuono ? grad_rho_xi + gjx[c] : 0.0,
                                                 antuono ? grad_rho_zi + gjz[c] : 0.0);
                     }
                 }
@@ -245,7 +256,6 @@ private:
             }
             if constexpr (density_mode == DensityMode::continuity) ps.drho[i] = drho;
         });
-        w.times.forces += omp_get_wtime() - t0;
     }
 
     // V_j psi_ij . grad_i W_ij of density diffusion (docs/accuracy.md); (dx, dz) = r_ij,

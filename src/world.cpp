@@ -47,6 +47,8 @@ void World::sort() {
     if (!settings.has_walls()) follow_particles();
     grid.sort(ps, order);
     reorder(ps, order, reorder_buffers);
+    const double m0 = ps.size() > 0 ? ps.mass[0] : 0.0;
+    common_mass_ = std::all_of(ps.mass.begin(), ps.mass.end(), [m0](double m) { return m == m0; }) ? m0 : 0.0;
     // The images' no-slip velocities are scratch, not reordered: made again in the new order.
     if (mirror_walls && settings.boundary.no_slip) refresh_mirror_images(*this);
     times.sort += omp_get_wtime() - t0;

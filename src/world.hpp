@@ -74,6 +74,11 @@ struct World {
     // WCSPH needs about C_t h u_max / c_s, 0.01 h in a dam break.
     double max_skin() const { return 0.05 * settings.h(); }
 
+    // The mass every particle has, or 0 where they differ (the paper's massless repulsive
+    // walls, spilled fluid): the pair passes then take it as a constant rather than gather
+    // m_j, which gives the same sums bit for bit. Set by sort().
+    double common_mass() const { return common_mass_; }
+
     // Cell sort and reorder of every state field (with mirror walls, after making this
     // step's images; in an open domain, on a grid fitted to the particles); sets the
     // threads' blocks.
@@ -133,6 +138,7 @@ private:
     void configure_grid(double xmin, double zmin, double xmax, double zmax);
     void follow_particles();
     double dummy_rho0_gx_ = 0.0, dummy_rho0_gz_ = 0.0;   // rho0 g, or 0 (dummy_offset)
+    double common_mass_ = 0.0;
 };
 
 }  // namespace wisp

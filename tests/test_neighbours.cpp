@@ -138,3 +138,43 @@ TEST_CASE("the reorder keeps every state field of every particle, checked by id"
     for (std::size_t i = 1; i < ps.size(); ++i)
         CHECK(w.grid.cell_of(ps.x[i - 1], ps.z[i - 1]) * 3 + ps.kind[i - 1] <= w.grid.cell_of(ps.x[i], ps.z[i]) * 3 + ps.kind[i]);
 }
+
+// The density pass takes one mass for all as a constant (World::common_mass) and gathers
+// m_j otherwise: both must give the sum over the list (to round-off: the compiler may fuse
+// this loop's multiply and add, which the pass keeps apart).
+TEST_CASE("the summation density with one common mass and with masses that differ equals the list's sum (relative 1e-14)") {
+    World w = random_box();
+    const CubicSpline k(w.settings.h());
+    const auto check_against_list = [&](double expected_common_mass) {
+        w.sort();
+        w.find_neighbours(w.max_skin());
+        CHECK(w.common_mass() == expected_common_mass);
+        const ParticleStore& ps = w.ps;
+        std::vector<double> rho_pass(ps.size(), -1.0);
+        PairFactors pair_F;
+        summation_density(w, k, pair_F, [&](std::uint32_t i, double sum) { rho_pass[i] = sum; });
+        std::size_t checked = 0;
+        for (std::uint32_t i = 0; i < ps.size(); ++i) {
+            if (ps.kind[i] != fluid && ps.kind[i] != wall) continue;
+            double sum = 0.0;
+            for (std::uint32_t e = w.neighbours.begin(i); e < w.neighbours.end(i); ++e) {
+                const std::uint32_t j = w.neighbours.data()[e];
+                const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
+                sum += ps.mass[j] * k.W_and_F(std::sqrt(static_cast<float>(dx * dx + dz * dz))).W;
+            }
+            const bool same = std::abs(rho_pass[i] - sum) <= 1e-14 * sum;
+            checked += same;
+            if (!same) CHECK(rho_pass[i] == doctest::Approx(sum).epsilon(1e-14));
+        }
+        CHECK(checked > 2000);
+    };
+    const double m = w.ps.mass[0];
+    check_against_list(m);
+    // One fluid particle of another mass: every mass is then gathered.
+    for (std::size_t i = 0; i < w.ps.size(); ++i)
+        if (w.ps.kind[i] == fluid) {
+            w.ps.mass[i] = 3.0 * m;
+            break;
+        }
+    check_against_list(0.0);
+}
