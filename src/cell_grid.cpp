@@ -30,6 +30,27 @@ IndexRange CellGrid::row(int cx, int cz) const {
     return {bin_start_[kind_count * first], bin_start_[kind_count * (last + 1)]};
 }
 
+namespace {
+// a[b] becomes a[0] + ... + a[b], for b < count: each thread sums its share, then scans it
+// from the total of the shares before it (the same sums in any split: they are integers).
+void inclusive_scan_on_team(std::uint32_t* a, std::size_t count) {
+    std::vector<std::uint32_t> share_total(static_cast<std::size_t>(std::max(1, omp_get_max_threads())) + 1, 0);
+#pragma omp parallel
+    {
+        const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+        const std::size_t begin = count * t / threads, end = count * (t + 1) / threads;
+        std::uint32_t total = 0;
+        for (std::size_t b = begin; b < end; ++b) total += a[b];
+        share_total[t + 1] = total;
+#pragma omp barrier
+        std::uint32_t running = 0;
+        for (std::size_t s = 0; s <= t; ++s) running += share_total[s];
+        for (std::size_t b = begin; b < end; ++b) a[b] = running += a[b];
+    }
+}
+}  // namespace
+
 void CellGrid::sort(const ParticleStore& ps, std::vector<std::uint32_t>& order) {
     const std::size_t n = ps.size();
     const std::size_t bins = bin_start_.size() - 1;
@@ -38,22 +59,32 @@ void CellGrid::sort(const ParticleStore& ps, std::vector<std::uint32_t>& order) 
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
         bin_of_[i] = static_cast<std::uint32_t>(kind_count * cell_of(ps.x[i], ps.z[i]) + ps.kind[i]);
-    // Count, scan, place. Sequential and stable: the order within a bin is the old
-    // order, so the result does not depend on the thread count.
-    std::fill(bin_start_.begin(), bin_start_.end(), 0u);
-    for (std::size_t i = 0; i < n; ++i) ++bin_start_[bin_of_[i] + 1];
-    for (std::size_t b = 0; b < bins; ++b) bin_start_[b + 1] += bin_start_[b];
-    cursor_.assign(bin_start_.begin(), bin_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order[cursor_[bin_of_[i]]++] = static_cast<std::uint32_t>(i);
+    // Count, scan, place: stable, so the order within a bin is the old order and the
+    // result does not depend on the thread count. The bins (kind_count per cell, most of
+    // them empty) outnumber the particles, so the passes over the bins run on the team:
+    // bin_start_[b] counts bin b, becomes its end by the scan, and its start as the
+    // particles are placed from the last one back.
+    std::uint32_t* start = bin_start_.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t b = 0; b < bins; ++b) start[b] = 0;
+    for (std::size_t i = 0; i < n; ++i) ++start[bin_of_[i]];
+    inclusive_scan_on_team(start, bins);
+    start[bins] = static_cast<std::uint32_t>(n);
+    for (std::size_t i = n; i-- > 0;) order[--start[bin_of_[i]]] = static_cast<std::uint32_t>(i);
 
     // Blocks of cells with about n / threads particles each.
     const int threads = std::max(1, omp_get_max_threads());
     block_cell_.assign(threads + 1, cell_count());
     block_cell_[0] = 0;
     int c = 0;
-    for (int b = 1; b < threads; ++b) {
+    for (int b = 1; b < threads; ++b) {   // the first cell that starts at or after n b / threads
         const std::size_t goal = n * b / threads;
-        while (c < cell_count() && bin_start_[kind_count * c] < goal) ++c;
+        int past = cell_count();
+        while (c < past) {
+            const int mid = c + (past - c) / 2;
+            if (bin_start_[kind_count * mid] < goal) c = mid + 1;
+            else past = mid;
+        }
         block_cell_[b] = c;
     }
 }

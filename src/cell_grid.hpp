@@ -65,7 +65,6 @@ private:
     int ncx_ = 0, ncz_ = 0, reach_ = 1;
     std::vector<std::uint32_t> bin_of_;     // per particle, scratch of sort()
     std::vector<std::uint32_t> bin_start_;  // kind_count * cells + 1 offsets
-    std::vector<std::uint32_t> cursor_;     // next free slot per bin, scratch of sort()
     std::vector<int> block_cell_;           // blocks() + 1 cell offsets, set by sort()
 };
 
