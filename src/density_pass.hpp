@@ -28,29 +28,38 @@ void summation_density(World& w, const Kernel& kernel, PairFactors& pair_F, Fini
                        PairFactors* pair_W = nullptr, Kind last_target = wall, std::vector<double>* div_r = nullptr) {
     const ParticleStore& ps = w.ps;
     const std::uint32_t* nbr = w.neighbours.data();
-    pair_F.resize(w.neighbours.pair_count());
+    pair_F.resize(w.neighbours.pair_count());   // (the list's size already where it holds the distances)
     float* F_all = pair_F.data();
     if (pair_W) pair_W->resize(w.neighbours.pair_count());
     float* W_all = pair_W ? pair_W->data() : nullptr;
     if (div_r) div_r->resize(ps.size());
     double* div_out = div_r ? div_r->data() : nullptr;
     const double inv_rho0 = 1.0 / w.settings.physics.rho0;
-    // With one mass for every particle it is a constant of the pass, not gathered.
+    // With one mass for every particle it is a constant of the pass, not gathered. Right
+    // after a list build that wrote the squared distances into pair_F (NeighbourList::build),
+    // they are read there rather than made from gathered positions (not with div_r, which
+    // takes r^2 in double).
     const double common_mass = w.common_mass();
-    const auto pass = [&](auto uniform_mass) {
-        constexpr bool uniform = decltype(uniform_mass)::value;
+    const bool distances_listed = !div_out && w.neighbours.holds_distances(pair_F);
+    w.neighbours.distances_taken();
+    const auto pass = [&](auto uniform_mass, auto distances_in_list) {
+        constexpr bool uniform = decltype(uniform_mass)::value, listed = decltype(distances_in_list)::value;
         for_each_particle(w.grid, fluid, last_target, [&](std::uint32_t i) {
-            const double xi = ps.x[i], zi = ps.z[i];
+            [[maybe_unused]] const double xi = ps.x[i], zi = ps.z[i];
             double sum = 0.0, div = 0.0;
             // Gather the neighbours' values into small contiguous buffers, then evaluate the
             // kernel over them in a loop the compiler vectorises (sqrt and division dominate).
             double r2[neighbour_chunk], m[neighbour_chunk], term[neighbour_chunk], div_term[neighbour_chunk];
             for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += neighbour_chunk) {
                 const std::uint32_t count = std::min<std::uint32_t>(neighbour_chunk, e - k0);
+                if constexpr (listed)
+                    for (std::uint32_t c = 0; c < count; ++c) r2[c] = F_all[k0 + c];
                 for (std::uint32_t c = 0; c < count; ++c) {
                     const std::uint32_t j = nbr[k0 + c];
-                    const double dx = xi - ps.x[j], dz = zi - ps.z[j];
-                    r2[c] = dx * dx + dz * dz;
+                    if constexpr (!listed) {
+                        const double dx = xi - ps.x[j], dz = zi - ps.z[j];
+                        r2[c] = dx * dx + dz * dz;
+                    }
                     if constexpr (!uniform) m[c] = ps.mass[j];
                 }
                 float* F_out = F_all + k0;
@@ -70,8 +79,12 @@ void summation_density(World& w, const Kernel& kernel, PairFactors& pair_F, Fini
             finish(i, sum);
         });
     };
-    if (common_mass > 0) pass(std::true_type{});
-    else pass(std::false_type{});
+    const auto choose_distances = [&](auto uniform_mass) {
+        if (distances_listed) pass(uniform_mass, std::true_type{});
+        else pass(uniform_mass, std::false_type{});
+    };
+    if (common_mass > 0) choose_distances(std::true_type{});
+    else choose_distances(std::false_type{});
 }
 
 // The free-surface test of method.surface_detection: Eq. 24, rho_sum < beta rho0

@@ -76,7 +76,7 @@ public:
         // Positions do not change inside an ISPH step (the shift at its end uses the list
         // as it stands): the list needs no skin.
         w.sort();
-        w.find_neighbours(1e-9 * kernel_.h);
+        w.find_neighbours(1e-9 * kernel_.h, &pair_F_);   // the distances for density_pass below
         const double t0 = omp_get_wtime();
         ParticleStore& ps = w.ps;
         density_pass(w);

@@ -22,7 +22,14 @@ using PairFactors = std::vector<float>;
 
 class NeighbourList {
 public:
-    void build(const ParticleStore& ps, const CellGrid& grid, double radius);
+    // With distances, also writes every entry's squared distance, rounded to float, into
+    // it (sized like the list), for the density pass that follows at these positions: it
+    // reads them there instead of gathering the neighbours' positions, and overwrites them
+    // with the kernel's factors (density_pass.hpp).
+    void build(const ParticleStore& ps, const CellGrid& grid, double radius, PairFactors* distances = nullptr);
+    // Whether `values` holds the squared distances of the last build, not yet taken.
+    bool holds_distances(const PairFactors& values) const { return distances_ == &values; }
+    void distances_taken() { distances_ = nullptr; }
 
     std::uint32_t begin(std::size_t i) const { return begin_[i]; }
     std::uint32_t end(std::size_t i) const { return end_[i]; }
@@ -33,6 +40,7 @@ public:
 
 private:
     double radius_ = 0.0;
+    const PairFactors* distances_ = nullptr;   // where the last build wrote them, until taken
     std::vector<std::uint32_t> begin_, end_;   // per particle: its entries in nbr_
     std::vector<std::uint32_t> nbr_;            // the blocks' regions, one after another
     std::vector<std::size_t> region_;           // blocks + 1 region starts in nbr_

@@ -82,11 +82,11 @@ void World::refresh_images() {
     if (mirror_walls) refresh_mirror_images(*this);
 }
 
-void World::find_neighbours(double skin) {
+void World::find_neighbours(double skin, PairFactors* distances) {
     // Cells reach 2h + max_skin(): a larger radius would miss pairs in its outer ring.
     if (skin > max_skin()) throw std::logic_error("World::find_neighbours: a skin larger than max_skin()");
     const double t0 = omp_get_wtime();
-    neighbours.build(ps, grid, 2.0 * settings.h() + skin);
+    neighbours.build(ps, grid, 2.0 * settings.h() + skin, distances);
     times.neighbours += omp_get_wtime() - t0;
 }
 

@@ -131,8 +131,10 @@ struct World {
     std::size_t fluid_in_walls() const { return count_fluid(WallSide::in_wall); }
     std::size_t count_fluid(WallSide where) const;
 
-    // Neighbour list of radius 2h + skin (skin <= max_skin()) over the sorted particles.
-    void find_neighbours(double skin);
+    // Neighbour list of radius 2h + skin (skin <= max_skin()) over the sorted particles;
+    // with distances, the entries' squared distances for the next density pass
+    // (NeighbourList::build).
+    void find_neighbours(double skin, PairFactors* distances = nullptr);
 
 private:
     void configure_grid(double xmin, double zmin, double xmax, double zmax);

@@ -140,19 +140,22 @@ TEST_CASE("the reorder keeps every state field of every particle, checked by id"
 }
 
 // The density pass takes one mass for all as a constant (World::common_mass) and gathers
-// m_j otherwise: both must give the sum over the list (to round-off: the compiler may fuse
-// this loop's multiply and add, which the pass keeps apart).
+// m_j otherwise, and reads the squared distances the list build wrote where it wrote them:
+// each way must give the sum over the list (to round-off: the compiler may fuse this
+// loop's multiply and add, which the pass keeps apart).
 TEST_CASE("the summation density with one common mass and with masses that differ equals the list's sum (relative 1e-14)") {
     World w = random_box();
     const CubicSpline k(w.settings.h());
-    const auto check_against_list = [&](double expected_common_mass) {
+    const auto check_against_list = [&](double expected_common_mass, bool distances_from_list) {
         w.sort();
-        w.find_neighbours(w.max_skin());
+        PairFactors pair_F;
+        w.find_neighbours(w.max_skin(), distances_from_list ? &pair_F : nullptr);
+        CHECK(w.neighbours.holds_distances(pair_F) == distances_from_list);
         CHECK(w.common_mass() == expected_common_mass);
         const ParticleStore& ps = w.ps;
         std::vector<double> rho_pass(ps.size(), -1.0);
-        PairFactors pair_F;
         summation_density(w, k, pair_F, [&](std::uint32_t i, double sum) { rho_pass[i] = sum; });
+        CHECK(!w.neighbours.holds_distances(pair_F));   // taken: the next pass gathers positions
         std::size_t checked = 0;
         for (std::uint32_t i = 0; i < ps.size(); ++i) {
             if (ps.kind[i] != fluid && ps.kind[i] != wall) continue;
@@ -169,12 +172,14 @@ TEST_CASE("the summation density with one common mass and with masses that diffe
         CHECK(checked > 2000);
     };
     const double m = w.ps.mass[0];
-    check_against_list(m);
+    check_against_list(m, false);
+    check_against_list(m, true);
     // One fluid particle of another mass: every mass is then gathered.
     for (std::size_t i = 0; i < w.ps.size(); ++i)
         if (w.ps.kind[i] == fluid) {
             w.ps.mass[i] = 3.0 * m;
             break;
         }
-    check_against_list(0.0);
+    check_against_list(0.0, false);
+    check_against_list(0.0, true);
 }
