@@ -28,7 +28,7 @@ void summation_density(World& w, const Kernel& kernel, PairFactors& pair_F, Fini
                        PairFactors* pair_W = nullptr, Kind last_target = wall, std::vector<double>* div_r = nullptr) {
     const ParticleStore& ps = w.ps;
     const std::uint32_t* nbr = w.neighbours.data();
-    pair_F.resize(w.neighbours.pair_count());   // (the list's size already where it holds the distances)
+    pair_F.resize(w.neighbours.pair_count());   // already so where the list build wrote distances into it
     float* F_all = pair_F.data();
     if (pair_W) pair_W->resize(w.neighbours.pair_count());
     float* W_all = pair_W ? pair_W->data() : nullptr;

@@ -76,7 +76,8 @@ public:
         // Positions do not change inside an ISPH step (the shift at its end uses the list
         // as it stands): the list needs no skin.
         w.sort();
-        w.find_neighbours(1e-9 * kernel_.h, &pair_F_);   // the distances for density_pass below
+        // The distances for density_pass below (which gathers positions with div r).
+        w.find_neighbours(1e-9 * kernel_.h, surface_test_.by_divergence ? nullptr : &pair_F_);
         const double t0 = omp_get_wtime();
         ParticleStore& ps = w.ps;
         density_pass(w);

@@ -106,10 +106,10 @@ void NeighbourList::build(const ParticleStore& ps, const CellGrid& grid, double 
     // Each block fills a region of its own of the one list; the regions follow the blocks,
     // which are contiguous in index, so the list is the same for any thread count. A
     // region is what the block needed last time, a tenth more, and its widest row of
-    // candidate cells (a row is written whole before it is compacted) with the vector scan's
-    // overhang. A block that
-    // outgrows its region counts what it needs, and the build is done again with regions
-    // of that size, which then fit (so the first build runs twice).
+    // candidate cells (a row is written whole before it is compacted) with the vector
+    // scan's overhang. A block that outgrows its region counts what it needs, and the build
+    // is done again with regions of that size, which then fit (so the first build runs
+    // twice).
     for (bool fits = false; !fits;) {
         region_[0] = 0;
         for (int b = 0; b < blocks; ++b)

@@ -61,7 +61,8 @@ public:
         const double u_max = w.max_fluid_norm(w.ps.ux, w.ps.uz);
         const double skin = std::min(1.05 * dt_bound * u_max + 1e-9 * kernel_.h, w.max_skin());
         dt_skin_ = u_max > 0 ? skin / (1.05 * u_max) : std::numeric_limits<double>::infinity();
-        w.find_neighbours(skin, &pair_F_);   // the distances for the density pass below
+        // The distances for the density pass below (which gathers positions with div r).
+        w.find_neighbours(skin, surface_test_.by_divergence ? nullptr : &pair_F_);
         update_fields(w);
     }
 
