@@ -3,8 +3,10 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "errors.hpp"
 #include "probes.hpp"
@@ -64,17 +66,26 @@ SeriesRow Simulation::series_row(double step_wall_s) const {
     // density is, so the surface is left out; there a particle below beta rho0 is taken for
     // surface whether it is one or expanded fluid (docs/design.md).
     const bool all_fluid = settings.method.scheme == SchemeKind::wcsph && settings.method.density == DensityMode::continuity;
-    double err = 0.0, u2max = 0.0, ke = 0.0;
-    long interior = 0;
-    const std::size_t n = ps.size();
-#pragma omp parallel for reduction(+ : err, ke, interior) reduction(max : u2max) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (ps.kind[i] != fluid) continue;
-        const double u2 = ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i];
-        u2max = std::max(u2max, u2);
-        ke += 0.5 * ps.mass[i] * u2;
-        if (all_fluid || !ps.surface[i]) err += (ps.rho[i] - rho0) / rho0, ++interior;
+    // The sums are taken over fixed chunks of particles and the chunks' sums added in
+    // order, so that the series, like the state, is the same for any thread count.
+    constexpr std::size_t chunk = 1024;
+    const std::size_t n = ps.size(), chunks = (n + chunk - 1) / chunk;
+    std::vector<double> err_of(chunks, 0.0), ke_of(chunks, 0.0);
+    std::vector<long> interior_of(chunks, 0);
+    double u2max = 0.0;
+#pragma omp parallel for reduction(max : u2max) schedule(static)
+    for (std::size_t c = 0; c < chunks; ++c) {
+        for (std::size_t i = c * chunk; i < std::min(n, (c + 1) * chunk); ++i) {
+            if (ps.kind[i] != fluid) continue;
+            const double u2 = ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i];
+            u2max = std::max(u2max, u2);
+            ke_of[c] += 0.5 * ps.mass[i] * u2;
+            if (all_fluid || !ps.surface[i]) err_of[c] += (ps.rho[i] - rho0) / rho0, ++interior_of[c];
+        }
     }
+    double err = 0.0, ke = 0.0;
+    long interior = 0;
+    for (std::size_t c = 0; c < chunks; ++c) err += err_of[c], ke += ke_of[c], interior += interior_of[c];
     const SolveReport ppe = scheme_->last_solve();
     return {world_.t, world_.last_dt, interior ? err / interior : 0.0, std::sqrt(u2max), ke, ppe.iterations, ppe.residual,
             step_wall_s};

@@ -3,11 +3,13 @@
 #include <doctest/doctest.h>
 
 #include <hdf5.h>
+#include <omp.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -171,5 +173,33 @@ TEST_CASE("probes on still water at a hydrostatic start: height, front, and the 
         CHECK(probe_pressure(w, 0.2, z, 0.0) == doctest::Approx(1000.0).epsilon(1e-12));
         CHECK(probe_pressure(w, 0.2, z, fill - 0.01) == doctest::Approx(1000.0).epsilon(1e-12));
         CHECK(probe_pressure(w, 0.2, z, fill + 0.01) == 0.0);
+    }
+}
+
+// The series' sums over the particles (kinetic energy, mean density error) are taken
+// over fixed chunks, so that like the state they are the same for any thread count.
+TEST_CASE("the series of a run with 1 thread and with 2 threads are the same, bit for bit") {
+    const auto series_of = [](int threads) {
+        omp_set_num_threads(threads);
+        const std::string path = test::scratch_path("wisp_test_series_" + std::to_string(threads) + ".h5");
+        const Settings s = test::load("dambreak_wet.toml", {"domain.dr0=0.005", "time.t_end=0.005", "output.every=0"});
+        Simulation sim(s);
+        {
+            ResultFile out(path, sim.world(), "wcsph", settings_to_toml(s));
+            CHECK(sim.run(&out, false).status == "completed");
+        }
+        const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+        std::vector<std::vector<double>> columns;
+        for (const char* col : {"kinetic_energy", "mean_density_error", "max_speed"})
+            columns.push_back(read<double>(f, std::string("series/") + col, H5T_NATIVE_DOUBLE));
+        H5Fclose(f);
+        return columns;
+    };
+    const auto one = series_of(1), two = series_of(2);
+    omp_set_num_threads(2);
+    REQUIRE(one.size() == two.size());
+    for (std::size_t c = 0; c < one.size(); ++c) {
+        REQUIRE(one[c].size() > 100);
+        CHECK(one[c] == two[c]);
     }
 }
