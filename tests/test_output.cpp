@@ -195,8 +195,9 @@ TEST_CASE("the series of a run with 1 thread and with 2 threads are the same, bi
         H5Fclose(f);
         return columns;
     };
+    const int threads_before = omp_get_max_threads();
     const auto one = series_of(1), two = series_of(2);
-    omp_set_num_threads(2);
+    omp_set_num_threads(threads_before);   // the tests after this one run as before it
     REQUIRE(one.size() == two.size());
     for (std::size_t c = 0; c < one.size(); ++c) {
         REQUIRE(one[c].size() > 100);
