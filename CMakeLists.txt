@@ -44,7 +44,9 @@ add_library(wisp_core STATIC
   io/result_file.cpp
   io/result_info.cpp
   io/restart.cpp)
-target_include_directories(wisp_core PUBLIC src kernels io ${HDF5_INCLUDE_DIRS} ${HYPRE_INCLUDE_DIR})
+target_include_directories(wisp_core PUBLIC src kernels io)
+# Third-party headers as system headers: hypre's internal ones (ppe_solver_hypre.cpp) warn under -Wextra.
+target_include_directories(wisp_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS} ${HYPRE_INCLUDE_DIR})
 target_link_libraries(wisp_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus
                       ${HYPRE_LIBRARY} MPI::MPI_CXX MPI::MPI_C)
 # No errno from sqrt: lets the kernel loops vectorise (wisp never reads errno).

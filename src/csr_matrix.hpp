@@ -14,8 +14,11 @@ struct LinearSystem {
     // Per row: its number when rows are ordered by particle id. The rows above follow the
     // cell sort, which moves them every step; this numbering stays put while the set of
     // rows does, so a preconditioner set up at one step still fits the rows of the next
-    // (isph.amg_reuse_steps). PressurePoisson::assemble fills it; hypre reads the matrix in it.
+    // (isph.amg_reuse_steps). PressurePoisson::assemble fills it where number_rows_by_id is
+    // set (PpeSolver::wants_rows_by_id: hypre with BoomerAMG reads the matrix in it), and
+    // leaves it empty otherwise.
     std::vector<int> stable_row;
+    bool number_rows_by_id = true;
     int rows() const { return static_cast<int>(rhs.size()); }
 };
 

@@ -70,6 +70,7 @@ public:
           inv_W_dr0_(1.0 / kernel_.W(s.domain.dr0)), repulsive_D_(s.boundary.D),
           repulsive_rb2_(s.boundary.r_b * s.boundary.r_b) {
         if (s.isph.shifting) shifting_ = std::make_unique<ParticleShifting<Kernel>>(s, kernel_);
+        system_.number_rows_by_id = solver_->wants_rows_by_id();
     }
 
     void prepare(World& w) override {

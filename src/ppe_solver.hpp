@@ -1,5 +1,5 @@
 #pragma once
-// The PPE solvers behind one interface: hypre BiCGSTAB (IJ / ParCSR, one MPI rank, one
+// The PPE solvers behind one interface: hypre BiCGSTAB (ParCSR, one MPI rank, one
 // thread: Debian's hypre has no OpenMP) and Eigen's BiCGSTAB with a diagonal
 // preconditioner (its sparse products run threaded), for cross-checks and speed.
 // Both stop at ||r|| / ||b|| <= tol.
@@ -15,6 +15,8 @@ public:
     virtual ~PpeSolver() = default;
     // Solves system in place (system.solution holds the start and then the result).
     virtual SolveReport solve(LinearSystem& system) = 0;
+    // Whether solve reads LinearSystem::stable_row (a preconditioner kept over steps).
+    virtual bool wants_rows_by_id() const { return false; }
 };
 
 // amg_reuse_steps: BoomerAMG only, the most solves one set-up serves (ppe_solver_hypre.hpp).

@@ -1,6 +1,7 @@
 #include "ppe_solver_hypre.hpp"
 
 #include <HYPRE.h>
+#include <_hypre_parcsr_mv.h>
 #include <mpi.h>
 #include <omp.h>
 
@@ -33,6 +34,17 @@ HYPRE_IJVector make_vector(int n, const std::vector<int>& rows, const std::vecto
     HYPRE_IJVectorInitialize(v);
     HYPRE_IJVectorSetValues(v, n, rows.data(), values.data());
     HYPRE_IJVectorAssemble(v);
+    return v;
+}
+
+// A hypre vector over values it does not own (and so does not free).
+hypre_ParVector* wrap_vector(int n, double* values) {
+    HYPRE_BigInt starts[2] = {0, n};
+    hypre_ParVector* v = hypre_ParVectorCreate(MPI_COMM_WORLD, n, starts);
+    hypre_Vector* local = hypre_ParVectorLocalVector(v);
+    hypre_VectorData(local) = values;
+    hypre_VectorOwnsData(local) = 0;
+    hypre_ParVectorInitialize(v);   // sets the strides; allocates nothing, the data being set
     return v;
 }
 }  // namespace
@@ -114,36 +126,39 @@ int HypreBicgstab::attempt(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, const std::v
 }
 
 // hypre takes the rows as given (exact sizes, no copy of its own): each with its diagonal
-// first, where its Jacobi scaling and BoomerAMG's smoothers read it, and the columns in
-// the numbering by particle id. The assembly writes rows in column order, numbered by the
-// cell sort; they are put in hypre's form in place for the copy and back right after, so
-// the matrix is not held a second time.
-void HypreBicgstab::to_hypre_layout(LinearSystem& system) {
+// first, where its Jacobi scaling and BoomerAMG's smoothers read it, and (renumber) the
+// columns in the numbering by particle id. The assembly writes rows in column order,
+// numbered by the cell sort; they are put in hypre's form in place and back right after,
+// so the matrix is not held a second time.
+void HypreBicgstab::to_hypre_layout(LinearSystem& system, bool renumber) {
     const int n = system.rows();
     const std::vector<int>& rows = system.stable_row;
-    row_of_stable_.resize(n), diagonal_at_.resize(n);
+    if (renumber) row_of_stable_.resize(n);
+    diagonal_at_.resize(n);
     int* col = system.col.data();
     double* value = system.value.data();
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
-        row_of_stable_[rows[i]] = i;
+        if (renumber) row_of_stable_[rows[i]] = i;
         const int begin = system.row_start[i], end = system.row_start[i + 1];
         const int d = static_cast<int>(std::find(col + begin, col + end, i) - col);   // the assembly writes every diagonal
         diagonal_at_[i] = d - begin;
         std::rotate(col + begin, col + d, col + d + 1);
         std::rotate(value + begin, value + d, value + d + 1);
-        for (int k = begin; k < end; ++k) col[k] = rows[col[k]];
+        if (renumber)
+            for (int k = begin; k < end; ++k) col[k] = rows[col[k]];
     }
 }
 
-void HypreBicgstab::from_hypre_layout(LinearSystem& system) const {
+void HypreBicgstab::from_hypre_layout(LinearSystem& system, bool renumber) const {
     const int n = system.rows();
     int* col = system.col.data();
     double* value = system.value.data();
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < n; ++i) {
         const int begin = system.row_start[i], end = system.row_start[i + 1];
-        for (int k = begin; k < end; ++k) col[k] = row_of_stable_[col[k]];
+        if (renumber)
+            for (int k = begin; k < end; ++k) col[k] = row_of_stable_[col[k]];
         const int d = begin + diagonal_at_[i];
         std::rotate(col + begin, col + begin + 1, col + d + 1);
         std::rotate(value + begin, value + begin + 1, value + d + 1);
@@ -153,6 +168,7 @@ void HypreBicgstab::from_hypre_layout(LinearSystem& system) const {
 SolveReport HypreBicgstab::solve(LinearSystem& system) {
     const int n = system.rows();
     if (n == 0) return {0, 0.0, true};
+    if (preconditioner_ == Preconditioner::jacobi) return solve_in_place(system);
     // Rows and columns in the numbering by particle id (the assembly fills it).
     const std::vector<int>& rows = system.stable_row;
     row_sizes_.resize(n), stable_row_sizes_.resize(n);
@@ -160,7 +176,7 @@ SolveReport HypreBicgstab::solve(LinearSystem& system) {
         row_sizes_[i] = system.row_start[i + 1] - system.row_start[i];
         stable_row_sizes_[rows[i]] = row_sizes_[i];
     }
-    to_hypre_layout(system);
+    to_hypre_layout(system, true);
 
     HYPRE_IJMatrix A;
     HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &A);
@@ -172,7 +188,7 @@ SolveReport HypreBicgstab::solve(LinearSystem& system) {
     HYPRE_IJMatrixSetDiagOffdSizes(A, stable_row_sizes_.data(), no_offd_sizes_.data());   // indexed by row number
     HYPRE_IJMatrixInitialize(A);
     HYPRE_IJMatrixSetValues(A, n, row_sizes_.data(), rows.data(), system.col.data(), system.value.data());
-    from_hypre_layout(system);
+    from_hypre_layout(system, true);
     HYPRE_IJMatrixAssemble(A);
     HYPRE_ParCSRMatrix parA;
     HYPRE_IJMatrixGetObject(A, reinterpret_cast<void**>(&parA));
@@ -206,6 +222,49 @@ SolveReport HypreBicgstab::solve(LinearSystem& system) {
     // BoomerAMG's finest level points at the matrix until the next solve replaces it; no
     // hypre call reads it in between, so it goes now (one matrix at a time, not two).
     HYPRE_IJMatrixDestroy(A);
+    HYPRE_ClearAllErrors();   // a non-converged solve sets hypre's error flag; it is reported instead
+    return report;
+}
+
+// Jacobi keeps nothing from one solve to the next, so its rows need no numbering that
+// outlives the step: hypre reads the assembly's own arrays (the rows in the cell sort's
+// numbering, each with its diagonal put first) and the right-hand side and solution in
+// place, and the matrix is held once, not also as hypre's copy (12 B an entry).
+SolveReport HypreBicgstab::solve_in_place(LinearSystem& system) {
+    const int n = system.rows();
+    to_hypre_layout(system, false);
+    HYPRE_BigInt starts[2] = {0, n};
+    hypre_ParCSRMatrix* A = hypre_ParCSRMatrixCreate(MPI_COMM_WORLD, n, n, starts, starts, 0, system.row_start[n], 0);
+    hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(A);
+    hypre_CSRMatrixI(diag) = system.row_start.data();
+    hypre_CSRMatrixJ(diag) = system.col.data();
+    hypre_CSRMatrixData(diag) = system.value.data();
+    hypre_CSRMatrixOwnsData(diag) = 0;
+    hypre_ParCSRMatrixInitialize(A);   // allocates only the empty off-diagonal block
+    hypre_ParVector* b = wrap_vector(n, system.rhs.data());
+    hypre_ParVector* x = wrap_vector(n, system.solution.data());   // the warm start, then the result
+
+    if (n != solver_rows_) create_solver(n);
+    SolveReport report;
+    const auto parA = reinterpret_cast<HYPRE_ParCSRMatrix>(A);
+    const auto parb = reinterpret_cast<HYPRE_ParVector>(b), parx = reinterpret_cast<HYPRE_ParVector>(x);
+    const double t0 = omp_get_wtime();
+    HYPRE_ParCSRBiCGSTABSetup(solver_, parA, parb, parx);
+    report.setup_seconds = omp_get_wtime() - t0;
+    report.set_up = true;
+    HYPRE_BiCGSTABSetMaxIter(solver_, static_cast<HYPRE_Int>(max_iter_));
+    HYPRE_ParCSRBiCGSTABSolve(solver_, parA, parb, parx);
+    HYPRE_Int iterations = 0;
+    HYPRE_BiCGSTABGetNumIterations(solver_, &iterations);
+    HYPRE_BiCGSTABGetFinalRelativeResidualNorm(solver_, &report.residual);
+    report.iterations = static_cast<int>(iterations);
+    report.converged = report.residual <= tol_;
+
+    hypre_ParVectorDestroy(x);
+    hypre_ParVectorDestroy(b);
+    hypre_CSRMatrixI(diag) = nullptr;   // hypre frees a matrix's row offsets whoever owns its data
+    hypre_ParCSRMatrixDestroy(A);
+    from_hypre_layout(system, false);
     HYPRE_ClearAllErrors();   // a non-converged solve sets hypre's error flag; it is reported instead
     return report;
 }

@@ -1,8 +1,9 @@
 #pragma once
-// The PPE solver: BiCGSTAB of hypre through its IJ interface (ParCSR), on one MPI
-// rank, preconditioned by Jacobi (diagonal scaling, the paper's) or BoomerAMG.
-// Convergence is ||r|| / ||b|| <= tol.
+// The PPE solver: BiCGSTAB of hypre (ParCSR), on one MPI rank, preconditioned by Jacobi
+// (diagonal scaling, the paper's) or BoomerAMG. Convergence is ||r|| / ||b|| <= tol.
 //
+// With Jacobi, hypre reads the assembly's arrays in place (solve_in_place). With
+// BoomerAMG the matrix goes in through hypre's IJ interface, as follows.
 // The BiCGSTAB and BoomerAMG objects live as long as the solver. The matrix is new every
 // step (the neighbours, and so the sparsity, change), entered in the rows' numbering by
 // particle id (LinearSystem::stable_row), so that a BoomerAMG hierarchy set up at one
@@ -36,10 +37,12 @@ public:
     HypreBicgstab(const HypreBicgstab&) = delete;
     HypreBicgstab& operator=(const HypreBicgstab&) = delete;
     SolveReport solve(LinearSystem& system) override;
+    bool wants_rows_by_id() const override { return preconditioner_ == Preconditioner::boomeramg; }
 
 private:
-    void to_hypre_layout(LinearSystem& system);
-    void from_hypre_layout(LinearSystem& system) const;
+    SolveReport solve_in_place(LinearSystem& system);   // Jacobi
+    void to_hypre_layout(LinearSystem& system, bool renumber);
+    void from_hypre_layout(LinearSystem& system, bool renumber) const;
     void create_solver(int rows);
     void destroy_solver();
     bool needs_setup() const;   // a solver already made for this many rows

@@ -78,7 +78,8 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
     row_of_.resize(n);
     int rows = 0;
     for (std::size_t i = 0; i < n; ++i) row_of_[i] = ps.kind[i] == fluid || ps.kind[i] == wall ? rows++ : -1;
-    number_rows_by_id(ps, rows, system.stable_row);
+    if (system.number_rows_by_id) number_rows_by_id(ps, rows, system.stable_row);
+    else system.stable_row.clear();
     system.row_start.resize(rows + 1);
     system.rhs.resize(rows);
     system.solution.resize(rows);
