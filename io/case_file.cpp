@@ -359,24 +359,30 @@ void read_density_diffusion(KeyReader& r, Settings& s) {
 
 // wcsph.surface_pressure: whether WCSPH sets P = 0 on the particles its free-surface test
 // flags (Eq. 24, the paper's) or takes every particle's pressure from Tait's equation, as
-// the delta-SPH family and DualSPHysics do. Tait's needs the continuity density: a summation
-// density is low near the surface by the kernel's truncation alone, and would read as
-// tension there. The default follows (README, "Defaults"): "tait" with continuity.
+// the delta-SPH family and DualSPHysics do, or Tait's with the flagged particles' tension
+// set to 0 ("tait-nonnegative": a free surface carries no tension). Tait's needs the
+// continuity density: a summation density is low near the surface by the kernel's
+// truncation alone, and would read as tension there. The default follows (README,
+// "Defaults"): "tait" with continuity.
 void read_surface_pressure(KeyReader& r, Settings& s) {
     const bool continuity = s.method.density == DensityMode::continuity;
-    s.wcsph.zero_surface_pressure =
+    const std::string choice =
         r.choice("wcsph.surface_pressure", continuity ? std::string("tait") : std::string("zero"),
-                 {{"zero", std::string("zero")}, {"tait", std::string("tait")}}) == "zero";
+                 {{"zero", std::string("zero")}, {"tait", std::string("tait")},
+                  {"tait-nonnegative", std::string("tait-nonnegative")}});
+    s.wcsph.zero_surface_pressure = choice == "zero";
+    s.wcsph.nonnegative_surface_pressure = choice == "tait-nonnegative";
     if (s.method.scheme == SchemeKind::isph) {
         if (r.has("wcsph.surface_pressure") && !s.wcsph.zero_surface_pressure)
             s.notes.push_back(s.source_file + ": wcsph.surface_pressure is WCSPH's; ISPH's free surface is the P = 0 "
-                                              "condition of its pressure equation, so \"tait\" has no effect");
+                                              "condition of its pressure equation, so \"" + choice + "\" has no effect");
         s.wcsph.zero_surface_pressure = true;
+        s.wcsph.nonnegative_surface_pressure = false;
         return;
     }
     if (!continuity && !s.wcsph.zero_surface_pressure)
-        r.fail("wcsph.surface_pressure", "\"tait\" needs method.density = \"continuity\": a summation density is low "
-                                         "near the free surface by the kernel's truncation, which would read as tension");
+        r.fail("wcsph.surface_pressure", "\"" + choice + "\" needs method.density = \"continuity\": a summation density "
+                                         "is low near the free surface by the kernel's truncation, which would read as tension");
 }
 
 void check_probe_positions(const KeyReader& r, const Settings& s) {
@@ -753,7 +759,9 @@ std::string settings_to_toml(const Settings& s) {
        << num(s.wcsph.u_ref) << "\ngamma = " << num(s.wcsph.gamma) << "\ndensity_diffusion = \""
        << density_diffusion_name(s.wcsph.density_diffusion) << "\"\n"
        << (s.wcsph.density_diffusion != DensityDiffusionKind::none ? "delta = " + num(s.wcsph.delta) + "\n" : std::string())
-       << "surface_pressure = \"" << (s.wcsph.zero_surface_pressure ? "zero" : "tait") << "\"\n"
+       << "surface_pressure = \""
+       << (s.wcsph.zero_surface_pressure ? "zero" : s.wcsph.nonnegative_surface_pressure ? "tait-nonnegative" : "tait")
+       << "\"\n"
        << "\n";
     if (s.method.scheme == SchemeKind::isph)
         os << "[isph]\nvariant = \"" << (s.isph.variant == IsphVariant::dv ? "dv" : "di") << "\"\n"

@@ -105,6 +105,7 @@ struct Settings {
         DensityDiffusionKind density_diffusion = DensityDiffusionKind::fourtakas;   // continuity only (none with summation)
         double delta = 0.1;      // the diffusion coefficient is delta h c_s
         bool zero_surface_pressure = false;   // surface_pressure = "zero" (Eq. 24: P = 0 where flagged) or "tait" (Eq. 4 on fluid)
+        bool nonnegative_surface_pressure = false;   // surface_pressure = "tait-nonnegative": Tait's, tension set to 0 where flagged
     } wcsph;
 
     struct {

@@ -2,7 +2,8 @@
 // Weakly compressible SPH (docs/method.md section 4): Tait equation of state (Eq. 4),
 // predictor-corrector in time (Monaghan 1989), density by summation (Eq. 13) or
 // continuity (Eq. 14), laminar (Eq. 17) or artificial (Eq. 21) viscosity, P = 0 on
-// the free surface (Eq. 24) or Tait's pressure there too (wcsph.surface_pressure),
+// the free surface (Eq. 24) or Tait's pressure there too, with or without its tension
+// (wcsph.surface_pressure),
 // fixed dummy-particle walls (section 9).
 // The kernel, density mode, viscosity model, kernel gradient correction (Eq. 19),
 // the turbulent / surface viscosity (section 1, Eq. 22), the tensile correction
@@ -43,7 +44,8 @@ public:
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
           wall_av_ratio_(s.viscosity.alpha > 0 ? s.viscosity.alpha_wall / s.viscosity.alpha : 0.0),
           no_slip_images_(s.boundary.treatment == BoundaryTreatment::mirror && s.boundary.no_slip),
-          extrapolated_walls_(s.boundary.extrapolated_walls), zero_surface_pressure_(s.wcsph.zero_surface_pressure), gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max), diffusion_(s) {
+          extrapolated_walls_(s.boundary.extrapolated_walls), zero_surface_pressure_(s.wcsph.zero_surface_pressure),
+          nonnegative_surface_pressure_(s.wcsph.nonnegative_surface_pressure), gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max), diffusion_(s) {
         if (gamma_ == std::round(gamma_) && gamma_ <= 16) gamma_whole_ = static_cast<int>(gamma_);
         inv_W_dr0_ = 1.0 / kernel_.W(s.domain.dr0);
         repulsive_D_ = s.boundary.D;
@@ -131,6 +133,7 @@ private:
             // at 32 kPa against the fluid's 4 kPa). Extrapolated walls overwrite it below.
             const bool zero = ps.surface[i] && (zero_surface_pressure_ || ps.kind[i] != fluid);
             ps.p[i] = zero ? 0.0 : tait_pressure(ps.rho[i]);
+            if (nonnegative_surface_pressure_ && ps.surface[i] && ps.p[i] < 0.0) ps.p[i] = 0.0;
             ps.p_rho2[i] = ps.p[i] / (ps.rho[i] * ps.rho[i]);
         }, tensile ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
         if constexpr (repulsive_walls)   // massless walls: no density or pressure of their own
@@ -320,6 +323,7 @@ private:
     bool no_slip_images_;          // mirror walls with no slip: the viscous terms add ps.noslip_u* (mirror_walls.cpp)
     bool extrapolated_walls_;      // boundary.wall_pressure = "extrapolated": walls take p from the fluid, not by continuity
     bool zero_surface_pressure_;   // wcsph.surface_pressure = "zero": P = 0 where the free-surface test flags (Eq. 24)
+    bool nonnegative_surface_pressure_;   // "tait-nonnegative": Tait's, but no tension where flagged
     double gx_, gz_, courant_, dt_max_;
     DensityDiffusionConstants diffusion_;
     std::vector<double> grad_rho_x_, grad_rho_z_;   // antuono's renormalised density gradient

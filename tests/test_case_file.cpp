@@ -179,6 +179,11 @@ TEST_CASE("every option combines with either scheme; options of another choice a
     CHECK_FALSE(test::load("hydrostatic.toml").wcsph.zero_surface_pressure);
     CHECK(test::load("dambreak_wet.toml").wcsph.zero_surface_pressure);
     CHECK(test::load("hydrostatic.toml", {"wcsph.surface_pressure=zero"}).wcsph.zero_surface_pressure);
+    const Settings nonnegative = test::load("hydrostatic.toml", {"wcsph.surface_pressure=tait-nonnegative"});
+    CHECK(nonnegative.wcsph.nonnegative_surface_pressure);
+    CHECK_FALSE(nonnegative.wcsph.zero_surface_pressure);
+    CHECK_FALSE(test::load("hydrostatic.toml").wcsph.nonnegative_surface_pressure);
+    CHECK(error_of({"wcsph.surface_pressure=tait-nonnegative"}).find("needs method.density") != std::string::npos);
     CHECK(error_of({"wcsph.surface_pressure=tait"}).find("needs method.density = \"continuity\"") != std::string::npos);
     CHECK(error_of({"wcsph.surface_pressure=state"}).find("wcsph.surface_pressure") != std::string::npos);
     CHECK(test::load("hydrostatic.toml", {"method.scheme=isph"}).wcsph.zero_surface_pressure);

@@ -76,6 +76,33 @@ TEST_CASE("WCSPH surface pressure: zero on flagged particles, or Tait's of their
     }
 }
 
+// "tait-nonnegative": Tait's pressure everywhere, but a flagged particle in tension carries
+// P = 0. The still tank expanded by 1 % (rho = 0.99 rho0 in the fluid) is in tension
+// everywhere: its unflagged particles keep Tait's negative pressure under either choice.
+TEST_CASE("WCSPH surface pressure: tait-nonnegative sets the flagged particles' tension to 0, and only theirs") {
+    for (const char* choice : {"wcsph.surface_pressure=tait", "wcsph.surface_pressure=tait-nonnegative"}) {
+        CAPTURE(choice);
+        World w(test::load("hydrostatic.toml", {choice}));
+        const Settings& s = w.settings;
+        auto scheme = make_scheme(s);
+        scheme->prepare(w);
+        ParticleStore& ps = w.ps;
+        for (std::uint32_t i = 0; i < ps.size(); ++i)
+            if (ps.kind[i] == fluid) ps.rho[i] = 0.99 * s.physics.rho0;
+        scheme->prepare(w);
+        const double B = s.physics.rho0 * s.sound_speed * s.sound_speed / s.wcsph.gamma;
+        const double tension = B * (std::pow(0.99, s.wcsph.gamma) - 1.0);
+        std::size_t flagged = 0;
+        for (std::uint32_t i = 0; i < ps.size(); ++i) {
+            if (ps.kind[i] != fluid) continue;
+            const bool cleared = s.wcsph.nonnegative_surface_pressure && ps.surface[i];
+            CHECK(ps.p[i] == doctest::Approx(cleared ? 0.0 : tension).epsilon(1e-12));
+            flagged += ps.surface[i];
+        }
+        CHECK(flagged == 40);   // the top row
+    }
+}
+
 TEST_CASE("WCSPH surface pressure: a flagged wall particle of the paper's walls keeps P = 0 with tait") {
     World w(test::load("hydrostatic.toml", {"wcsph.surface_pressure=tait", "boundary.wall_pressure=density"}));
     auto scheme = make_scheme(w.settings);
