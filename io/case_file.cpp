@@ -363,11 +363,11 @@ void read_density_diffusion(KeyReader& r, Settings& s) {
 // set to 0 ("tait-nonnegative": a free surface carries no tension). Tait's needs the
 // continuity density: a summation density is low near the surface by the kernel's
 // truncation alone, and would read as tension there. The default follows (README,
-// "Defaults"): "tait-nonnegative" with continuity.
+// "Defaults"): "tait" with continuity.
 void read_surface_pressure(KeyReader& r, Settings& s) {
     const bool continuity = s.method.density == DensityMode::continuity;
     const std::string choice =
-        r.choice("wcsph.surface_pressure", continuity ? std::string("tait-nonnegative") : std::string("zero"),
+        r.choice("wcsph.surface_pressure", continuity ? std::string("tait") : std::string("zero"),
                  {{"zero", std::string("zero")}, {"tait", std::string("tait")},
                   {"tait-nonnegative", std::string("tait-nonnegative")}});
     s.wcsph.zero_surface_pressure = choice == "zero";

@@ -182,8 +182,7 @@ TEST_CASE("every option combines with either scheme; options of another choice a
     const Settings nonnegative = test::load("hydrostatic.toml", {"wcsph.surface_pressure=tait-nonnegative"});
     CHECK(nonnegative.wcsph.nonnegative_surface_pressure);
     CHECK_FALSE(nonnegative.wcsph.zero_surface_pressure);
-    CHECK(test::load("hydrostatic.toml").wcsph.nonnegative_surface_pressure);   // the default with continuity
-    CHECK_FALSE(test::load("hydrostatic.toml", {"wcsph.surface_pressure=tait"}).wcsph.nonnegative_surface_pressure);
+    CHECK_FALSE(test::load("hydrostatic.toml").wcsph.nonnegative_surface_pressure);
     CHECK(error_of({"wcsph.surface_pressure=tait-nonnegative"}).find("needs method.density") != std::string::npos);
     CHECK(error_of({"wcsph.surface_pressure=tait"}).find("needs method.density = \"continuity\"") != std::string::npos);
     CHECK(error_of({"wcsph.surface_pressure=state"}).find("wcsph.surface_pressure") != std::string::npos);
