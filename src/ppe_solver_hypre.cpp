@@ -106,22 +106,30 @@ int HypreBicgstab::attempt(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, const std::v
     HYPRE_IJVector x = make_vector(n, rows, system.solution);
     HYPRE_ParVector parx;
     HYPRE_IJVectorGetObject(x, reinterpret_cast<void**>(&parx));
+    const int iterations = run_bicgstab(A, b, parx, max_iter, set_up, report);
+    // The last try's result is kept whether or not it converged (the caller reports it).
+    if (report.converged || set_up) HYPRE_IJVectorGetValues(x, n, rows.data(), system.solution.data());
+    HYPRE_IJVectorDestroy(x);
+    return iterations;
+}
+
+// BiCGSTAB from x (a fresh set-up first if set_up): adds its iterations and set-up time to
+// report, sets its residual and converged, and returns this solve's iterations.
+int HypreBicgstab::run_bicgstab(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, HYPRE_ParVector x, long max_iter, bool set_up,
+                                SolveReport& report) {
     if (set_up) {
         const double t0 = omp_get_wtime();
-        HYPRE_ParCSRBiCGSTABSetup(solver_, A, b, parx);
+        HYPRE_ParCSRBiCGSTABSetup(solver_, A, b, x);
         report.setup_seconds += omp_get_wtime() - t0;
         report.set_up = true;
     }
     HYPRE_BiCGSTABSetMaxIter(solver_, static_cast<HYPRE_Int>(max_iter));
-    HYPRE_ParCSRBiCGSTABSolve(solver_, A, b, parx);
+    HYPRE_ParCSRBiCGSTABSolve(solver_, A, b, x);
     HYPRE_Int iterations = 0;
     HYPRE_BiCGSTABGetNumIterations(solver_, &iterations);
     HYPRE_BiCGSTABGetFinalRelativeResidualNorm(solver_, &report.residual);
     report.iterations += static_cast<int>(iterations);
     report.converged = report.residual <= tol_;
-    // The last try's result is kept whether or not it converged (the caller reports it).
-    if (report.converged || set_up) HYPRE_IJVectorGetValues(x, n, rows.data(), system.solution.data());
-    HYPRE_IJVectorDestroy(x);
     return static_cast<int>(iterations);
 }
 
@@ -246,19 +254,8 @@ SolveReport HypreBicgstab::solve_in_place(LinearSystem& system) {
 
     if (n != solver_rows_) create_solver(n);
     SolveReport report;
-    const auto parA = reinterpret_cast<HYPRE_ParCSRMatrix>(A);
-    const auto parb = reinterpret_cast<HYPRE_ParVector>(b), parx = reinterpret_cast<HYPRE_ParVector>(x);
-    const double t0 = omp_get_wtime();
-    HYPRE_ParCSRBiCGSTABSetup(solver_, parA, parb, parx);
-    report.setup_seconds = omp_get_wtime() - t0;
-    report.set_up = true;
-    HYPRE_BiCGSTABSetMaxIter(solver_, static_cast<HYPRE_Int>(max_iter_));
-    HYPRE_ParCSRBiCGSTABSolve(solver_, parA, parb, parx);
-    HYPRE_Int iterations = 0;
-    HYPRE_BiCGSTABGetNumIterations(solver_, &iterations);
-    HYPRE_BiCGSTABGetFinalRelativeResidualNorm(solver_, &report.residual);
-    report.iterations = static_cast<int>(iterations);
-    report.converged = report.residual <= tol_;
+    run_bicgstab(reinterpret_cast<HYPRE_ParCSRMatrix>(A), reinterpret_cast<HYPRE_ParVector>(b),
+                 reinterpret_cast<HYPRE_ParVector>(x), max_iter_, true, report);
 
     hypre_ParVectorDestroy(x);
     hypre_ParVectorDestroy(b);

@@ -48,6 +48,8 @@ private:
     bool needs_setup() const;   // a solver already made for this many rows
     int attempt(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, const std::vector<int>& rows, LinearSystem& system,
                 long max_iter, bool set_up, SolveReport& report);
+    int run_bicgstab(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, HYPRE_ParVector x, long max_iter, bool set_up,
+                     SolveReport& report);
 
     Preconditioner preconditioner_;
     double tol_;
