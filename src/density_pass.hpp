@@ -16,6 +16,18 @@
 namespace wisp {
 
 inline constexpr std::uint32_t neighbour_chunk = 32;   // neighbours per vectorised batch
+static_assert(neighbour_chunk % pair_lanes == 0);
+
+// A batch's pair loop computes the lanes up to padded_count(count), a whole number of
+// vectors, so that the compiler emits no scalar remainder loop (a profile put a sixth of
+// the force pass in it: 25 neighbours are 3 vectors and a lone pair); the lanes past
+// count hold copies of lane 0 (pad_lanes), finite, and are never summed.
+inline std::uint32_t padded_count(std::uint32_t count) { return (count + pair_lanes - 1) & ~(pair_lanes - 1); }
+
+template <class... Lanes>
+inline void pad_lanes(std::uint32_t count, std::uint32_t padded, Lanes*... buffers) {
+    for (std::uint32_t c = count; c < padded; ++c) ((buffers[c] = buffers[0]), ...);
+}
 
 // Calls finish(i, rho_sum_i) for each fluid and wall particle, on its owning thread.
 // With pair_W, also keeps W per list entry (the tensile correction needs it).

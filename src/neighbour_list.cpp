@@ -114,7 +114,7 @@ void NeighbourList::build(const ParticleStore& ps, const CellGrid& grid, double 
         region_[0] = 0;
         for (int b = 0; b < blocks; ++b)
             region_[b + 1] = region_[b] + block_needed_[b] + block_needed_[b] / 10 + block_widest_row_[b] + row_overhang;
-        nbr_.resize(region_[blocks]);
+        nbr_.resize(region_[blocks] + pair_lanes);
         std::uint32_t* slot = nbr_.data();
         if (distances) distances->resize(nbr_.size());
         float* slot_d2 = distances ? distances->data() : nullptr;

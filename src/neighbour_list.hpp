@@ -20,6 +20,11 @@ namespace wisp {
 // and j's lists for one pair round alike, so pair forces stay antisymmetric.
 using PairFactors = std::vector<float>;
 
+// Pair loops run over a whole number of vectors of pair_lanes doubles (an AVX-512
+// register), reading up to pair_lanes - 1 list entries past a particle's last; the list
+// (and every array sized by pair_count()) ends in that many spare entries.
+inline constexpr std::uint32_t pair_lanes = 8;
+
 class NeighbourList {
 public:
     // With distances, also writes every entry's squared distance, rounded to float, into

@@ -203,8 +203,17 @@ private:
                         av_scale[c] = ps.kind[j] == fluid ? 1.0 : wall_av_ratio_;
                     if constexpr (diffusion == DensityDiffusionKind::antuono) gjx[c] = grad_rho_x_[j], gjz[c] = grad_rho_z_[j];
                 }
-                const float* F = pair_F + k0;
-                for (std::uint32_t c = 0; c < count; ++c) {
+                const std::uint32_t padded = padded_count(count);
+                pad_lanes(count, padded, dx, dz, dux, duz, rhoj, pr2j);
+                if constexpr (!uniform_mass) pad_lanes(count, padded, mj);
+                if constexpr (variable_viscosity) pad_lanes(count, padded, nuj, nuj_extra);
+                if constexpr (repulsive_walls) pad_lanes(count, padded, is_wall);
+                if constexpr (diffusive) pad_lanes(count, padded, is_fluid);
+                if (no_slip_images_) pad_lanes(count, padded, ox, oz);
+                if constexpr (viscosity_model == ViscosityModel::artificial) pad_lanes(count, padded, av_scale);
+                if constexpr (diffusion == DensityDiffusionKind::antuono) pad_lanes(count, padded, gjx, gjz);
+                const float* F = pair_F + k0;   // read to padded: the list ends in pair_lanes spare entries
+                for (std::uint32_t c = 0; c < padded; ++c) {
                     const double r2 = dx[c] * dx[c] + dz[c] * dz[c];
                     const double m_j = uniform_mass ? common_mass : mj[c];
                     double cx = dx[c], cz = dz[c];
