@@ -53,35 +53,12 @@ inline double laminar_viscosity(double m_j, double mu_i, double mu_j, double rho
 // Eq. 21, artificial viscosity (Monaghan 1992): acceleration -= m_j Pi_ij grad W = -(m_j Pi_ij F) r_ij,
 // Pi_ij = -alpha c_s mu_ij / rho_bar for approaching pairs (u_ij . r_ij < 0), else 0,
 // mu_ij = h u_ij . r_ij / (r^2 + 0.01 h^2). Returns m_j Pi_ij F.
-// mu_ij / rho_bar in one division (divisions bound the force pass), by the denominator
-// (r^2 + 0.01 h^2) (rho_i + rho_j) of artificial_viscosity_denominator.
-inline double artificial_viscosity_denominator(double rho_i, double rho_j, double r2, double h2) {
-    return (r2 + 0.01 * h2) * (rho_i + rho_j);
-}
-
 inline double artificial_viscosity(double m_j, double alpha_cs_h, double rho_i, double rho_j,
                                    double F, double u_dot_r, double r2, double h2) {
     const double approaching = -positive_part(-u_dot_r);   // min(u.r, 0)
-    const double pi_ij = -2.0 * alpha_cs_h * approaching / artificial_viscosity_denominator(rho_i, rho_j, r2, h2);
+    // mu_ij / rho_bar in one division (divisions bound the force pass).
+    const double pi_ij = -2.0 * alpha_cs_h * approaching / ((r2 + 0.01 * h2) * (rho_i + rho_j));
     return m_j * pi_ij * F;
-}
-
-// The same given inv_denominator = 1 / artificial_viscosity_denominator, for a caller that
-// takes two reciprocals from one division (two_reciprocals).
-inline double artificial_viscosity_by_reciprocal(double m_j, double alpha_cs_h, double F, double u_dot_r,
-                                                 double inv_denominator) {
-    const double approaching = -positive_part(-u_dot_r);
-    return m_j * (-2.0 * alpha_cs_h * approaching * inv_denominator) * F;
-}
-
-// 1 / a and 1 / b from one division, q = 1 / (a b): {b q, a q}; a rounding more than two
-// divisions (a relative 2e-16), and a division fewer per pair.
-struct Reciprocals {
-    double of_a, of_b;
-};
-inline Reciprocals two_reciprocals(double a, double b) {
-    const double q = 1.0 / (a * b);
-    return {b * q, a * q};
 }
 
 // Density diffusion (docs/accuracy.md): D rho_i/Dt += delta h c_s V_j psi_ij . grad_i W_ij.

@@ -223,9 +223,7 @@ private:
                     if constexpr (tensile)
                         s += m_j * F[c] * pair::tensile_term(pr2i, pr2j[c], pair_W_[k0 + c] * inv_W_dr0_);
                     double fx = -s * cx, fz = -s * cz;
-                    double Vj = 0.0;   // m_j / rho_j, for density diffusion
                     if constexpr (viscosity_model == ViscosityModel::laminar) {
-                        if constexpr (diffusive) Vj = m_j / rhoj[c];
                         const double r_dot_grad = F[c] * (dx[c] * cx + dz[c] * cz);
                         const double muj = rhoj[c] * (variable_viscosity ? nuj[c] : nu_);
                         const double v = pair::laminar_viscosity(m_j, mui, muj, rhoi, rhoj[c], r_dot_grad, r2, eta2_);
@@ -234,16 +232,8 @@ private:
                     } else {
                         // mu_ij keeps u_ij . r_ij (Eq. 21); only grad W is corrected.
                         const double u_dot_r = dux[c] * dx[c] + duz[c] * dz[c];
-                        double v;
-                        if constexpr (diffusive) {   // the diffusion's 1 / rho_j from the same division
-                            const pair::Reciprocals inv = pair::two_reciprocals(
-                                pair::artificial_viscosity_denominator(rhoi, rhoj[c], r2, h2), rhoj[c]);
-                            v = pair::artificial_viscosity_by_reciprocal(m_j, alpha_cs_h_, F[c], u_dot_r, inv.of_a);
-                            Vj = m_j * inv.of_b;
-                        } else {
-                            v = pair::artificial_viscosity(m_j, alpha_cs_h_, rhoi, rhoj[c], F[c], u_dot_r, r2, h2);
-                        }
-                        v *= av_scale[c];
+                        const double v =
+                            av_scale[c] * pair::artificial_viscosity(m_j, alpha_cs_h_, rhoi, rhoj[c], F[c], u_dot_r, r2, h2);
                         fx -= v * cx;
                         fz -= v * cz;
                         if constexpr (variable_viscosity) {   // turbulent / surface viscosity beside it
@@ -264,7 +254,7 @@ private:
                     if constexpr (diffusive) {
                         const bool antuono = diffusion == DensityDiffusionKind::antuono;
                         tr[c] += diffusion_i * is_fluid[c] *
-                                 diffusion_term(dx[c], dz[c], rhoi, rhoj[c], Vj, F[c], antuono ? grad_rho_xi + gjx[c] : 0.0,
+                                 diffusion_term(dx[c], dz[c], rhoi, rhoj[c], m_j, F[c], antuono ? grad_rho_xi + gjx[c] : 0.0,
                                                 antuono ? grad_rho_zi + gjz[c] : 0.0);
                     }
                 }
@@ -281,16 +271,16 @@ private:
         });
     }
 
-    // V_j psi_ij . grad_i W_ij of density diffusion (docs/accuracy.md); (dx, dz) = r_ij, Vj = m_j / rho_j,
+    // V_j psi_ij . grad_i W_ij of density diffusion (docs/accuracy.md); (dx, dz) = r_ij,
     // (gx, gz) = <grad rho>_i + <grad rho>_j (antuono only).
-    double diffusion_term(double dx, double dz, double rhoi, double rhoj, double Vj, double F, double gx, double gz) const {
+    double diffusion_term(double dx, double dz, double rhoi, double rhoj, double mj, double F, double gx, double gz) const {
         double difference = rhoj - rhoi;
         if constexpr (diffusion == DensityDiffusionKind::fourtakas)   // r_j - r_i = -r_ij
             difference -= pair::hydrostatic_density_difference(diffusion_.rho0, diffusion_.inv_gamma,
                                                                -(diffusion_.hydro_gx * dx + diffusion_.hydro_gz * dz));
         double psi_over_F = -2.0 * difference;
         if constexpr (diffusion == DensityDiffusionKind::antuono) psi_over_F -= gx * dx + gz * dz;
-        return pair::density_diffusion(Vj, F, psi_over_F);
+        return pair::density_diffusion(mj / rhoj, F, psi_over_F);
     }
 
     // Eq. 4, P = B ((rho / rho0)^gamma - 1); a whole gamma (the usual 7) by repeated
