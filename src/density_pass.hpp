@@ -18,10 +18,12 @@ namespace wisp {
 inline constexpr std::uint32_t neighbour_chunk = 32;   // neighbours per vectorised batch
 static_assert(neighbour_chunk % pair_lanes == 0);
 
-// A batch's pair loop computes the lanes up to padded_count(count), a whole number of
-// vectors, so that the compiler emits no scalar remainder loop (a profile put a sixth of
-// the force pass in it: 25 neighbours are 3 vectors and a lone pair); the lanes past
-// count hold copies of lane 0 (pad_lanes), finite, and are never summed.
+// The WCSPH force pass computes a batch's pairs up to padded_count(count), a whole number
+// of vectors, so that the compiler emits no scalar remainder loop (a profile put a sixth
+// of that pass in it: 25 neighbours are 3 vectors and a lone pair); the lanes past count
+// hold copies of lane 0 (pad_lanes), finite, and are never summed. The density pass, which
+// writes each pair's factors into the list's arrays, does not: through a local buffer the
+// padding cost more than it saved (perf/README.md).
 inline std::uint32_t padded_count(std::uint32_t count) { return (count + pair_lanes - 1) & ~(pair_lanes - 1); }
 
 template <class... Lanes>

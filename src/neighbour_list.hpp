@@ -20,9 +20,10 @@ namespace wisp {
 // and j's lists for one pair round alike, so pair forces stay antisymmetric.
 using PairFactors = std::vector<float>;
 
-// Pair loops run over a whole number of vectors of pair_lanes doubles (an AVX-512
-// register), reading up to pair_lanes - 1 list entries past a particle's last; the list
-// (and every array sized by pair_count()) ends in that many spare entries.
+// The force pass's pair loop runs over whole vectors of pair_lanes doubles (an AVX-512
+// register), reading kernel factors up to pair_lanes - 1 entries past a particle's last
+// (density_pass.hpp, padded_count); the list, and every array sized by pair_count(), ends
+// in that many spare entries.
 inline constexpr std::uint32_t pair_lanes = 8;
 
 class NeighbourList {
