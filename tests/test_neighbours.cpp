@@ -81,8 +81,9 @@ TEST_CASE("the list holds exactly the particles within its radius, over rebuilds
             if (ps.kind[i] == fluid || ps.kind[i] == dummy) ps.x[i] = 0.05 + squeeze * (ps.x[i] - 0.05);
         w.sort();
         w.find_neighbours(w.max_skin());
-        std::size_t wrong = 0, lists = 0;
+        std::size_t wrong = 0, lists = 0, last_end = 0;
         for (std::size_t i = 0; i < ps.size(); ++i) {
+            last_end = std::max<std::size_t>(last_end, w.neighbours.end(i));
             if (ps.kind[i] != fluid && ps.kind[i] != wall) {
                 wrong += w.neighbours.begin(i) != w.neighbours.end(i);   // no list
                 continue;
@@ -98,6 +99,8 @@ TEST_CASE("the list holds exactly the particles within its radius, over rebuilds
         }
         CHECK(lists > 2000);
         CHECK(wrong == 0);
+        // The force pass reads a whole vector of entries from any particle's first.
+        CHECK(last_end + pair_lanes <= w.neighbours.pair_count());
     }
 }
 
