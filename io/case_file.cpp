@@ -407,9 +407,7 @@ void check_particle_count(KeyReader& r, const Settings& s) {
     const double lines = s.dummy_layers + 1.0;
     const double walls = s.has_walls() ? lines * ((s.domain.tank_length + 2.0 * s.domain.tank_height) / dr0 + 2.0 * lines) : 0.0;
     if (fluid + walls <= s.domain.max_particles) return;
-    // ISPH with hypre Jacobi solves the assembly's own matrix; BoomerAMG and Eigen take a copy.
-    const bool in_place = s.isph.solver == PpeBackendKind::hypre_bicgstab && s.isph.preconditioner == Preconditioner::jacobi;
-    const double kb = s.method.scheme == SchemeKind::isph ? (in_place ? 0.9 : 1.3) : 0.45;
+    const double kb = s.method.scheme == SchemeKind::isph ? (s.ppe_read_in_place() ? 0.9 : 1.3) : 0.45;
     std::ostringstream os;
     os.precision(3);
     os << "dr0 = " << dr0 << " m makes about " << fluid + walls << " particles (" << fluid << " fluid, " << walls

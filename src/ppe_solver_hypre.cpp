@@ -176,7 +176,7 @@ void HypreBicgstab::from_hypre_layout(LinearSystem& system, bool renumber) const
 SolveReport HypreBicgstab::solve(LinearSystem& system) {
     const int n = system.rows();
     if (n == 0) return {0, 0.0, true};
-    if (preconditioner_ == Preconditioner::jacobi) return solve_in_place(system);
+    if (hypre_reads_in_place(preconditioner_)) return solve_in_place(system);
     // Rows and columns in the numbering by particle id (the assembly fills it).
     const std::vector<int>& rows = system.stable_row;
     row_sizes_.resize(n), stable_row_sizes_.resize(n);

@@ -37,7 +37,7 @@ public:
     HypreBicgstab(const HypreBicgstab&) = delete;
     HypreBicgstab& operator=(const HypreBicgstab&) = delete;
     SolveReport solve(LinearSystem& system) override;
-    bool wants_rows_by_id() const override { return preconditioner_ == Preconditioner::boomeramg; }
+    bool wants_rows_by_id() const override { return !hypre_reads_in_place(preconditioner_); }
 
 private:
     SolveReport solve_in_place(LinearSystem& system);   // Jacobi

@@ -15,6 +15,10 @@ enum class BoundaryTreatment { dummy, repulsive, mirror, none };   // none: no w
 enum class SurfaceDetection { density, divergence };   // Eq. 24, or div r (Lee et al. 2008)
 enum class ProbeKind { pressure, front, height };
 enum class Preconditioner { jacobi, boomeramg };
+// hypre preconditioned by Jacobi keeps nothing from one solve to the next, so it reads the
+// PPE's assembled arrays in place; BoomerAMG's hierarchy outlives the step, so hypre takes a
+// copy of the matrix in the rows' numbering by particle id (Eigen takes a copy of its own).
+inline bool hypre_reads_in_place(Preconditioner p) { return p == Preconditioner::jacobi; }
 enum class PpeBackendKind { hypre_bicgstab, eigen_bicgstab };
 // WCSPH density diffusion added to Eq. 14 (docs/accuracy.md).
 enum class DensityDiffusionKind { none, molteni, antuono, fourtakas };
@@ -145,6 +149,7 @@ struct Settings {
     // Derived values, filled by resolve_derived() once the keys are read.
     double h() const { return method.h_factor * domain.dr0; }
     bool has_walls() const { return boundary.treatment != BoundaryTreatment::none; }
+    bool ppe_read_in_place() const { return isph.solver == PpeBackendKind::hypre_bicgstab && hypre_reads_in_place(isph.preconditioner); }
     double sound_speed = 0.0;    // m/s, the c_s of the run
     std::vector<std::string> notes;   // what the reader tells the user (settings without effect)
     int dummy_layers = 0;        // the number actually used
