@@ -105,15 +105,17 @@ void NeighbourList::build(const ParticleStore& ps, const CellGrid& grid, double 
     block_fits_.resize(blocks);
     // Each block fills a region of its own of the one list; the regions follow the blocks,
     // which are contiguous in index, so the list is the same for any thread count. A
-    // region is what the block needed last time, a tenth more, and its widest row of
+    // region is what the block needed last time, a fiftieth more, and its widest row of
     // candidate cells (a row is written whole before it is compacted) with the vector
     // scan's overhang. A block that outgrows its region counts what it needs, and the build
     // is done again with regions of that size, which then fit (so the first build runs
-    // twice).
+    // twice). A fiftieth is ample: the list changes little in a step, and case A, the dry
+    // dam break and Buchner's by either scheme ran with no second build after the first
+    // (a thousandth: a second build in one ISPH step in 8 and one WCSPH step in 55 of case A); a tenth held 13 B a particle more at 350 k.
     for (bool fits = false; !fits;) {
         region_[0] = 0;
         for (int b = 0; b < blocks; ++b)
-            region_[b + 1] = region_[b] + block_needed_[b] + block_needed_[b] / 10 + block_widest_row_[b] + row_overhang;
+            region_[b + 1] = region_[b] + block_needed_[b] + block_needed_[b] / 50 + block_widest_row_[b] + row_overhang;
         nbr_.resize(region_[blocks] + pair_lanes);
         std::uint32_t* slot = nbr_.data();
         if (distances) distances->resize(nbr_.size());
