@@ -29,7 +29,7 @@ struct CubicSpline {
 
     // F(r) = (1/r) dW/dr, so that grad_i W_ij = F(r) r_ij. Branch-free:
     // dW/dq = sigma (3 t1^2 - 0.75 t2^2) with t1 = max(1 - q, 0), t2 = max(2 - q, 0).
-    // At r = 0 the numerator is exactly 0 (and q + 1e-300 > 0), so the self pair contributes zero;
+    // At r = 0 the numerator is exactly 0 (and q + 1e-300 > 0), so a pair at r = 0 contributes zero;
     // for q -> 0 the cancellation costs about 1e-16 / q in relative accuracy of F,
     // which F r_ij (proportional to q) turns into an absolute error below 1e-15 h.
     double F(double r) const { return W_and_F(r).F; }

@@ -43,7 +43,8 @@ public:
 
     // The source of every fluid and wall row at the current positions and summation
     // densities (ps.rho, ps.surface), before the step's share is known; 0 elsewhere.
-    void compute(const World& w, const PairFactors& pair_W) {
+    // W_self is W(0) as pair_W holds W (density_pass.hpp, self_W).
+    void compute(const World& w, const PairFactors& pair_W, float W_self) {
         const ParticleStore& ps = w.ps;
         const std::uint32_t* nbr = w.neighbours.data();
         source_.assign(ps.size(), 0.0);
@@ -59,7 +60,8 @@ public:
             unsmoothed_.assign(source_.begin(), source_.end());
             for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
                 if (!carries_[i]) return;
-                double sum = 0.0, weight = 0.0;   // i is its own neighbour, so weight > 0
+                // i's own term first (the list leaves it out), so weight > 0.
+                double weight = W_self * ps.mass[i] / ps.rho[i], sum = weight * unsmoothed_[i];
                 for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
                     const std::uint32_t j = nbr[k];
                     if (!carries_[j]) continue;   // dummies, spilled and massless particles, rows near the surface

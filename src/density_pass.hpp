@@ -31,6 +31,11 @@ inline void pad_lanes(std::uint32_t count, std::uint32_t padded, Lanes*... buffe
     for (std::uint32_t c = count; c < padded; ++c) ((buffers[c] = buffers[0]), ...);
 }
 
+// W(0) as the density pass rounds each pair's W: the term of i itself in the sums of W
+// over its neighbours, which the list leaves out (neighbour_list.hpp).
+template <class Kernel>
+float self_W(const Kernel& kernel) { return kernel.W_and_F(0.0f).W; }
+
 // Calls finish(i, rho_sum_i) for each fluid and wall particle, on its owning thread.
 // With pair_W, also keeps W per list entry (the tensile correction needs it).
 // Targets are fluid and wall particles, or fluid alone with last_target = fluid.
@@ -54,13 +59,14 @@ void summation_density(World& w, const Kernel& kernel, PairFactors& pair_F, Fini
     // they are read there rather than made from gathered positions (not with div_r, which
     // takes r^2 in double).
     const double common_mass = w.common_mass();
+    const double W_self = self_W(kernel);
     const bool distances_listed = !div_out && w.neighbours.holds_distances(pair_F);
     w.neighbours.distances_taken();
     const auto pass = [&](auto uniform_mass, auto distances_in_list) {
         constexpr bool uniform = decltype(uniform_mass)::value, listed = decltype(distances_in_list)::value;
         for_each_particle(w.grid, fluid, last_target, [&](std::uint32_t i) {
             [[maybe_unused]] const double xi = ps.x[i], zi = ps.z[i];
-            double sum = 0.0, div = 0.0;
+            double sum = pair::density(uniform ? common_mass : ps.mass[i], W_self), div = 0.0;   // i's own term first
             // Gather the neighbours' values into small contiguous buffers, then evaluate the
             // kernel over them in a loop the compiler vectorises (sqrt and division dominate).
             double r2[neighbour_chunk], m[neighbour_chunk], term[neighbour_chunk], div_term[neighbour_chunk];

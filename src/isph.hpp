@@ -86,7 +86,7 @@ public:
             for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) { ps.p[i] = 0.0, ps.surface[i] = 1; });
         copy_to_dummies(w);
         if constexpr (kernel_corrected) correction_matrices(w);
-        if (density_invariant_) density_error_.compute(w, pair_W_);
+        if (density_invariant_) density_error_.compute(w, pair_W_, self_W(kernel_));
         w.times.density += omp_get_wtime() - t0;
     }
 

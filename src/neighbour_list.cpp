@@ -17,15 +17,16 @@ constexpr std::size_t row_overhang = 8;
 
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 // One row of candidate cells, [begin, end): writes from out[next] on every candidate
-// within sqrt(r2) of (px, pz), and its squared distance rounded to float into
-// out_d2[next] where out_d2 is given; returns the new next. Eight candidates at a time:
+// other than self within sqrt(r2) of (px, pz), and its squared distance rounded to float
+// into out_d2[next] where out_d2 is given; returns the new next. Eight candidates at a time:
 // their distances in one vector, the indices of those inside packed to the front of a
 // vector (compress in a register, then one plain store of all eight) and next advanced by
 // their count. The row's positions are contiguous, so they load without a gather. The
 // same test in the same arithmetic as the scalar scan below.
 [[gnu::noinline]] std::size_t scan_row(const double* x, const double* z, double px, double pz, double r2,
-                                       std::uint32_t begin, std::uint32_t end, std::uint32_t* out, float* out_d2,
-                                       std::size_t next) {
+                                       std::uint32_t self, std::uint32_t begin, std::uint32_t end, std::uint32_t* out,
+                                       float* out_d2, std::size_t next) {
+    const __m256i vself = _mm256_set1_epi32(static_cast<int>(self));
     const __m512d vpx = _mm512_set1_pd(px), vpz = _mm512_set1_pd(pz), vr2 = _mm512_set1_pd(r2);
     const __m256i step = _mm256_set1_epi32(8);
     __m256i index = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(begin)), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
@@ -34,7 +35,7 @@ constexpr std::size_t row_overhang = 8;
         const __m512d dx = _mm512_sub_pd(vpx, _mm512_maskz_loadu_pd(valid, x + j));
         const __m512d dz = _mm512_sub_pd(vpz, _mm512_maskz_loadu_pd(valid, z + j));
         const __m512d d2 = _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dz, dz));
-        const __mmask8 inside = _mm512_mask_cmp_pd_mask(valid, d2, vr2, _CMP_LT_OQ);
+        const __mmask8 inside = _mm512_mask_cmp_pd_mask(valid, d2, vr2, _CMP_LT_OQ) & _mm256_cmpneq_epi32_mask(index, vself);
         _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + next), _mm256_maskz_compress_epi32(inside, index));
         if (out_d2) _mm256_storeu_ps(out_d2 + next, _mm256_maskz_compress_ps(inside, _mm512_maskz_cvtpd_ps(inside, d2)));
         next += static_cast<std::size_t>(__builtin_popcount(inside));
@@ -44,20 +45,20 @@ constexpr std::size_t row_overhang = 8;
 }
 #else
 // One row of candidate cells, [begin, end): writes from out[next] on every candidate
-// within sqrt(r2) of (px, pz), and its squared distance rounded to float into
-// out_d2[next] where out_d2 is given; returns the new next. The compaction is branch-free
+// other than self within sqrt(r2) of (px, pz), and its squared distance rounded to float
+// into out_d2[next] where out_d2 is given; returns the new next. The compaction is branch-free
 // (write always, advance when inside), as whether a candidate is inside is close to a
 // coin toss for the branch predictor. Kept out of line: inlined into the block loop, its
 // pointers were spilled to the stack and reloaded on every candidate (list build +25 %).
 [[gnu::noinline]] std::size_t scan_row(const double* x, const double* z, double px, double pz, double r2,
-                                       std::uint32_t begin, std::uint32_t end, std::uint32_t* out, float* out_d2,
-                                       std::size_t next) {
+                                       std::uint32_t self, std::uint32_t begin, std::uint32_t end, std::uint32_t* out,
+                                       float* out_d2, std::size_t next) {
     for (std::uint32_t j = begin; j < end; ++j) {
         const double dx = px - x[j], dz = pz - z[j];
         const double d2 = dx * dx + dz * dz;
         out[next] = j;
         if (out_d2) out_d2[next] = static_cast<float>(d2);
-        next += d2 < r2;
+        next += (d2 < r2) & (j != self);
     }
     return next;
 }
@@ -65,15 +66,15 @@ constexpr std::size_t row_overhang = 8;
 
 // The same, counting only (a region that is full).
 [[gnu::noinline]] std::size_t count_row(const double* x, const double* z, double px, double pz, double r2,
-                                        std::uint32_t begin, std::uint32_t end, std::size_t next) {
+                                        std::uint32_t self, std::uint32_t begin, std::uint32_t end, std::size_t next) {
     for (std::uint32_t j = begin; j < end; ++j) {
         const double dx = px - x[j], dz = pz - z[j];
-        next += dx * dx + dz * dz < r2;
+        next += (dx * dx + dz * dz < r2) & (j != self);
     }
     return next;
 }
 
-// Writes from slot[k] on every particle j within `radius` of particle i, in index order,
+// Writes from slot[k] on every particle j != i within `radius` of particle i, in index order,
 // while the region (up to slot[limit]) has room for a cell row's candidates; returns the
 // new k. Once out of room (full is then set) it only counts, for the rest of the block
 // too, so k is still the size the region needed.
@@ -86,7 +87,8 @@ std::size_t gather_neighbours(const ParticleStore& ps, const CellGrid& grid, std
     grid.for_each_candidate(xi, zi, [&](std::uint32_t begin, std::uint32_t end) {
         widest_row = std::max<std::size_t>(widest_row, end - begin);
         full = full || k + (end - begin) + row_overhang > limit;
-        k = full ? count_row(x, z, xi, zi, radius2, begin, end, k) : scan_row(x, z, xi, zi, radius2, begin, end, slot, slot_d2, k);
+        k = full ? count_row(x, z, xi, zi, radius2, i, begin, end, k)
+                 : scan_row(x, z, xi, zi, radius2, i, begin, end, slot, slot_d2, k);
     });
     return k;
 }

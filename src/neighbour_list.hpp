@@ -3,7 +3,9 @@
 // (rows of three cells as one index range). Its radius is the kernel support plus a
 // skin, so the predictor-corrector's second stage can reuse it while no pair has
 // closed the skin; neighbours of particle i are nbr[begin(i) .. end(i)), in
-// index order, i itself included. Dummy particles have no list: they compute nothing.
+// index order, i itself left out: its term is 0 in every pass over the list but the
+// sums of W (the summation density, DI's average), which add it on their own
+// (density_pass.hpp, self_W). Dummy particles have no list: they compute nothing.
 // The list is one array in which each block of cells has a region (with a little room
 // to spare between them), so a build writes each entry once and keeps no second copy.
 #include <cstdint>

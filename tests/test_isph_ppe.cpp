@@ -324,7 +324,7 @@ TEST_CASE("DI's source: a uniform error passes the smoothing, a particle-scale o
     SUBCASE("a uniform error, in every row that carries it") {
         const double error = 0.01;
         for (std::size_t i = 0; i < ps.size(); ++i) ps.rho[i] = rho_rest * (1.0 - error);
-        source.compute(w, pair_W);
+        source.compute(w, pair_W, self_W(kernel));
         const std::vector<double> smoothed = source.for_step(w, 1.0);   // a long step: the whole share
         int carrying = 0;
         for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -336,7 +336,7 @@ TEST_CASE("DI's source: a uniform error passes the smoothing, a particle-scale o
         // A step a quarter of C_t sqrt(h / g) undoes a quarter of the share.
         const double reference = DensityErrorSource::reference_step(s);
         CHECK(reference == doctest::Approx(s.time.courant * std::sqrt(h / 9.81)).epsilon(1e-12));
-        source.compute(w, pair_W);
+        source.compute(w, pair_W, self_W(kernel));
         const std::vector<double>& quarter = source.for_step(w, 0.25 * reference);
         for (std::size_t i = 0; i < ps.size(); ++i)
             if (smoothed[i] != 0.0) CHECK(std::abs(quarter[i] / (0.25 * smoothed[i]) - 1.0) < 1e-13);
@@ -360,7 +360,7 @@ TEST_CASE("DI's source: a uniform error passes the smoothing, a particle-scale o
             }
         const double kappa = num / den;
         MESSAGE("kappa of the cubic spline at h = 1.2 dr0: " << kappa);
-        source.compute(w, pair_W);
+        source.compute(w, pair_W, self_W(kernel));
         const std::vector<double>& smoothed = source.for_step(w, 1.0);
         int interior = 0;
         for (std::size_t i = 0; i < ps.size(); ++i) {

@@ -41,7 +41,7 @@ TEST_CASE("neighbour-list sums equal an all-pairs loop on 2,000 random particles
     std::size_t checked = 0;
     double max_rel = 0.0;
     for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
-        double rho_list = 0, gx_list = 0, div_list = 0;
+        double rho_list = ps.mass[i] * k.W(0.0), gx_list = 0, div_list = 0;   // i's own term: the list leaves i out
         for (std::uint32_t e = w.neighbours.begin(i); e < w.neighbours.end(i); ++e) {
             const std::uint32_t j = w.neighbours.data()[e];
             const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j], r = std::hypot(dx, dz);
@@ -67,11 +67,11 @@ TEST_CASE("neighbour-list sums equal an all-pairs loop on 2,000 random particles
     CHECK(max_rel < 1e-12);
 }
 
-TEST_CASE("the list holds exactly the particles within its radius, over rebuilds that outgrow and leave room in its regions") {
+TEST_CASE("the list holds exactly the other particles within its radius, over rebuilds that outgrow and leave room in its regions") {
     // Each block of cells writes into a region sized by its last build; squeezing the
     // particles makes blocks outgrow theirs (the build then runs again), spreading them
-    // leaves room. Every build must hold, for each particle, exactly the particles
-    // within its radius, in index order.
+    // leaves room. Every build must hold, for each particle, exactly the other particles
+    // within its radius, in index order (itself left out).
     World w = random_box();
     ParticleStore& ps = w.ps;
     const double radius = 2.0 * w.settings.h() + w.max_skin();
@@ -91,7 +91,7 @@ TEST_CASE("the list holds exactly the particles within its radius, over rebuilds
             std::vector<std::uint32_t> expected;
             for (std::uint32_t j = 0; j < ps.size(); ++j) {
                 const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
-                if (dx * dx + dz * dz < radius * radius) expected.push_back(j);
+                if (j != i && dx * dx + dz * dz < radius * radius) expected.push_back(j);
             }
             const std::vector<std::uint32_t> listed(w.neighbours.data() + w.neighbours.begin(i), w.neighbours.data() + w.neighbours.end(i));
             wrong += listed != expected;
@@ -162,7 +162,7 @@ TEST_CASE("the summation density with one common mass and with masses that diffe
         std::size_t checked = 0;
         for (std::uint32_t i = 0; i < ps.size(); ++i) {
             if (ps.kind[i] != fluid && ps.kind[i] != wall) continue;
-            double sum = 0.0;
+            double sum = ps.mass[i] * k.W_and_F(0.0f).W;   // i's own term: the list leaves i out
             for (std::uint32_t e = w.neighbours.begin(i); e < w.neighbours.end(i); ++e) {
                 const std::uint32_t j = w.neighbours.data()[e];
                 const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
