@@ -112,8 +112,9 @@ void NeighbourList::build(const ParticleStore& ps, const CellGrid& grid, double 
     // scan's overhang. A block that outgrows its region counts what it needs, and the build
     // is done again with regions of that size, which then fit (so the first build runs
     // twice). A fiftieth is ample: the list changes little in a step, and case A, the dry
-    // dam break and Buchner's by either scheme ran with no second build after the first
-    // (a thousandth: a second build in one ISPH step in 8 and one WCSPH step in 55 of case A); a tenth held 13 B a particle more at 350 k.
+    // dam break and Buchner's by either scheme ran with no second build after the first (a
+    // thousandth: a second build in one ISPH step in 8 and one WCSPH step in 55 of case A);
+    // a tenth held 13 B a particle more at 350 k.
     for (bool fits = false; !fits;) {
         region_[0] = 0;
         for (int b = 0; b < blocks; ++b)
