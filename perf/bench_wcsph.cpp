@@ -61,7 +61,7 @@ std::size_t force_interactions(const World& w) {
         for (std::uint32_t k = w.neighbours.begin(i); k < w.neighbours.end(i); ++k) {
             const std::uint32_t j = w.neighbours.data()[k];
             const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
-            pairs += j != i && dx * dx + dz * dz < support2;
+            pairs += dx * dx + dz * dz < support2;
         }
     }
     return pairs;

@@ -51,7 +51,7 @@ public:
             bool near_surface = ps.surface[i];
             for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
                 const std::uint32_t j = nbr[k];
-                if (j == i || ps.kind[j] == spilled) continue;
+                if (ps.kind[j] == spilled) continue;
                 const double dx = xi - ps.x[j], dz = zi - ps.z[j];
                 const double W_ratio = pair_W[k] * inv_W_dr0_;
                 const double w2 = W_ratio * W_ratio;

@@ -43,7 +43,7 @@ std::pair<double, double> surface_consistency(const World& w, const PairFactors&
     double bx = 0.0, bz = 0.0;
     for (std::uint32_t k = begin; k < end; ++k) {
         const std::uint32_t j = nbr[k];
-        if (j == i || ps.kind[j] == spilled) continue;
+        if (ps.kind[j] == spilled) continue;
         const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j], r2 = dx * dx + dz * dz;
         const double a = laplacian_weight(coefficient, ps.mass[j], pair_F[k], r2, eta2);
         bx += a * dx, bz += a * dz;
@@ -133,7 +133,7 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
             const double uxi = moving ? ps.ux[i] : 0.0, uzi = moving ? ps.uz[i] : 0.0;
             for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
                 std::uint32_t j = nbr[k];
-                if (j == i || ps.kind[j] == spilled) continue;
+                if (ps.kind[j] == spilled) continue;
                 const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j], r2 = dx * dx + dz * dz;
                 const double F = pair_F[k];
                 // Eq. 16: V_j (u*_j - u*_i) . grad W; wall and dummy particles hold u = 0,
