@@ -3,6 +3,7 @@
 // by appending (chunked, unlimited), and reading them back.
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -46,13 +47,26 @@ inline void attr(hid_t obj, const char* name, const std::string& value) {
     H5Tclose(type);
 }
 
-template <class T>
-void dataset(hid_t group, const char* name, const std::vector<T>& data) {
-    const hsize_t n = data.size();
+// A 1D dataset of n elements, written a piece at a time so that a frame of a large run
+// holds no copy of a whole field beside the particles: fill(first, count, out) puts
+// elements first .. first + count - 1 into out, and is called for consecutive pieces in
+// order.
+template <class T, class Fill>
+void dataset(hid_t group, const char* name, hsize_t n, Fill&& fill) {
+    constexpr hsize_t piece = hsize_t{1} << 16;
     const hid_t space = H5Screate_simple(1, &n, nullptr);
     const hid_t d = H5Dcreate2(group, name, type_of<T>(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     if (d < 0) throw RunFailure(std::string("HDF5 error while creating dataset ") + name);
-    if (n) check(H5Dwrite(d, type_of<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "writing a frame");
+    std::vector<T> values(std::min(n, piece));
+    for (hsize_t first = 0; first < n; first += piece) {
+        const hsize_t count = std::min(piece, n - first);
+        fill(first, count, values.data());
+        const hid_t mem = H5Screate_simple(1, &count, nullptr);
+        H5Sselect_hyperslab(space, H5S_SELECT_SET, &first, nullptr, &count, nullptr);
+        const herr_t status = H5Dwrite(d, type_of<T>(), mem, space, H5P_DEFAULT, values.data());
+        H5Sclose(mem);
+        check(status, "writing a frame");
+    }
     H5Dclose(d);
     H5Sclose(space);
 }

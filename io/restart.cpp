@@ -207,7 +207,7 @@ void restore_frame(const std::string& path, int frame, World& w) {
         seen[id] = 1;
     }
     // A freshly built world holds particle id k at index k: the frame's order is the permutation.
-    reorder(ps, order, w.reorder_buffers);
+    reorder(ps, order, w.reorder_bytes);
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t id = ps.id[i];
         const bool was_fluid = ps.kind[i] == fluid, now = kind[id] == fluid || kind[id] == spilled;

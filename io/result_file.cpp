@@ -22,15 +22,14 @@ std::string now_iso8601() {
     return buf;
 }
 
-// Fields in particle-id order, so that frames line up without a lookup.
-// Only the particles that live through the run (ids below `count`): mirror walls'
-// images are made anew each step.
+// A field in particle-id order, so that frames line up without a lookup, a piece at a
+// time (h5::dataset). Only the particles that live through the run (ids below `count`):
+// mirror walls' images are made anew each step.
 template <class T>
-std::vector<T> by_id(const std::vector<T>& field, const ParticleStore& ps, std::size_t count) {
-    std::vector<T> out(count);
-    for (std::size_t i = 0; i < field.size(); ++i)
-        if (ps.id[i] < count) out[ps.id[i]] = field[i];
-    return out;
+void write_by_id(hid_t group, const char* name, const std::vector<T>& field, const ParticleStore& ps, std::size_t count) {
+    h5::dataset<T>(group, name, count, [&](hsize_t first, hsize_t n, T* out) {
+        for (hsize_t k = 0; k < n; ++k) out[k] = field[ps.index_of_id[first + k]];
+    });
 }
 
 // /probes/NAME: its growing t and value, and what it measures, where.
@@ -70,9 +69,9 @@ ResultFile::ResultFile(const std::string& path, const World& w, const std::strin
     h5::attr(file_, "created", now_iso8601());
     H5Gclose(H5Gcreate2(file_, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
     // The XDMF's point-set topology: vertex k is particle id k in every frame.
-    std::vector<std::uint32_t> vertices(particles_);
-    for (std::size_t k = 0; k < particles_; ++k) vertices[k] = static_cast<std::uint32_t>(k);
-    h5::dataset(file_, "vertices", vertices);
+    h5::dataset<std::uint32_t>(file_, "vertices", particles_, [](hsize_t first, hsize_t n, std::uint32_t* out) {
+        for (hsize_t k = 0; k < n; ++k) out[k] = static_cast<std::uint32_t>(first + k);
+    });
 
     const hid_t series = H5Gcreate2(file_, "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     for (const char* name : series_names) {
@@ -170,24 +169,24 @@ void ResultFile::write_frame(const World& w) {
     const hid_t g = H5Gcreate2(file_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     if (g < 0) throw RunFailure(path_ + ": cannot write " + name);
     for (const std::string& f : fields_) {
-        if (f == "x") h5::dataset(g, "x", by_id(ps.x, ps, particles_));
-        else if (f == "z") h5::dataset(g, "z", by_id(ps.z, ps, particles_));
-        else if (f == "ux") h5::dataset(g, "ux", by_id(ps.ux, ps, particles_));
-        else if (f == "uz") h5::dataset(g, "uz", by_id(ps.uz, ps, particles_));
-        else if (f == "rho") h5::dataset(g, "rho", by_id(ps.rho, ps, particles_));
-        else if (f == "p") h5::dataset(g, "p", by_id(ps.p, ps, particles_));
-        else if (f == "kind") h5::dataset(g, "kind", by_id(ps.kind, ps, particles_));
-        else if (f == "id") h5::dataset(g, "id", by_id(ps.id, ps, particles_));
-        else if (f == "surface") h5::dataset(g, "surface", by_id(ps.surface, ps, particles_));
+        if (f == "x") write_by_id(g, "x", ps.x, ps, particles_);
+        else if (f == "z") write_by_id(g, "z", ps.z, ps, particles_);
+        else if (f == "ux") write_by_id(g, "ux", ps.ux, ps, particles_);
+        else if (f == "uz") write_by_id(g, "uz", ps.uz, ps, particles_);
+        else if (f == "rho") write_by_id(g, "rho", ps.rho, ps, particles_);
+        else if (f == "p") write_by_id(g, "p", ps.p, ps, particles_);
+        else if (f == "kind") write_by_id(g, "kind", ps.kind, ps, particles_);
+        else if (f == "id") write_by_id(g, "id", ps.id, ps, particles_);
+        else if (f == "surface") write_by_id(g, "surface", ps.surface, ps, particles_);
     }
     h5::joined_columns(g, "xz", name + "/x", name + "/z", particles_);
     // What a restart needs beyond the fields (io/restart.hpp): the arrays' order, on which
     // the order of every sum depends, and the counters.
-    std::vector<std::uint32_t> order;
-    order.reserve(particles_);
-    for (std::size_t i = 0; i < ps.size(); ++i)
-        if (ps.id[i] < particles_) order.push_back(ps.id[i]);
-    h5::dataset(g, "sort_order", order);
+    std::size_t next = 0;   // the array index the next piece starts from
+    h5::dataset<std::uint32_t>(g, "sort_order", particles_, [&](hsize_t, hsize_t n, std::uint32_t* out) {
+        for (hsize_t k = 0; k < n; ++next)
+            if (ps.id[next] < particles_) out[k++] = ps.id[next];
+    });
     h5::attr(g, "last_dt", w.last_dt);
     h5::attr(g, "spilled", static_cast<std::int64_t>(w.spilled_count));
     h5::attr(g, "mirror_bounces", static_cast<std::int64_t>(w.mirror_bounces));

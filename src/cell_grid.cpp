@@ -100,12 +100,12 @@ void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order, std
 }
 }  // namespace
 
-void reorder(ParticleStore& ps, const std::vector<std::uint32_t>& order, ReorderBuffers& buffers) {
+void reorder(ParticleStore& ps, const std::vector<std::uint32_t>& order, std::vector<std::uint8_t>& bytes) {
     ps.for_each_state_field([&](auto& field) {
         using T = typename std::decay_t<decltype(field)>::value_type;
-        if constexpr (std::is_same_v<T, double>) permute(field, order, buffers.f64);
-        else if constexpr (std::is_same_v<T, std::uint8_t>) permute(field, order, buffers.u8);
-        else permute(field, order, buffers.u32);
+        if constexpr (std::is_same_v<T, double>) permute(field, order, ps.ax);
+        else if constexpr (std::is_same_v<T, std::uint8_t>) permute(field, order, bytes);
+        else permute(field, order, ps.index_of_id);
     });
     ps.rebuild_index_of_id();
 }

@@ -118,14 +118,12 @@ void for_each_block(const CellGrid& grid, Body&& body) {
                          [&](int b) { body(grid.block_first_particle(b), grid.block_first_particle(b + 1)); });
 }
 
-// Reused buffers of reorder(), one per element type, so a warm run allocates nothing.
-struct ReorderBuffers {
-    std::vector<double> f64;
-    std::vector<std::uint8_t> u8;
-    std::vector<std::uint32_t> u32;
-};
-
-// Permutes every state field of `ps` so that new index i holds old index order[i].
-void reorder(ParticleStore& ps, const std::vector<std::uint32_t>& order, ReorderBuffers& buffers);
+// Permutes every state field of `ps` so that new index i holds old index order[i], then
+// rebuilds ps.index_of_id. Each field is gathered into a scratch array and swapped with
+// it: the doubles through ps.ax and the 32-bit fields through ps.index_of_id, which
+// nothing reads before they are written again (ax by the next force pass, index_of_id
+// here at the end), so the sort keeps no buffers of its own for them (12 B a particle);
+// the byte fields go through `bytes`, reused from call to call.
+void reorder(ParticleStore& ps, const std::vector<std::uint32_t>& order, std::vector<std::uint8_t>& bytes);
 
 }  // namespace wisp

@@ -46,7 +46,7 @@ void World::sort() {
     if (mirror_walls) regenerate_mirror_images(*this);
     if (!settings.has_walls()) follow_particles();
     grid.sort(ps, order);
-    reorder(ps, order, reorder_buffers);
+    reorder(ps, order, reorder_bytes);
     const double m0 = ps.size() > 0 ? ps.mass[0] : 0.0;
     common_mass_ = std::all_of(ps.mass.begin(), ps.mass.end(), [m0](double m) { return m == m0; }) ? m0 : 0.0;
     // The images' no-slip velocities are scratch, not reordered: made again in the new order.

@@ -31,7 +31,7 @@ struct World {
     SceneExtent extent{};
     CellGrid grid;
     NeighbourList neighbours;
-    ReorderBuffers reorder_buffers;
+    std::vector<std::uint8_t> reorder_bytes;   // reorder()'s scratch for the byte fields
     std::vector<std::uint32_t> order;
     PhaseTimes times;
     double t = 0.0;
