@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "errors.hpp"
+#include "hdf5_util.hpp"
 #include "kernel_cubic.hpp"
 #include "probes.hpp"
 #include "simulation.hpp"
@@ -45,6 +46,32 @@ double attr(hid_t obj, const char* name) {
     return v;
 }
 }  // namespace
+
+TEST_CASE("a dataset is written a piece at a time, whole and in order, at any size") {
+    // Frames go to the file in pieces of 65,536 values (h5::dataset): sizes below, at and
+    // across a piece boundary, and none.
+    const std::filesystem::path path = std::filesystem::temp_directory_path() / "wisp_test_pieces.h5";
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    const std::vector<hsize_t> sizes = {0, 1, 65535, 65536, 65537, 3 * 65536 + 17};
+    for (const hsize_t n : sizes) {
+        const std::string name = std::to_string(n);
+        std::vector<hsize_t> firsts;
+        h5::dataset<double>(file, name.c_str(), n, [&](hsize_t first, hsize_t count, double* out) {
+            firsts.push_back(first);
+            for (hsize_t k = 0; k < count; ++k) out[k] = 0.5 * static_cast<double>(first + k);
+        });
+        CHECK(firsts.size() == (n + 65535) / 65536);   // consecutive pieces, each called once
+        for (std::size_t p = 0; p < firsts.size(); ++p) CHECK(firsts[p] == p * 65536);
+        const std::vector<double> back = read<double>(file, name, H5T_NATIVE_DOUBLE);
+        REQUIRE(back.size() == n);
+        std::size_t wrong = 0;
+        for (hsize_t k = 0; k < n; ++k) wrong += back[k] != 0.5 * static_cast<double>(k);
+        CHECK_MESSAGE(wrong == 0, "n = " << n);
+    }
+    H5Fclose(file);
+    std::filesystem::remove(path);
+}
 
 TEST_CASE("a short dam break writes frames, series, probes and summary as docs/design.md lays them out") {
     const std::string path = test::scratch_path("wisp_test_output.h5");
