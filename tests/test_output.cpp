@@ -50,7 +50,7 @@ double attr(hid_t obj, const char* name) {
 TEST_CASE("a dataset is written a piece at a time, whole and in order, at any size") {
     // Frames go to the file in pieces of 65,536 values (h5::dataset): sizes below, at and
     // across a piece boundary, and none.
-    const std::filesystem::path path = std::filesystem::temp_directory_path() / "wisp_test_pieces.h5";
+    const std::string path = test::scratch_path("wisp_test_pieces.h5");
     const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     REQUIRE(file >= 0);
     const std::vector<hsize_t> sizes = {0, 1, 65535, 65536, 65537, 3 * 65536 + 17};
