@@ -51,14 +51,14 @@ void inclusive_scan_on_team(std::uint32_t* a, std::size_t count) {
 }
 }  // namespace
 
-void CellGrid::sort(const ParticleStore& ps, std::vector<std::uint32_t>& order) {
+void CellGrid::sort(const ParticleStore& ps, std::vector<std::uint32_t>& order, std::vector<std::uint32_t>& bin_of) {
     const std::size_t n = ps.size();
     const std::size_t bins = bin_start_.size() - 1;
-    bin_of_.resize(n);
+    bin_of.resize(n);
     order.resize(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
-        bin_of_[i] = static_cast<std::uint32_t>(kind_count * cell_of(ps.x[i], ps.z[i]) + ps.kind[i]);
+        bin_of[i] = static_cast<std::uint32_t>(kind_count * cell_of(ps.x[i], ps.z[i]) + ps.kind[i]);
     // Count, scan, place: stable, so the order within a bin is the old order and the
     // result does not depend on the thread count. The bins (kind_count per cell, most of
     // them empty) outnumber the particles, so the passes over the bins run on the team:
@@ -67,10 +67,10 @@ void CellGrid::sort(const ParticleStore& ps, std::vector<std::uint32_t>& order) 
     std::uint32_t* start = bin_start_.data();
 #pragma omp parallel for schedule(static)
     for (std::size_t b = 0; b < bins; ++b) start[b] = 0;
-    for (std::size_t i = 0; i < n; ++i) ++start[bin_of_[i]];
+    for (std::size_t i = 0; i < n; ++i) ++start[bin_of[i]];
     inclusive_scan_on_team(start, bins);
     start[bins] = static_cast<std::uint32_t>(n);
-    for (std::size_t i = n; i-- > 0;) order[--start[bin_of_[i]]] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = n; i-- > 0;) order[--start[bin_of[i]]] = static_cast<std::uint32_t>(i);
 
     // Blocks of cells with about n / threads particles each.
     const int threads = std::max(1, omp_get_max_threads());

@@ -26,7 +26,9 @@ public:
     void configure(double xmin, double zmin, double xmax, double zmax, double cell_size, int reach);
 
     // Counting sort by (cell, kind): order[new_index] = old_index; fills the cell offsets.
-    void sort(const ParticleStore& ps, std::vector<std::uint32_t>& order);
+    // bin_of is scratch, each particle's bin, that the sort overwrites (World::sort lends it
+    // ps.index_of_id, which reorder() rebuilds next: 4 B a particle the grid need not hold).
+    void sort(const ParticleStore& ps, std::vector<std::uint32_t>& order, std::vector<std::uint32_t>& bin_of);
 
     int cells_x() const { return ncx_; }
     int cells_z() const { return ncz_; }
@@ -63,7 +65,6 @@ public:
 private:
     double xmin_ = 0, zmin_ = 0, inv_cell_ = 1;
     int ncx_ = 0, ncz_ = 0, reach_ = 1;
-    std::vector<std::uint32_t> bin_of_;     // per particle, scratch of sort()
     std::vector<std::uint32_t> bin_start_;  // kind_count * cells + 1 offsets
     std::vector<int> block_cell_;           // blocks() + 1 cell offsets, set by sort()
 };

@@ -45,7 +45,7 @@ void World::sort() {
     const double t0 = omp_get_wtime();
     if (mirror_walls) regenerate_mirror_images(*this);
     if (!settings.has_walls()) follow_particles();
-    grid.sort(ps, order);
+    grid.sort(ps, order, ps.index_of_id);   // scratch until reorder() rebuilds it
     reorder(ps, order, reorder_bytes);
     const double m0 = ps.size() > 0 ? ps.mass[0] : 0.0;
     common_mass_ = std::all_of(ps.mass.begin(), ps.mass.end(), [m0](double m) { return m == m0; }) ? m0 : 0.0;
