@@ -39,7 +39,7 @@ struct ParticleStore {
     std::vector<double> L_xx, L_xz, L_zx, L_zz;   // kernel gradient correction matrix (Eq. 19)
     std::vector<double> nu_extra;      // turbulent + surface viscosity added to nu, m^2/s
     std::vector<double> noslip_ux, noslip_uz;   // no-slip mirror images: what the viscous terms add to u (else 0)
-    std::vector<std::uint32_t> index_of_id;  // inverse of id, rebuilt after each reorder
+    std::vector<std::uint32_t> index_of_id;  // inverse of id, rebuilt after each reorder (the sort's scratch until then)
 
     template <class F>
     void for_each_state_field(F&& f) {
