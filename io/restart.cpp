@@ -216,7 +216,6 @@ void restore_frame(const std::string& path, int frame, World& w) {
         ps.kind[i] = kind[id];
         if (kind[id] == spilled) ps.mass[i] = 0.0;
     }
-    ps.rebuild_index_of_id();
     w.t = h5::number_attr(g.id(), "t");
     w.step = h5::integer_attr(g.id(), "step");
     w.last_dt = h5::number_attr(g.id(), "last_dt");
