@@ -122,6 +122,19 @@ struct FreeSurfaceTest {
     }
 };
 
+// ISPH's density pass: the summation density into ps.rho (Eq. 13, the result files' rho)
+// and the free-surface flags. A function of the kernel alone, so that the compiler makes it
+// once per kernel, not once per variant of the scheme (scheme_dispatch.cpp).
+template <class Kernel>
+void density_and_surface(World& w, const Kernel& kernel, PairFactors& pair_F, PairFactors* pair_W, Kind last_target,
+                         const FreeSurfaceTest& surface_test) {
+    ParticleStore& ps = w.ps;
+    summation_density(w, kernel, pair_F, [&](std::uint32_t i, double sum) {
+        ps.rho[i] = sum;
+        ps.surface[i] = surface_test(ps, i, sum);
+    }, pair_W, last_target, surface_test.divergence_output(ps));
+}
+
 // Dummy particles copy density and pressure from their wall particle (docs/method.md section 9),
 // the pressure plus the hydrostatic offset with boundary.dummy_pressure = "hydrostatic".
 inline void copy_to_dummies(World& w) {

@@ -170,11 +170,8 @@ public:
 private:
     // Summation density (Eq. 13, the result files' rho) and the free-surface flags.
     void density_pass(World& w) {
-        ParticleStore& ps = w.ps;
-        summation_density(w, kernel_, pair_F_, [&](std::uint32_t i, double sum) {
-            ps.rho[i] = sum;
-            ps.surface[i] = surface_test_(ps, i, sum);
-        }, tensile || shifting_ || density_error_.needs_pair_W() ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
+        PairFactors* pair_W = tensile || shifting_ || density_error_.needs_pair_W() ? &pair_W_ : nullptr;
+        density_and_surface(w, kernel_, pair_F_, pair_W, repulsive_walls ? fluid : wall, surface_test_);
     }
 
     // g plus the viscous term at u^n into ax, az: laminar (Eq. 17 with rho = rho0, nu plus

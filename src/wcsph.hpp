@@ -24,7 +24,8 @@
 #include "kernel_correction.hpp"
 #include "pair_terms.hpp"
 #include "scheme.hpp"
-#include "wall_pressure.hpp"
+#include "wcsph_fields.hpp"
+#include "wcsph_integrator.hpp"
 
 namespace wisp {
 
@@ -38,16 +39,13 @@ class Wcsph final : public Scheme {
 
 public:
     explicit Wcsph(const Settings& s)
-        : kernel_(s.h()), rho0_(s.physics.rho0), gamma_(s.wcsph.gamma), c_s_(s.sound_speed),
-          tait_b_(s.physics.rho0 * s.sound_speed * s.sound_speed / s.wcsph.gamma),
-          surface_test_(s), nu_(s.physics.nu),
+        : fields_(s), c_s_(s.sound_speed), nu_(s.physics.nu),
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
           wall_av_ratio_(s.viscosity.alpha > 0 ? s.viscosity.alpha_wall / s.viscosity.alpha : 0.0),
           no_slip_images_(s.boundary.treatment == BoundaryTreatment::mirror && s.boundary.no_slip),
-          extrapolated_walls_(s.boundary.extrapolated_walls), zero_surface_pressure_(s.wcsph.zero_surface_pressure),
-          nonnegative_surface_pressure_(s.wcsph.nonnegative_surface_pressure), gx_(s.physics.gx), gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max), diffusion_(s) {
-        if (gamma_ == std::round(gamma_) && gamma_ <= 16) gamma_whole_ = static_cast<int>(gamma_);
-        inv_W_dr0_ = 1.0 / kernel_.W(s.domain.dr0);
+          extrapolated_walls_(s.boundary.extrapolated_walls), gx_(s.physics.gx), gz_(s.physics.gz),
+          courant_(s.time.courant), dt_max_(s.time.dt_max), diffusion_(s) {
+        inv_W_dr0_ = 1.0 / fields_.kernel.W(s.domain.dr0);
         repulsive_D_ = s.boundary.D;
         repulsive_rb2_ = s.boundary.r_b * s.boundary.r_b;
     }
@@ -57,37 +55,22 @@ public:
         // in half a step no particle moves more than dt/2 u_max, and dt <= C_t h / c_s.
         // A particle faster than about c_s / 2 (a run going wrong) would need more skin than
         // the grid allows: dt is then shortened so that it cannot close the skin it has.
-        const double dt_bound = courant_ * kernel_.h / c_s_;
+        const double dt_bound = courant_ * fields_.kernel.h / c_s_;
         w.sort();
         if constexpr (density_mode == DensityMode::continuity) w.ps.use(w.ps.drho), w.ps.use(w.ps.rho_n), w.ps.use(w.ps.rho_sum);
         const double u_max = w.max_fluid_norm(w.ps.ux, w.ps.uz);
-        const double skin = std::min(1.05 * dt_bound * u_max + 1e-9 * kernel_.h, w.max_skin());
+        const double skin = std::min(1.05 * dt_bound * u_max + 1e-9 * fields_.kernel.h, w.max_skin());
         dt_skin_ = u_max > 0 ? skin / (1.05 * u_max) : std::numeric_limits<double>::infinity();
         // The distances for the density pass below (which gathers positions with div r).
-        w.find_neighbours(skin, surface_test_.by_divergence ? nullptr : &pair_F_);
+        w.find_neighbours(skin, fields_.surface_test.by_divergence ? nullptr : &fields_.pair_F);
         update_fields(w);
     }
 
     double advance(World& w, double dt_cap) override {
-        ParticleStore& ps = w.ps;
         compute_forces(w);
         const double t0 = omp_get_wtime();
         const double dt = time_step(w, dt_cap);
-        // Predictor: phi^(n+1/2) = phi^n + dt/2 (D phi/Dt)^n.
-        for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
-            for (std::uint32_t i = begin; i < end; ++i) {
-                if (ps.kind[i] == fluid) {
-                    ps.ux_n[i] = ps.ux[i], ps.uz_n[i] = ps.uz[i];
-                    ps.x[i] += 0.5 * dt * ps.ux[i];
-                    ps.z[i] += 0.5 * dt * ps.uz[i];
-                    ps.ux[i] += 0.5 * dt * ps.ax[i];
-                    ps.uz[i] += 0.5 * dt * ps.az[i];
-                }
-                if constexpr (density_mode == DensityMode::continuity)
-                    if (ps.kind[i] == fluid || (ps.kind[i] == wall && !extrapolated_walls_))
-                        ps.rho_n[i] = ps.rho[i], ps.rho[i] += 0.5 * dt * ps.drho[i];
-            }
-        });
+        wcsph_integrator::predict<density_mode>(w, dt, extrapolated_walls_);
         w.refresh_images();
         w.times.integration += omp_get_wtime() - t0;
 
@@ -95,21 +78,7 @@ public:
         compute_forces(w);
 
         const double t1 = omp_get_wtime();
-        // Corrector: phi^(n+1) = 2 phi^(n+1/2) - phi^n = phi^n + dt (D phi/Dt)^(n+1/2);
-        // positions with the averaged velocity (Eq. 11), r^n + dt/2 (u^n + u^(n+1)), taken
-        // from r^(n+1/2) = r^n + dt/2 u^n, so that r^n need not be kept.
-        for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
-            for (std::uint32_t i = begin; i < end; ++i) {
-                if (ps.kind[i] == fluid) {
-                    ps.ux[i] = ps.ux_n[i] + dt * ps.ax[i];
-                    ps.uz[i] = ps.uz_n[i] + dt * ps.az[i];
-                    ps.x[i] += 0.5 * dt * ps.ux[i];
-                    ps.z[i] += 0.5 * dt * ps.uz[i];
-                }
-                if constexpr (density_mode == DensityMode::continuity)
-                    if (ps.kind[i] == fluid || (ps.kind[i] == wall && !extrapolated_walls_)) ps.rho[i] = ps.rho_n[i] + dt * ps.drho[i];
-            }
-        });
+        wcsph_integrator::correct<density_mode>(w, dt, extrapolated_walls_);
         w.end_step(dt, repulsive_walls);
         w.times.integration += omp_get_wtime() - t1;
         return dt;
@@ -118,31 +87,15 @@ public:
     void compute_rates(World& w) override { compute_forces(w); }
 
 private:
-    // Density (Eq. 13 or the integrated one), free-surface flag (Eq. 24), pressure
-    // (Eq. 4; P = 0 on the surface with surface_pressure = "zero"), the wall particles' pressure from the fluid where
-    // extrapolated (wall_pressure.hpp), then dummies copy their wall particle.
+    // The fields at these positions (wcsph_fields.hpp), then what the force pass's options
+    // need from them: the kernel correction, the turbulent / surface viscosity, antuono's
+    // density gradient.
     void update_fields(World& w) {
         const double t0 = omp_get_wtime();
-        ParticleStore& ps = w.ps;
-        double* rho_sum = density_mode == DensityMode::summation ? ps.rho.data() : ps.rho_sum.data();
-        summation_density(w, kernel_, pair_F_, [&](std::uint32_t i, double sum) {
-            rho_sum[i] = sum;
-            ps.surface[i] = surface_test_(ps, i, sum);
-            // A flagged wall particle of the paper's walls keeps P = 0 either way: its density,
-            // integrated with no diffusion, would push the arriving fluid off (Buchner's end wall
-            // at 32 kPa against the fluid's 4 kPa). Extrapolated walls overwrite it below.
-            const bool zero = ps.surface[i] && (zero_surface_pressure_ || ps.kind[i] != fluid);
-            ps.p[i] = zero ? 0.0 : tait_pressure(ps.rho[i]);
-            if (nonnegative_surface_pressure_ && ps.surface[i] && ps.p[i] < 0.0) ps.p[i] = 0.0;
-            ps.p_rho2[i] = ps.p[i] / (ps.rho[i] * ps.rho[i]);
-        }, tensile ? &pair_W_ : nullptr, repulsive_walls ? fluid : wall, surface_test_.divergence_output(ps));
-        if constexpr (repulsive_walls)   // massless walls: no density or pressure of their own
-            for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) { ps.p[i] = 0.0, ps.p_rho2[i] = 0.0; });
-        if (extrapolated_walls_) extrapolate_wall_pressure(w, kernel_, tait_b_, gamma_);
-        copy_to_dummies(w);
-        if constexpr (kernel_corrected) compute_kernel_correction(w, pair_F_);
-        if constexpr (variable_viscosity) compute_extra_viscosity<kernel_corrected>(w, pair_F_);
-        if constexpr (diffusion == DensityDiffusionKind::antuono) renormalised_density_gradient(w, pair_F_, grad_rho_x_, grad_rho_z_);
+        fields_.update(w);
+        if constexpr (kernel_corrected) compute_kernel_correction(w, fields_.pair_F);
+        if constexpr (variable_viscosity) compute_extra_viscosity<kernel_corrected>(w, fields_.pair_F);
+        if constexpr (diffusion == DensityDiffusionKind::antuono) renormalised_density_gradient(w, fields_.pair_F, grad_rho_x_, grad_rho_z_);
         w.times.density += omp_get_wtime() - t0;
     }
 
@@ -162,8 +115,8 @@ private:
         ParticleStore& ps = w.ps;
         const double common_mass = w.common_mass();
         const std::uint32_t* nbr = w.neighbours.data();
-        const double h2 = kernel_.h * kernel_.h;
-        const float* pair_F = pair_F_.data();
+        const double h2 = fields_.kernel.h * fields_.kernel.h;
+        const float* pair_F = fields_.pair_F.data();
         const double gravity_scale = w.gravity_scale();
         const double gravity_x = gravity_scale * gx_, gravity_z = gravity_scale * gz_;
         if constexpr (diffusion == DensityDiffusionKind::fourtakas) diffusion_.set_gravity_scale(gravity_scale);
@@ -221,7 +174,7 @@ private:
                     const double u_dot_c = dux[c] * cx + duz[c] * cz;   // u_ij . grad W / F
                     double s = pair::pressure_gradient(m_j, pr2i, pr2j[c], F[c]);
                     if constexpr (tensile)
-                        s += m_j * F[c] * pair::tensile_term(pr2i, pr2j[c], pair_W_[k0 + c] * inv_W_dr0_);
+                        s += m_j * F[c] * pair::tensile_term(pr2i, pr2j[c], fields_.pair_W[k0 + c] * inv_W_dr0_);
                     double fx = -s * cx, fz = -s * cz;
                     if constexpr (viscosity_model == ViscosityModel::laminar) {
                         const double r_dot_grad = F[c] * (dx[c] * cx + dz[c] * cz);
@@ -283,27 +236,11 @@ private:
         return pair::density_diffusion(mj / rhoj, F, psi_over_F);
     }
 
-    // Eq. 4, P = B ((rho / rho0)^gamma - 1); a whole gamma (the usual 7) by repeated
-    // squaring, for 7 a chain of three multiplications where one after another made seven
-    // (a profile put 7 % of the density pass on that chain, and as much on the division).
-    double tait_pressure(double rho) const {
-        const double ratio = rho * inv_rho0_;
-        double power = 1.0;
-        if (gamma_whole_ > 0) {
-            double base = ratio;   // ratio^(2^k) at the k-th bit of gamma
-            for (int n = gamma_whole_; n > 0; n >>= 1, base *= base)
-                if (n & 1) power *= base;
-        } else {
-            power = std::pow(ratio, gamma_);
-        }
-        return tait_b_ * (power - 1.0);
-    }
-
     // Eq. 23: dt = C_t min(h / c_s, sqrt(h / f_a), h^2 / nu_max), capped by dt_max and dt_cap.
     double time_step(const World& w, double dt_cap) const {
         const ParticleStore& ps = w.ps;
         const double a_max = w.max_fluid_norm(ps.ax, ps.az);
-        const double h = kernel_.h;
+        const double h = fields_.kernel.h;
         // Artificial viscosity acts like nu = alpha c_s h / 8 in 2D (Monaghan 1992).
         double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
         if constexpr (variable_viscosity)
@@ -317,22 +254,15 @@ private:
         return fit_to_output(dt, dt_cap);
     }
 
-    Kernel kernel_;
-    PairFactors pair_F_;   // (1/r) dW/dr per neighbour-list entry, from the last density pass
-    PairFactors pair_W_;   // W per entry, kept only for the tensile correction
-    int gamma_whole_ = 0;          // gamma when it is a whole number up to 16, else 0
+    WcsphFields<Kernel> fields_;   // density, flags and pressure: one pass for every variant
     double dt_skin_ = 0.0;         // the dt that keeps this step inside the list's skin
     double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction
     double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2
-    double rho0_, gamma_, c_s_, tait_b_;
-    double inv_rho0_ = 1.0 / rho0_;
-    FreeSurfaceTest surface_test_;
+    double c_s_;
     double nu_, eta2_, alpha_cs_h_;
     double wall_av_ratio_;         // viscosity.alpha_wall / alpha: artificial viscosity against wall, dummy and image particles
     bool no_slip_images_;          // mirror walls with no slip: the viscous terms add ps.noslip_u* (mirror_walls.cpp)
     bool extrapolated_walls_;      // boundary.wall_pressure = "extrapolated": walls take p from the fluid, not by continuity
-    bool zero_surface_pressure_;   // wcsph.surface_pressure = "zero": P = 0 where the free-surface test flags (Eq. 24)
-    bool nonnegative_surface_pressure_;   // "tait-nonnegative": Tait's, but no tension where flagged
     double gx_, gz_, courant_, dt_max_;
     DensityDiffusionConstants diffusion_;
     std::vector<double> grad_rho_x_, grad_rho_z_;   // antuono's renormalised density gradient
