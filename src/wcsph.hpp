@@ -104,7 +104,8 @@ private:
     // walls' pressure is extrapolated: their density follows from it).
     void compute_forces(World& w) {
         const double t0 = omp_get_wtime();
-        if (w.common_mass() > 0) force_pass<true>(w);
+        if constexpr (repulsive_walls) force_pass<false>(w);   // massless walls: never one mass for all
+        else if (w.common_mass() > 0) force_pass<true>(w);
         else force_pass<false>(w);
         w.times.forces += omp_get_wtime() - t0;
     }
