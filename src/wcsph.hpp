@@ -9,7 +9,9 @@
 // the turbulent / surface viscosity (section 1, Eq. 22), the tensile correction
 // (Monaghan 2000), repulsive walls (Eq. 25) and density diffusion (continuity only;
 // density_diffusion.hpp) are template parameters, chosen once in wcsph_dispatch.hpp, so a
-// term that is off costs nothing per pair.
+// term that is off costs nothing per pair. They shape the force pass; the density pass and
+// the integrator depend on none of them and live in wcsph_fields.hpp and
+// wcsph_integrator.hpp, made once per kernel (the axes multiply to 160 variants).
 #include <omp.h>
 
 #include <algorithm>
