@@ -45,7 +45,7 @@ public:
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
           wall_av_ratio_(s.viscosity.alpha > 0 ? s.viscosity.alpha_wall / s.viscosity.alpha : 0.0),
           no_slip_images_(s.boundary.treatment == BoundaryTreatment::mirror && s.boundary.no_slip),
-          extrapolated_walls_(s.boundary.extrapolated_walls), gx_(s.physics.gx), gz_(s.physics.gz),
+          gx_(s.physics.gx), gz_(s.physics.gz),
           courant_(s.time.courant), dt_max_(s.time.dt_max), diffusion_(s) {
         inv_W_dr0_ = 1.0 / fields_.kernel.W(s.domain.dr0);
         repulsive_D_ = s.boundary.D;
@@ -72,7 +72,7 @@ public:
         compute_forces(w);
         const double t0 = omp_get_wtime();
         const double dt = time_step(w, dt_cap);
-        wcsph_integrator::predict<density_mode>(w, dt, extrapolated_walls_);
+        wcsph_integrator::predict<density_mode>(w, dt, fields_.extrapolated_walls);
         w.refresh_images();
         w.times.integration += omp_get_wtime() - t0;
 
@@ -80,7 +80,7 @@ public:
         compute_forces(w);
 
         const double t1 = omp_get_wtime();
-        wcsph_integrator::correct<density_mode>(w, dt, extrapolated_walls_);
+        wcsph_integrator::correct<density_mode>(w, dt, fields_.extrapolated_walls);
         w.end_step(dt, repulsive_walls);
         w.times.integration += omp_get_wtime() - t1;
         return dt;
@@ -123,7 +123,7 @@ private:
         const double gravity_scale = w.gravity_scale();
         const double gravity_x = gravity_scale * gx_, gravity_z = gravity_scale * gz_;
         if constexpr (diffusion == DensityDiffusionKind::fourtakas) diffusion_.set_gravity_scale(gravity_scale);
-        const Kind last = density_mode == DensityMode::continuity && !repulsive_walls && !extrapolated_walls_ ? wall : fluid;
+        const Kind last = density_mode == DensityMode::continuity && !repulsive_walls && !fields_.extrapolated_walls ? wall : fluid;
         for_each_particle(w.grid, fluid, last, [&](std::uint32_t i) {
             const double xi = ps.x[i], zi = ps.z[i], uxi = ps.ux[i], uzi = ps.uz[i];
             const double rhoi = ps.rho[i], pr2i = ps.p_rho2[i];
@@ -265,7 +265,6 @@ private:
     double nu_, eta2_, alpha_cs_h_;
     double wall_av_ratio_;         // viscosity.alpha_wall / alpha: artificial viscosity against wall, dummy and image particles
     bool no_slip_images_;          // mirror walls with no slip: the viscous terms add ps.noslip_u* (mirror_walls.cpp)
-    bool extrapolated_walls_;      // boundary.wall_pressure = "extrapolated": walls take p from the fluid, not by continuity
     double gx_, gz_, courant_, dt_max_;
     DensityDiffusionConstants diffusion_;
     std::vector<double> grad_rho_x_, grad_rho_z_;   // antuono's renormalised density gradient
