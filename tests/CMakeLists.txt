@@ -2,6 +2,11 @@
 set(WISP_TEST_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 file(MAKE_DIRECTORY ${WISP_TEST_SCRATCH})
 
+# doctest's main, built once for all of them (with wisp_core's flags: -march, sanitizers).
+add_library(wisp_test_main STATIC test_main.cpp)
+target_include_directories(wisp_test_main PRIVATE ${DOCTEST_INCLUDE_DIR})
+target_link_libraries(wisp_test_main PRIVATE wisp_core)
+
 # Each file is one doctest executable, registered with CTest.
 set(WISP_TESTS test_kernels test_operators test_neighbours test_threads test_case_file
                test_output test_hydrostatic test_dambreak_dry test_isph_ppe test_kernel_correction test_effective_viscosity test_tensile test_repulsive
@@ -11,7 +16,7 @@ foreach(name ${WISP_TESTS})
   target_include_directories(${name} PRIVATE ${DOCTEST_INCLUDE_DIR})
   target_compile_definitions(${name} PRIVATE WISP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                WISP_TEST_SCRATCH="${WISP_TEST_SCRATCH}")
-  target_link_libraries(${name} PRIVATE wisp_core)
+  target_link_libraries(${name} PRIVATE wisp_core wisp_test_main)
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
 set_tests_properties(test_threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")

@@ -1,6 +1,5 @@
 // Case files: defaults, overrides, and one clear error per kind of bad input, naming
 // the file and the key (docs/design.md "Case files").
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <algorithm>

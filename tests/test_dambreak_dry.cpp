@@ -1,7 +1,6 @@
 // Dry-bed dam break with WCSPH and with ISPH against Martin & Moyce (1952) Table 2: the
 // surge front Z = x_front / a within 15 % for 0.8 <= T <= 2.5, T = t sqrt(2 g / a), in the
 // Koshizuka & Oka geometry (a = 0.146 m, n^2 = 2) at a / 24 resolution.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -2,7 +2,6 @@
 // perturbation decays at the rate delta h c_s k^2; the antuono variant is zero on a linear
 // field to round-off (on a jittered lattice, at walls and the free surface too); the
 // fourtakas variant is nearly zero on the hydrostatic field, where molteni is not.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <algorithm>

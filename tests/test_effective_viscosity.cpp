@@ -1,7 +1,6 @@
 // Smagorinsky turbulence (docs/method.md section 1) and the modified surface viscosity
 // (Eq. 22) through the production pass, on a perturbed lattice with the kernel
 // correction on (so that linear velocity fields have exact gradients).
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <cmath>

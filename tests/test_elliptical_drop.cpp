@@ -5,7 +5,6 @@
 // the lattice), and the RMS distance of the particles from their exact positions, over R.
 // The position error must fall at each refinement, at an observed order reported; the
 // semi-axes at the finest resolution within the targets (ISPH 0.5 %, WCSPH 1 %).
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <cmath>

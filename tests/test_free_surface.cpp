@@ -2,7 +2,6 @@
 // divergence of position (Lee et al. 2008, div r < 1.5). On the still tank's lattice div r
 // is 1.98 inside (docs/accuracy.md), and both tests flag exactly the top row of the
 // fluid (the wall particles above the water line too), in both schemes' own passes.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -3,7 +3,6 @@
 // with ISPH (both variants, at dr0 = 0.005 m: the P = 0 surface row sits dr0 / 2 below the
 // water line, which alone is 1.7 % at the case's 0.01 m); no particle leaves the tank; the
 // fluid mass stays constant. Dummy walls, and mirror walls with the same bounds.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <algorithm>

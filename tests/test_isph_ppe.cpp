@@ -9,7 +9,6 @@
 //   from the second on the pressure is within 0.6 % (measured: 0.61, 0.44, 0.46 %).
 //   (The whole ISPH run over 1 s is in test_hydrostatic.cpp.)
 // - hypre and Eigen agree; a solve that cannot converge is reported or fails the run.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <algorithm>

@@ -3,7 +3,6 @@
 // free surface as well as inside; without it, it is not. In ISPH the same holds for the
 // divergence of the PPE's right-hand side, and for the pressure gradient on the free
 // surface (isph.surface_correction).
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <cmath>

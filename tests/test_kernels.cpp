@@ -1,6 +1,5 @@
 // Kernel properties over a lattice (STYLE.md, after SPlisHSPlasH's KernelTests) and
 // exact values: docs/method.md sections 2 and 12.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -18,11 +17,16 @@ TEST_CASE_TEMPLATE("kernel: non-negative, compact, zero gradient sum, unit integ
     for (int s = 0; s <= 400; ++s) {
         const double r = s * 2.5 * h / 400;
         CHECK(k.W(r) >= 0.0);
-        if (r >= 2.0 * h) {
+        if (r > 2.0 * h) {
             CHECK(k.W(r) == 0.0);
             CHECK(k.F(r) == 0.0);
         }
     }
+    // At r = 2h itself, 2 - r / h is 0 only to round-off: with a fused multiply-add it is
+    // 2 - r * fl(1/h) unrounded, a few 1e-16 (the cubic's W then 3e-46, its F -4e-26 at
+    // this h, where a kernel reaching past 2h would give about 1e-3 of W(0)).
+    CHECK(std::fabs(k.W(2.0 * h)) <= 1e-30 * k.W(0.0));
+    CHECK(std::fabs(k.F(2.0 * h)) <= 1e-15 * std::fabs(k.F(h)));
     // sum_j V_j grad W_ij = 0 on an interior lattice point (symmetry), V = dr0^2.
     const auto l = test::square_lattice(dr0, 4);
     double gx = 0, gz = 0;

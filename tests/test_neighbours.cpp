@@ -1,6 +1,5 @@
 // The production neighbour machinery against brute force (STYLE.md, after SWIFT's
 // test27cells), and the reorder's promise that every state field follows its particle.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <cmath>

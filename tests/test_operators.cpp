@@ -1,6 +1,5 @@
 // The SPH operators of docs/method.md section 3 on an interior lattice point, with the
 // numbers of "How to know it is right", and the pair terms' symmetries.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -1,5 +1,4 @@
 // The result file's layout (docs/design.md "Result files"), read back through the HDF5 C API.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <hdf5.h>

@@ -12,7 +12,6 @@
 // the acceleration would be 40 times larger. The test holds the measured behaviour: the
 // paper's walls let at most 1 % through, the weak ones at least a quarter (a weak-wall run
 // that stops early counts what had gone through by then).
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <string>

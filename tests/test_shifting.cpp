@@ -7,7 +7,6 @@
 //   a linear field u = G r stays G r at the shifted position, to round-off.
 // And a run: ISPH with laminar viscosity alone keeps the dry dam break inside the tank
 // with shifting (its toe goes through the floor at t = 0.22 s without).
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -4,7 +4,6 @@
 // Measured after 2000 steps from a 0.02 dr0 jitter: 0.021 dr0 without, 0.62 dr0 with, at the
 // paper's Courant number 0.1 (pinned: at WCSPH's default 0.3 the same 2000 steps cover three
 // times the time and end clumped with the correction too, 0.013 dr0).
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <cmath>

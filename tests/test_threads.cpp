@@ -3,7 +3,6 @@
 // makes this hold: every particle sums its neighbours in the same order whatever
 // the thread count, and the only reductions that feed back (max speed, max
 // acceleration) are exact. The same holds for ISPH and for mirror walls.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <omp.h>

@@ -5,7 +5,6 @@
 //    walls and both schemes; nothing goes through a wall;
 //  - a particle put beyond a side wall's outermost particles, below the corner region,
 //    stops the run, and the message names it.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include <fstream>
