@@ -27,6 +27,7 @@
 #include "density_pass.hpp"
 #include "kernel_correction.hpp"
 #include "settings.hpp"
+#include "tait_equation.hpp"
 #include "world.hpp"
 
 namespace wisp {
@@ -38,7 +39,7 @@ struct DensityDiffusionConstants {
 
     explicit DensityDiffusionConstants(const Settings& s)
         : coefficient(s.wcsph.delta * s.h() * s.sound_speed), rho0(s.physics.rho0), inv_gamma(1.0 / s.wcsph.gamma) {
-        const double tait_b = s.physics.rho0 * s.sound_speed * s.sound_speed / s.wcsph.gamma;
+        const double tait_b = TaitEquation(s).B;
         full_hydro_gx_ = hydro_gx = s.physics.rho0 * s.physics.gx / tait_b;
         full_hydro_gz_ = hydro_gz = s.physics.rho0 * s.physics.gz / tait_b;
     }

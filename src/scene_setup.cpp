@@ -5,6 +5,8 @@
 #include <iostream>
 #include <limits>
 
+#include "tait_equation.hpp"
+
 namespace wisp {
 
 namespace {
@@ -80,12 +82,12 @@ double column_top(const Settings& s, double x) {
 // gives it by the Tait equation (Eq. 4), so a still tank starts at rest.
 void set_hydrostatic(const Settings& s, double tank_length, ParticleStore& ps) {
     const double g = std::hypot(s.physics.gx, s.physics.gz);
-    const double tait_b = s.physics.rho0 * s.sound_speed * s.sound_speed / s.wcsph.gamma;
+    const TaitEquation tait(s);
     for (std::size_t i = 0; i < ps.size(); ++i) {
         const double x = std::clamp(ps.x[i], 0.0, tank_length);
         const double p = s.physics.rho0 * g * std::max(column_top(s, x) - ps.z[i], 0.0);
         ps.p[i] = p;
-        ps.rho[i] = s.physics.rho0 * std::pow(1.0 + p / tait_b, 1.0 / s.wcsph.gamma);
+        ps.rho[i] = tait.density(p);
     }
 }
 

@@ -7,22 +7,21 @@
 // On a hydrostatic field p_f = rho0 g (H - z_f) with rho_f = rho0 this gives
 // rho0 g (H - z_w) exactly, where a wall particle's own (continuity) density only
 // follows the fluid through the pairs it has, and rings with every impact.
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
 #include "cell_grid.hpp"
+#include "tait_equation.hpp"
 #include "world.hpp"
 
 namespace wisp {
 
 template <class Kernel>
-void extrapolate_wall_pressure(World& w, const Kernel& kernel, double tait_b, double gamma) {
+void extrapolate_wall_pressure(World& w, const Kernel& kernel, const TaitEquation& tait) {
     ParticleStore& ps = w.ps;
     const std::uint32_t* nbr = w.neighbours.data();
     const double gravity_scale = w.gravity_scale();
     const double gx = w.settings.physics.gx * gravity_scale, gz = w.settings.physics.gz * gravity_scale;
-    const double rho0 = w.settings.physics.rho0, inv_gamma = 1.0 / gamma;
     for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) {
         const double xi = ps.x[i], zi = ps.z[i];
         double sum_W = 0.0, sum_pW = 0.0;
@@ -35,9 +34,7 @@ void extrapolate_wall_pressure(World& w, const Kernel& kernel, double tait_b, do
             sum_pW += (ps.p[j] + ps.rho[j] * (gx * dx + gz * dz)) * W;
         }
         const double p = sum_W > 0.0 ? sum_pW / sum_W : 0.0;
-        // Tait inverted; a tension beyond -B (never met in a sound run) is held at the
-        // smallest density the equation can give rather than made a NaN.
-        const double rho = rho0 * std::pow(std::max(1.0 + p / tait_b, 1e-12), inv_gamma);
+        const double rho = tait.density(p);
         ps.p[i] = p, ps.rho[i] = rho;
         ps.p_rho2[i] = p / (rho * rho);
     });

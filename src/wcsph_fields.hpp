@@ -6,34 +6,12 @@
 // density pass once per kernel rather than once per variant, which took most of the build.
 // The choices it does see (summation, the tensile correction's W, massless walls) are read
 // once per pass, outside the pair loop.
-#include <cmath>
 
 #include "density_pass.hpp"
+#include "tait_equation.hpp"
 #include "wall_pressure.hpp"
 
 namespace wisp {
-
-// Eq. 4, P = B ((rho / rho0)^gamma - 1); a whole gamma (the usual 7) by repeated squaring,
-// for 7 a chain of three multiplications where one after another made seven (a profile put
-// 7 % of the density pass on that chain, and as much on the division).
-struct TaitEquation {
-    double rho0, gamma, B;
-    double inv_rho0 = 1.0 / rho0;
-    int gamma_whole = gamma == std::round(gamma) && gamma <= 16 ? static_cast<int>(gamma) : 0;   // else 0
-
-    double pressure(double rho) const {
-        const double ratio = rho * inv_rho0;
-        double power = 1.0;
-        if (gamma_whole > 0) {
-            double base = ratio;   // ratio^(2^k) at the k-th bit of gamma
-            for (int n = gamma_whole; n > 0; n >>= 1, base *= base)
-                if (n & 1) power *= base;
-        } else {
-            power = std::pow(ratio, gamma);
-        }
-        return B * (power - 1.0);
-    }
-};
 
 template <class Kernel>
 struct WcsphFields {
@@ -51,7 +29,7 @@ struct WcsphFields {
 
     explicit WcsphFields(const Settings& s)
         : kernel(s.h()),
-          tait{s.physics.rho0, s.wcsph.gamma, s.physics.rho0 * s.sound_speed * s.sound_speed / s.wcsph.gamma},
+          tait(s),
           surface_test(s), summation(s.method.density == DensityMode::summation), keep_W(s.corrections.tensile),
           repulsive_walls(s.boundary.treatment == BoundaryTreatment::repulsive),
           extrapolated_walls(s.boundary.extrapolated_walls), zero_surface_pressure(s.wcsph.zero_surface_pressure),
@@ -76,7 +54,7 @@ struct WcsphFields {
         }, keep_W ? &pair_W : nullptr, repulsive_walls ? fluid : wall, surface_test.divergence_output(ps));
         if (repulsive_walls)
             for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) { ps.p[i] = 0.0, ps.p_rho2[i] = 0.0; });
-        if (extrapolated_walls) extrapolate_wall_pressure(w, kernel, tait.B, tait.gamma);
+        if (extrapolated_walls) extrapolate_wall_pressure(w, kernel, tait);
         copy_to_dummies(w);
     }
 };

@@ -158,7 +158,7 @@ TEST_CASE("extrapolated wall pressure: exact on a hydrostatic field; the still t
     const double rho0 = s.physics.rho0, g = 9.81, H = 0.3, B = rho0 * s.sound_speed * s.sound_speed / s.wcsph.gamma;
     for (std::uint32_t i = 0; i < ps.size(); ++i)
         if (ps.kind[i] == fluid) ps.rho[i] = rho0, ps.p[i] = rho0 * g * (H - ps.z[i]);
-    extrapolate_wall_pressure(w, CubicSpline(s.h()), B, s.wcsph.gamma);
+    extrapolate_wall_pressure(w, CubicSpline(s.h()), TaitEquation(s));
     std::size_t wet = 0, dry = 0;
     for (std::uint32_t i = 0; i < ps.size(); ++i) {
         if (ps.kind[i] != wall) continue;
