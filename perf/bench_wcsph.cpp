@@ -8,7 +8,9 @@
 //
 // With --options it measures instead what each case option costs: the step time with
 // each option switched on alone, as a ratio to the case as it is, at the first dr0 and
-// the last thread count of the lists, the baseline measured first and last. With
+// the last thread count of the lists, the baseline twice (first and last: the pair's ratio
+// is the measurement's noise). The variants take turns, ten stretches each, so that the
+// machine's drift falls on all of them alike. With
 // --isph-options the same for ISPH (every variant with method.scheme = "isph", the
 // solver at the case's settings; its mean BiCGSTAB iterations are printed beside).
 //
@@ -28,6 +30,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -158,28 +161,63 @@ void option_costs(const std::string& case_file, double dr0, int threads, long st
         variants.insert(variants.begin() + 3, continuity.begin(), continuity.end());
     }
     variants.push_back({"case as it is (again)", {}});
-    std::printf("# option costs (%s): %s, dr0 = %g, %d threads, %ld steps each\n", isph ? "ISPH" : "WCSPH", case_file.c_str(),
-                dr0, threads, steps);
-    std::printf("%-30s %9s %9s %9s %9s %7s %7s\n", "variant", "density", "forces", "ppe ms", "step ms", "ratio", "iters");
-    double base = 0;
+    // Every variant is built first; then they take turns, `rounds` stretches of
+    // steps / rounds steps each, so that the machine's drift within the minute falls on all
+    // of them alike. Each keeps its own result file (removed at the end).
+    constexpr long rounds = 10;
+    const long stretch = std::max(1L, steps / rounds);
+    struct Entry {
+        std::string name;
+        std::unique_ptr<bench::TimedRun> run;
+        std::string failure;   // why a variant that diverged has no cost to report
+    };
+    std::vector<Entry> entries;
+    std::vector<std::string> files;
     for (const auto& [name, assignments] : variants) {
         std::vector<std::string> overrides = {set_dr0(dr0)};
         if (isph) overrides.push_back("method.scheme=isph");
         overrides.insert(overrides.end(), assignments.begin(), assignments.end());
-        bench::Measurement m;
+        files.push_back(std::filesystem::path(out_path).replace_extension("").string() + "_option_" +
+                        std::to_string(files.size()) + ".h5");
+        Entry e{name, nullptr, ""};
         try {
-            m = bench::measure(load_case(case_file, overrides), steps, out_path);
-        } catch (const RunFailure& e) {   // a variant that diverges has no cost to report; the others still run
-            std::printf("%-30s %s\n", name.c_str(), e.what());
-            std::fflush(stdout);
+            e.run = std::make_unique<bench::TimedRun>(load_case(case_file, overrides), files.back());
+        } catch (const RunFailure& f) {
+            e.failure = f.what();
+        }
+        entries.push_back(std::move(e));
+    }
+    for (long r = 0; r < rounds; ++r)
+        for (Entry& e : entries) {
+            if (!e.run) continue;
+            try {
+                e.run->advance(stretch, r == rounds - 1);
+            } catch (const RunFailure& f) {
+                e.failure = f.what();
+                e.run.reset();
+            }
+        }
+    std::printf("# option costs (%s): %s, dr0 = %g, %d threads, %ld steps each in %ld turns of %ld\n", isph ? "ISPH" : "WCSPH",
+                case_file.c_str(), dr0, threads, stretch * rounds, rounds, stretch);
+    std::printf("%-30s %9s %9s %9s %9s %7s %7s\n", "variant", "density", "forces", "ppe ms", "step ms", "ratio", "iters");
+    double base = 0;
+    for (const Entry& e : entries) {
+        if (!e.run) {
+            std::printf("%-30s %s\n", e.name.c_str(), e.failure.c_str());
             continue;
         }
+        const bench::Measurement m = e.run->result();
         const double ms = 1e3 / m.steps;
         const double step = m.seconds * ms;
         if (base == 0) base = step;
-        std::printf("%-30s %9.3f %9.3f %9.3f %9.3f %7.3f %7.1f\n", name.c_str(), m.times.density * ms, m.times.forces * ms,
+        std::printf("%-30s %9.3f %9.3f %9.3f %9.3f %7.3f %7.1f\n", e.name.c_str(), m.times.density * ms, m.times.forces * ms,
                     (m.times.ppe_assemble + m.times.ppe_solve) * ms, step, step / base, m.ppe_iterations);
-        std::fflush(stdout);
+    }
+    std::fflush(stdout);
+    entries.clear();   // closes the files
+    for (const std::string& f : files) {
+        std::filesystem::remove(f);
+        std::filesystem::remove(std::filesystem::path(f).replace_extension(".xdmf"));
     }
 }
 
@@ -242,7 +280,7 @@ int main(int argc, char** argv) {
             for (double threads : thread_counts) {
                 omp_set_num_threads(static_cast<int>(threads));
                 const bench::Measurement m = bench::measure(load_case(case_file, {set_dr0(dr0)}), steps_for(dr0), out_path,
-                                                            [](const World& w, bench::Measurement& mm) { mm.pairs = force_interactions(w); });
+                                                            force_interactions);
                 const PhaseTimes& t = m.times;
                 const double ms = 1e3 / m.steps;
                 const double per_step = m.seconds / m.steps;
