@@ -167,21 +167,20 @@ void option_costs(const std::string& case_file, double dr0, int threads, long st
     constexpr long rounds = 10;
     const long stretch = std::max(1L, steps / rounds);
     struct Entry {
-        std::string name;
+        std::string name, file;
         std::unique_ptr<bench::TimedRun> run;
         std::string failure;   // why a variant that diverged has no cost to report
     };
     std::vector<Entry> entries;
-    std::vector<std::string> files;
     for (const auto& [name, assignments] : variants) {
         std::vector<std::string> overrides = {set_dr0(dr0)};
         if (isph) overrides.push_back("method.scheme=isph");
         overrides.insert(overrides.end(), assignments.begin(), assignments.end());
-        files.push_back(std::filesystem::path(out_path).replace_extension("").string() + "_option_" +
-                        std::to_string(files.size()) + ".h5");
-        Entry e{name, nullptr, ""};
+        Entry e{name, std::filesystem::path(out_path).replace_extension("").string() + "_option_" +
+                          std::to_string(entries.size()) + ".h5",
+                nullptr, ""};
         try {
-            e.run = std::make_unique<bench::TimedRun>(load_case(case_file, overrides), files.back());
+            e.run = std::make_unique<bench::TimedRun>(load_case(case_file, overrides), e.file);
         } catch (const RunFailure& f) {
             e.failure = f.what();
         }
@@ -214,10 +213,10 @@ void option_costs(const std::string& case_file, double dr0, int threads, long st
                     (m.times.ppe_assemble + m.times.ppe_solve) * ms, step, step / base, m.ppe_iterations);
     }
     std::fflush(stdout);
-    entries.clear();   // closes the files
-    for (const std::string& f : files) {
-        std::filesystem::remove(f);
-        std::filesystem::remove(std::filesystem::path(f).replace_extension(".xdmf"));
+    for (Entry& e : entries) {
+        e.run.reset();   // closes the file
+        std::filesystem::remove(e.file);
+        std::filesystem::remove(std::filesystem::path(e.file).replace_extension(".xdmf"));
     }
 }
 
