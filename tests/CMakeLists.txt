@@ -36,7 +36,8 @@ add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh $
 add_test(NAME study_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_quick_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR}
                                    ${WISP_TEST_SCRATCH})
 # The benchmark's tables (phases, and both schemes' option costs in turns) on a few steps.
-add_test(NAME bench_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke_test.sh $<TARGET_FILE:wisp_bench> ${WISP_TEST_SCRATCH})
+add_test(NAME bench_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke_test.sh $<TARGET_FILE:wisp_bench> ${PROJECT_SOURCE_DIR}
+                                   ${WISP_TEST_SCRATCH})
 # Restarts: N + N steps equal 2N bit for bit, both schemes, dummy and mirror walls; refusals.
 add_test(NAME restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
 # SIGKILL at three moments: every complete frame readable and equal to a clean run's; a restart finishes it.

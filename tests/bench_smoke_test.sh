@@ -3,15 +3,12 @@
 # dr0 = 0.01: the phase table, and the option tables of both schemes (the variants in turns,
 # each row a step time and a ratio, the variants' result files removed at the end). Timings
 # are not checked: this machine's are noise at this size.
-#   bench_smoke_test.sh BENCH SCRATCH_DIR
-set -u
-bench=$1
-dir=$(mktemp -d -p "$2")
-trap 'rm -rf "$dir"' EXIT
+#   bench_smoke_test.sh BENCH SOURCE_DIR SCRATCH_DIR
+# (shell_test_lib.sh's `wisp` is the benchmark here.)
+source "$(dirname "$0")/shell_test_lib.sh" "$@"
+bench=$wisp
 export TMPDIR=$dir/tmp   # where the benchmark writes its result files
 mkdir -p "$TMPDIR"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
 out=$("$bench" --dr0 0.01 --threads 1 --steps 5 2>&1) || fail "wisp_bench exited $?: $out"
 echo "$out" | grep -qE '^0\.01 +1 +[0-9]+ +[0-9]+ +5 \|' || fail "wisp_bench: no row for dr0 = 0.01: $out"
@@ -29,4 +26,4 @@ for mode in options:14 isph-options:18; do
     [ -z "$left" ] || fail "wisp_bench --$flag left files behind: $left"
 done
 
-[ "$failures" -eq 0 ] && echo "bench smoke: all checks passed" || exit 1
+finish "bench smoke"

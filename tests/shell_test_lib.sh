@@ -1,4 +1,4 @@
-# Shared by the shell tests (cli, restart, kill, soak), which source it as
+# Shared by the shell tests (cli, restart, kill, soak, bench_smoke), which source it as
 #   source "$(dirname "$0")/shell_test_lib.sh" "$@"     # WISP SOURCE_DIR SCRATCH_DIR
 # It sets wisp, src and py, works in a fresh folder under SCRATCH_DIR (removed at exit),
 # and gives fail, expect, same_results and finish.
