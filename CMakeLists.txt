@@ -40,6 +40,7 @@ add_library(wisp_core STATIC
   src/ppe_solver_hypre.cpp
   src/ppe_solver_eigen.cpp
   io/case_file.cpp
+  io/case_keys.cpp
   io/probes.cpp
   io/result_file.cpp
   io/result_info.cpp

@@ -12,7 +12,9 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
+#include "case_keys.hpp"
 #include "toml_parser.hpp"
 
 #include "errors.hpp"
@@ -116,6 +118,7 @@ public:
     }
 
     const toml::node* mark(const std::string& key) {
+        if (!is_case_key(key)) throw std::logic_error("io/case_keys.cpp does not list the key '" + key + "' the reader reads");
         used_.insert(key);
         return find(key);
     }
@@ -331,8 +334,8 @@ void read_domain(KeyReader& r, const toml::table& root, Settings& s) {
 
 // wcsph.density_diffusion and wcsph.delta: a term of the continuity equation (Eq. 14),
 // so refused with density summation. ISPH has no density equation: as with method.density,
-// the setting is accepted (so that every case runs with either scheme) and said to have
-// no effect.
+// the setting is accepted (so that every case runs with either scheme) and noted as
+// without effect (io/case_keys.cpp).
 void read_density_diffusion(KeyReader& r, Settings& s) {
     // The default: fourtakas with the continuity density (README, "Defaults"), none with summation.
     const DensityDiffusionKind by_default =
@@ -345,10 +348,7 @@ void read_density_diffusion(KeyReader& r, Settings& s) {
     const bool on = s.wcsph.density_diffusion != DensityDiffusionKind::none;
     if (!on && r.has("wcsph.delta")) r.fail("wcsph.delta", "applies only with a wcsph.density_diffusion other than \"none\"");
     if (!on) return;
-    if (s.method.scheme == SchemeKind::isph) {
-        if (r.has("wcsph.density_diffusion"))
-            s.notes.push_back(s.source_file + ": wcsph.density_diffusion is a term of WCSPH's continuity equation; ISPH has "
-                                              "no density equation, so it has no effect");
+    if (s.method.scheme == SchemeKind::isph) {   // noted by note_inert_keys
         s.wcsph.density_diffusion = DensityDiffusionKind::none;
         return;
     }
@@ -372,10 +372,7 @@ void read_surface_pressure(KeyReader& r, Settings& s) {
                   {"tait-nonnegative", std::string("tait-nonnegative")}});
     s.wcsph.zero_surface_pressure = choice == "zero";
     s.wcsph.nonnegative_surface_pressure = choice == "tait-nonnegative";
-    if (s.method.scheme == SchemeKind::isph) {
-        if (r.has("wcsph.surface_pressure") && !s.wcsph.zero_surface_pressure)
-            s.notes.push_back(s.source_file + ": wcsph.surface_pressure is WCSPH's; ISPH's free surface is the P = 0 "
-                                              "condition of its pressure equation, so \"" + choice + "\" has no effect");
+    if (s.method.scheme == SchemeKind::isph) {   // noted by note_inert_keys
         s.wcsph.zero_surface_pressure = true;
         s.wcsph.nonnegative_surface_pressure = false;
         return;
@@ -414,6 +411,12 @@ void check_particle_count(KeyReader& r, const Settings& s) {
        << " wall), more than domain.max_particles = " << s.domain.max_particles << " (about " << (fluid + walls) * kb / 1e6
        << " GB for this scheme); raise domain.max_particles to run it";
     r.fail("domain.dr0", os.str());
+}
+
+// One note for each key the case sets that has no effect in it (io/case_keys.cpp).
+void note_inert_keys(const KeyReader& r, Settings& s) {
+    for (const InertKey& k : inert_keys(s))
+        if (r.has(k.key)) s.notes.push_back(s.source_file + ": " + k.key + " has no effect here: " + k.reason);
 }
 
 void resolve_derived(Settings& s) {
@@ -511,11 +514,8 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     s.viscosity.model = r.choice("viscosity.model", ViscosityModel::artificial,
                                  {{"laminar", ViscosityModel::laminar}, {"artificial", ViscosityModel::artificial}});
     s.viscosity.alpha = r.number_at_least("viscosity.alpha", s.viscosity.alpha, 0.0, false);
-    // Said to have no effect rather than refused, so that a paper case (which sets it) runs
-    // with --set viscosity.model=laminar.
-    if (s.viscosity.model != ViscosityModel::artificial && r.has("viscosity.alpha_wall"))
-        s.notes.push_back(s.source_file + ": viscosity.alpha_wall is artificial viscosity's; with viscosity.model = \"" +
-                          "laminar\" it has no effect");
+    // Without artificial viscosity (laminar, or alpha = 0) noted rather than refused, so that
+    // a paper case (which sets it) runs with --set viscosity.model=laminar.
     s.viscosity.alpha_wall = r.number_at_least("viscosity.alpha_wall", 0.0, 0.0, false);   // README, "Defaults"
 
     const bool repulsive = s.boundary.treatment == BoundaryTreatment::repulsive;
@@ -529,17 +529,13 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     // Extrapolated is WCSPH's default with dummy walls (README, "Defaults"); the paper's case
     // files ask for "density". Another wall treatment has no wall particles with a pressure
     // of their own: "extrapolated" is refused there, "density" (a paper file run with
-    // --set boundary.treatment=...) is said to have no effect.
+    // --set boundary.treatment=...) is noted as without effect.
     const bool dummy_walls = s.boundary.treatment == BoundaryTreatment::dummy;
     s.boundary.extrapolated_walls = r.choice("boundary.wall_pressure", dummy_walls && s.method.scheme == SchemeKind::wcsph,
                                              {{"density", false}, {"extrapolated", true}});
-    if (!dummy_walls && r.has("boundary.wall_pressure")) {
-        if (s.boundary.extrapolated_walls)
-            r.fail("boundary.wall_pressure", "applies to boundary.treatment = \"dummy\" only (mirror images carry their "
-                                             "fluid particle's pressure, repulsive walls have none)");
-        s.notes.push_back(s.source_file + ": boundary.wall_pressure is a setting of dummy walls; with another "
-                                          "boundary.treatment it has no effect");
-    }
+    if (!dummy_walls && r.has("boundary.wall_pressure") && s.boundary.extrapolated_walls)
+        r.fail("boundary.wall_pressure", "applies to boundary.treatment = \"dummy\" only (mirror images carry their "
+                                         "fluid particle's pressure, repulsive walls have none)");
     if (!repulsive)
         for (const char* key : {"boundary.r_b", "boundary.D"})
             if (r.has(key)) r.fail(key, "applies to boundary.treatment = \"repulsive\" only");
@@ -598,24 +594,9 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
             if (r.has(key)) r.fail(key, "applies to isph.shifting = \"lind\" only");
     s.isph.shifting_a = r.number_at_least("isph.shifting_a", s.isph.shifting_a, 0.0, true);
     s.isph.shifting_cap = r.number_at_least("isph.shifting_cap", s.isph.shifting_cap, 0.0, false);
-    if (s.method.scheme == SchemeKind::isph) {
-        if (s.boundary.extrapolated_walls) {
-            s.boundary.extrapolated_walls = false;
-            s.notes.push_back(s.source_file + ": boundary.wall_pressure = \"extrapolated\" is a WCSPH setting; ISPH solves "
-                                              "its wall particles' pressure in the PPE");
-        }
-        if (s.boundary.hydrostatic_dummies) {
-            s.boundary.hydrostatic_dummies = false;
-            s.notes.push_back(s.source_file + ": boundary.dummy_pressure = \"hydrostatic\" is a WCSPH setting; ISPH's wall "
-                                              "rows already carry the fluid's weight (src/pressure_poisson.hpp), so its "
-                                              "dummies copy their wall particle's pressure");
-        }
-        // So that every case file runs with --set method.scheme=isph, the WCSPH density
-        // setting is accepted and said to have no effect.
-        if (s.method.density == DensityMode::continuity && r.has("method.density"))
-            s.notes.push_back(s.source_file + ": method.density = \"continuity\" is a WCSPH setting; ISPH solves for the "
-                                              "pressure and uses the summation density (Eq. 13) for its free-surface test");
-    }
+    // So that every case file runs with --set method.scheme=isph, WCSPH's wall settings are
+    // accepted with ISPH and noted as without effect (note_inert_keys).
+    if (s.method.scheme == SchemeKind::isph) s.boundary.extrapolated_walls = false, s.boundary.hydrostatic_dummies = false;
 
     if (!r.has("time.t_end")) r.fail("time.t_end", "required: the simulated time in s");
     s.time.t_end = r.number_at_least("time.t_end", 0.0, 0.0, true);
@@ -663,6 +644,7 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     check_probe_positions(r, s);
     r.reject_unknown(root, "");
     resolve_derived(s);
+    note_inert_keys(r, s);
     check_particle_count(r, s);
     const bool needs_c_s = s.method.scheme == SchemeKind::wcsph || s.viscosity.model == ViscosityModel::artificial;
     if (needs_c_s && !(s.sound_speed > 0))

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "case_file.hpp"
+#include "case_keys.hpp"
 #include "errors.hpp"
 #include "result_file.hpp"
 #include "restart.hpp"
@@ -171,6 +172,10 @@ int main(int argc, char** argv) {
             wisp::make_scheme(s);   // the same refusals as 'run'
             for (const std::string& note : s.notes) std::fprintf(stderr, "wisp: note: %s\n", note.c_str());
             std::fputs(wisp::settings_to_toml(s).c_str(), stdout);
+            // The keys whose value cannot change this run, as TOML comments (io/case_keys.hpp).
+            const auto inert = wisp::inert_keys(s);
+            if (!inert.empty()) std::fputs("\n# Keys without effect in this case (a case that sets one gets a note):\n", stdout);
+            for (const auto& k : inert) std::fprintf(stdout, "#   %s: %s\n", k.key.c_str(), k.reason.c_str());
             return 0;
         }
         if (a.command == "info") {

@@ -1,6 +1,8 @@
 // Dry-bed dam break with WCSPH and with ISPH against Martin & Moyce (1952) Table 2: the
-// surge front Z = x_front / a within 15 % for 0.8 <= T <= 2.5, T = t sqrt(2 g / a), in the
-// Koshizuka & Oka geometry (a = 0.146 m, n^2 = 2) at a / 24 resolution.
+// surge front Z = x_front / a for 0.8 <= T <= 2.5, T = t sqrt(2 g / a), in the Koshizuka &
+// Oka geometry (a = 0.146 m, n^2 = 2) at a / 24 resolution. The figure is the largest
+// relative difference at Table 2's 8 times, and it and its bound are README's ("What the
+// tests guarantee"): with the defaults, and with the walls' artificial viscosity.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -9,6 +11,7 @@
 
 #include "probes.hpp"
 #include "simulation.hpp"
+#include "documented_figures.hpp"
 #include "test_support.hpp"
 
 using namespace wisp;
@@ -42,14 +45,14 @@ double interpolate(const Curve& c, double T) {
 
 
 // Runs the case at a / 24 and compares the front with Table 2 at its 8 times in [0.8, 2.5].
-// With the walls' artificial viscosity (alpha_wall = alpha = 0.1): the experiment's front
-// is slowed by its gate and the floor's friction, which that viscosity stands in for. The
-// engine's default (alpha_wall = 0, which converges sooner with resolution: README) runs
-// ahead of the experiment by up to 16 % at T = 1.2 with ISPH, 12 % with WCSPH.
-void check_front(const std::vector<std::string>& overrides) {
+// The engine's default (alpha_wall = 0, which converges sooner with resolution: README)
+// runs ahead of the experiment, most at T = 1.2; with the walls' artificial viscosity
+// (alpha_wall = alpha = 0.1) the front is slowed as the experiment's is by its gate and the
+// floor's friction, which that viscosity stands in for.
+void check_front(const std::string& id, const std::vector<std::string>& overrides) {
     const double a = 0.146, g = 9.81;
     const double T_scale = std::sqrt(2.0 * g / a);
-    std::vector<std::string> all = {"domain.dr0=0.0060833333", "time.t_end=0.22", "viscosity.alpha_wall=0.1"};
+    std::vector<std::string> all = {"domain.dr0=0.0060833333", "time.t_end=0.22"};
     all.insert(all.end(), overrides.begin(), overrides.end());
     Simulation sim(test::load("dambreak_dry.toml", all));
     World& w = sim.world();
@@ -63,25 +66,27 @@ void check_front(const std::vector<std::string>& overrides) {
     }
     const Curve mm = martin_moyce_table2();
     int compared = 0;
+    double largest = 0;
     for (std::size_t k = 0; k < mm.T.size(); ++k) {
         if (mm.T[k] < 0.8 || mm.T[k] > 2.5) continue;
         const double Z = interpolate(run, mm.T[k]);
         const double rel = (Z - mm.Z[k]) / mm.Z[k];
         MESSAGE("T = " << mm.T[k] << ": Z = " << Z << ", Martin & Moyce " << mm.Z[k] << ", " << 100 * rel << " %");
-        CHECK(std::fabs(rel) <= 0.15);
+        largest = std::max(largest, std::fabs(rel));
         ++compared;
     }
     CHECK(compared == 8);
+    test::figure(id, 100 * largest);
 }
 }  // namespace
 
-TEST_CASE("dry dam break, WCSPH: surge front within 15 % of Martin & Moyce Table 2 for 0.8 <= T <= 2.5") {
-    check_front({});
+TEST_CASE("dry dam break, WCSPH: surge front against Martin & Moyce Table 2 for 0.8 <= T <= 2.5") {
+    check_front("dry_front.wcsph", {});
+    check_front("dry_front.wcsph_alpha_wall", {"viscosity.alpha_wall=0.1"});
 }
 
-TEST_CASE("dry dam break, ISPH (DV and DI): surge front within 15 % of Martin & Moyce Table 2 for 0.8 <= T <= 2.5") {
-    for (const char* variant : {"isph.variant=dv", "isph.variant=di"}) {
-        CAPTURE(variant);
-        check_front({"method.scheme=isph", variant});
-    }
+TEST_CASE("dry dam break, ISPH (DI and DV): surge front against Martin & Moyce Table 2 for 0.8 <= T <= 2.5") {
+    check_front("dry_front.isph", {"method.scheme=isph"});
+    check_front("dry_front.isph_alpha_wall", {"method.scheme=isph", "viscosity.alpha_wall=0.1"});
+    check_front("dry_front.isph_dv_alpha_wall", {"method.scheme=isph", "isph.variant=dv", "viscosity.alpha_wall=0.1"});
 }

@@ -3,8 +3,8 @@
 // affine, every particle's position x = X x0, z = Z z0. Measured: the semi-axes from the
 // fluid's second moments (for an affine map sqrt(<x^2> / <x0^2>) is X exactly, whatever
 // the lattice), and the RMS distance of the particles from their exact positions, over R.
-// The position error must fall at each refinement, at an observed order reported; the
-// semi-axes at the finest resolution within the targets (ISPH 0.5 %, WCSPH 1 %).
+// The position error must fall at each refinement; the observed orders and the semi-axes
+// errors at the finest resolution, and their bounds, are README's ("What the tests guarantee").
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "simulation.hpp"
+#include "documented_figures.hpp"
 #include "test_support.hpp"
 
 using namespace wisp;
@@ -69,25 +70,28 @@ DropError run_drop(const std::vector<std::string>& overrides) {
     return {std::sqrt(x2 / x0_2) / e.X - 1.0, std::sqrt(z2 / z0_2) / e.Z - 1.0, std::sqrt(d2 / ps.size()), r.wall_s};
 }
 
-void check_convergence(const std::string& scheme, const std::vector<std::string>& extra, const std::vector<double>& dr0s,
-                       double axis_bound) {
+// The README rows it reports: the observed order at each refinement, then the semi-axes.
+struct DropFigures {
+    std::vector<std::string> orders;
+    std::string minor_axis, major_axis;
+};
+
+void check_convergence(const std::string& scheme, const std::vector<double>& dr0s, const DropFigures& figures) {
     double last = 1.0;
     DropError finest{};
     for (std::size_t k = 0; k < dr0s.size(); ++k) {
-        std::vector<std::string> overrides = {"method.scheme=" + scheme, "domain.dr0=" + std::to_string(dr0s[k])};
-        overrides.insert(overrides.end(), extra.begin(), extra.end());
-        const DropError e = run_drop(overrides);
+        const DropError e = run_drop({"method.scheme=" + scheme, "domain.dr0=" + std::to_string(dr0s[k])});
         const double order = k ? std::log(last / e.position) / std::log(dr0s[k - 1] / dr0s[k]) : 0.0;
         MESSAGE(scheme << " dr0 = " << dr0s[k] << ": X " << 100 * e.X << " %, Z " << 100 * e.Z << " %, position RMS / R "
                        << e.position << (k ? ", observed order " + std::to_string(order) : std::string()) << ", "
                        << e.wall_s << " s");
         CHECK(e.position < last);
-        if (k) CHECK(order > 0.5);
+        if (k) test::figure(figures.orders.at(k - 1), order);
         last = e.position;
         finest = e;
     }
-    CHECK(std::fabs(finest.X) < axis_bound);
-    CHECK(std::fabs(finest.Z) < axis_bound);
+    test::figure(figures.minor_axis, 100 * std::fabs(finest.X));
+    test::figure(figures.major_axis, 100 * std::fabs(finest.Z));
 }
 
 }  // namespace
@@ -98,10 +102,12 @@ TEST_CASE("exact semi-axes at t = 0.0076 s: 0.5143 and 1.9445 (Monaghan 1994)") 
     CHECK(e.Z == doctest::Approx(1.9445).epsilon(2e-4));
 }
 
-TEST_CASE("elliptical drop, ISPH (DI): positions converge, semi-axes within 0.5 %") {
-    check_convergence("isph", {"isph.variant=di"}, {0.05, 0.025, 0.0167}, 0.005);
+TEST_CASE("elliptical drop, ISPH: positions converge, semi-axes near the exact ones") {
+    check_convergence("isph", {0.05, 0.025, 0.0167},
+                      {{"drop.isph_order_1", "drop.isph_order_2"}, "drop.isph_minor_axis", "drop.isph_major_axis"});
 }
 
-TEST_CASE("elliptical drop, WCSPH: positions converge, semi-axes within 1 %") {
-    check_convergence("wcsph", {}, {0.05, 0.0333, 0.025}, 0.01);
+TEST_CASE("elliptical drop, WCSPH: positions converge, semi-axes near the exact ones") {
+    check_convergence("wcsph", {0.05, 0.0333, 0.025},
+                      {{"drop.wcsph_order_1", "drop.wcsph_order_2"}, "drop.wcsph_minor_axis", "drop.wcsph_major_axis"});
 }

@@ -1,8 +1,9 @@
-// Hydrostatic tank after 1 s (docs/method.md section 12): P(z) = rho0 g (H - z)
-// (RMS) more than 3 dr0 below the surface within 5 % of rho0 g H with WCSPH, within 2 %
-// with ISPH (both variants, at dr0 = 0.005 m: the P = 0 surface row sits dr0 / 2 below the
-// water line, which alone is 1.7 % at the case's 0.01 m); no particle leaves the tank; the
-// fluid mass stays constant. Dummy walls, and mirror walls with the same bounds.
+// Hydrostatic tank after 1 s (docs/method.md section 12): P(z) = rho0 g (H - z) (RMS) more
+// than 3 dr0 below the surface, as a share of rho0 g H, with the engine's defaults; ISPH at
+// dr0 = 0.005 m (the P = 0 surface row sits dr0 / 2 below the water line, which alone is
+// 1.7 % at the case's 0.01 m); no particle leaves the tank; the fluid mass stays constant.
+// Dummy walls, and mirror walls. Each figure and its bound are README's ("What the tests
+// guarantee", tests/documented_figures.hpp).
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 
 #include "scheme.hpp"
 #include "simulation.hpp"
+#include "documented_figures.hpp"
 #include "test_support.hpp"
 #include "wall_pressure.hpp"
 
@@ -40,13 +42,13 @@ TEST_CASE_TEMPLATE("hydrostatic tank, WCSPH, 1 s: pressure profile, containment,
     const test::Profile p = test::hydrostatic_profile(ps, sim.world().settings);
     MESSAGE(std::string(Corrected::value ? "with" : "without") << " kernel correction: RMS pressure error / (rho0 g H) = " << p.rms << " over " << p.count << " particles");
     CHECK(p.count > 1000);
-    CHECK(p.rms < 0.05);
+    test::figure(Corrected::value ? "still_tank.wcsph_kernel_correction" : "still_tank.wcsph", 100 * p.rms);
     CHECK(p.outside == 0);
     CHECK(std::fabs(fluid_mass(ps) - mass0) <= 1e-12 * mass0);
 }
 
-// Mirror walls (Colagrossi & Landrini 2003): the same bounds as dummy walls, both schemes.
-TEST_CASE("hydrostatic tank with mirror walls, WCSPH and ISPH, 1 s: the bounds of dummy walls") {
+// Mirror walls (Colagrossi & Landrini 2003), both schemes.
+TEST_CASE("hydrostatic tank with mirror walls, WCSPH and ISPH, 1 s: pressure profile, containment, mass") {
     for (const bool isph : {false, true}) {
         CAPTURE(isph);
         std::vector<std::string> overrides = {"boundary.treatment=mirror"};
@@ -61,7 +63,7 @@ TEST_CASE("hydrostatic tank with mirror walls, WCSPH and ISPH, 1 s: the bounds o
                                                      << ", " << r.mirror_bounces << " bounces, " << r.boundary_particles
                                                      << " images at the end");
         CHECK(p.count > 1000);
-        CHECK(p.rms <= (isph ? 0.02 : 0.05));
+        test::figure(isph ? "still_tank.isph_mirror" : "still_tank.wcsph_mirror", 100 * p.rms);
         CHECK(p.outside == 0);
         CHECK(r.fluid_outside == 0);
         CHECK(r.fluid_in_walls == 0);
@@ -81,7 +83,7 @@ TEST_CASE_TEMPLATE("hydrostatic tank, ISPH, 1 s: pressure profile, containment, 
     MESSAGE(std::string(DensityInvariant::value ? "DI" : "DV") << ": RMS pressure error / (rho0 g H) = " << p.rms << " over " << p.count
                                                     << " particles, " << r.steps << " steps, " << r.ppe_iters_mean << " PPE iterations a step");
     CHECK(p.count > 3000);
-    CHECK(p.rms <= 0.02);
+    test::figure(DensityInvariant::value ? "still_tank.isph" : "still_tank.isph_dv", 100 * p.rms);
     CHECK(p.outside == 0);
     CHECK(std::fabs(fluid_mass(ps) - mass0) <= 1e-12 * mass0);
 }
@@ -188,9 +190,9 @@ TEST_CASE("extrapolated wall pressure: exact on a hydrostatic field; the still t
     const double floor_rms = std::sqrt(floor_sq / floor_count);
     MESSAGE("extrapolated walls: fluid RMS pressure error / (rho0 g H) = " << p.rms << ", floor wall particles' " << floor_rms
                                                                            << " over " << floor_count);
-    CHECK(p.rms < 0.05);
+    test::figure("still_tank.wcsph", 100 * p.rms);   // extrapolated walls are the default: the first test's run
     CHECK(floor_count > 20);
-    CHECK(floor_rms < 0.05);
+    test::figure("still_tank.wcsph_floor_walls", 100 * floor_rms);
     CHECK(p.outside == 0);
     CHECK(std::fabs(fluid_mass(after) - mass0) <= 1e-12 * mass0);
 }
@@ -203,18 +205,15 @@ double median(std::vector<double> values) {
 }
 }  // namespace
 
-// Still water started from P = 0 (not from the hydrostatic answer), after 2 s. ISPH: the
-// DI variant with a converged solve (BoomerAMG, 1e-6) at Courant 0.05, within 0.5 % RMS of
-// rho0 g H and nothing faster than 1e-2 sqrt(g H) (the issue's targets; at Courant 0.1 the
-// top row still moves at 1.5e-2 sqrt(g H), with the paper's tolerance 0.01 the RMS is 1 %).
-// Both as medians over 1.75-2 s: single instants meet the one-step kicks of surface flags
-// that flip (README, "Long runs"), which put a frame anywhere in 0.29-0.56 % and decide
-// which by the smallest change of the run (the frame times, the rounding of a kernel value).
+// Still water started from P = 0 (not from the hydrostatic answer), after 2 s: the RMS
+// error and the largest speed as medians over 1.75-2 s, since single instants meet the
+// one-step kicks of surface flags that flip (README, "Long runs"). ISPH with its defaults
+// (hypre Jacobi to 0.01, Courant 0.1) misses the 0.5 % the issue asked for; with a converged
+// solve (BoomerAMG to 1e-6) at Courant 0.05 it meets it. README says both in one row each.
 // WCSPH (dr0 = 0.01): with gravity switched on at once the start launches the column's
-// acoustic mode, which density diffusion damps (second case below), slowly: at 2 s the RMS
-// error's envelope is still 23 % of rho0 g H with fourtakas and 53 % without. With gravity
+// acoustic mode, which density diffusion damps (second part below), slowly. With gravity
 // raised over 0.5 s (physics.gravity_ramp, ten acoustic periods) the mode is hardly
-// excited: the issue's targets, 2 % RMS and 1e-2 sqrt(g H), hold over the last 0.25 s.
+// excited: the RMS error and the largest speed at their largest over the last 0.25 s.
 TEST_CASE("still water from P = 0, 2 s: ISPH settles to rho0 g (H - z); WCSPH's density diffusion damps the start") {
     const double sqrt_gH = std::sqrt(9.81 * 0.3);
     const auto max_speed = [](const ParticleStore& ps) {
@@ -223,42 +222,36 @@ TEST_CASE("still water from P = 0, 2 s: ISPH settles to rho0 g (H - z); WCSPH's 
             if (ps.kind[i] == fluid) u = std::max(u, std::hypot(ps.ux[i], ps.uz[i]));
         return u;
     };
-    // The deep particles' RMS error and the largest speed / sqrt(g H), sampled from `first`
-    // to t = 2 s every `every` s by running the simulation on.
+    // The deep particles' RMS error (in % of rho0 g H) and the largest speed / sqrt(g H),
+    // sampled from `first` to t = 2 s every `every` s by running the simulation on.
     const auto settled_samples = [&](Simulation& sim, double first, double every) {
         World& w = sim.world();
         std::pair<std::vector<double>, std::vector<double>> samples;
         for (double t = first; t < 2.0 + 1e-9; t += every) {
             w.settings.time.t_end = t;
             sim.run(nullptr, false);
-            samples.first.push_back(test::hydrostatic_profile(w.ps, w.settings).rms);
+            samples.first.push_back(100 * test::hydrostatic_profile(w.ps, w.settings).rms);
             samples.second.push_back(max_speed(w.ps) / sqrt_gH);
         }
         return samples;
     };
-    {
-        Simulation sim(test::load("hydrostatic.toml", {"method.scheme=isph", "domain.dr0=0.005", "domain.initial_pressure=zero",
-                                                       "time.t_end=1.75", "isph.variant=di", "isph.preconditioner=boomeramg",
-                                                       "isph.tol=1e-6", "time.courant=0.05"}));
+    const std::vector<std::string> isph_from_rest = {"method.scheme=isph", "domain.dr0=0.005", "domain.initial_pressure=zero",
+                                                     "time.t_end=1.75"};
+    for (const bool converged : {false, true}) {
+        std::vector<std::string> overrides = isph_from_rest;
+        if (converged) overrides.insert(overrides.end(), {"isph.preconditioner=boomeramg", "isph.tol=1e-6", "time.courant=0.05"});
+        Simulation sim(test::load("hydrostatic.toml", overrides));
         sim.run(nullptr, false);
         const auto [rms, u] = settled_samples(sim, 1.775, 0.025);
-        const double rms_median = median(rms), u_median = median(u);
-        MESSAGE("ISPH (DI, converged solve) from P = 0, over 1.75-2 s: RMS median " << rms_median << ", largest "
-                << *std::max_element(rms.begin(), rms.end()) << " of rho0 g H; speed median " << u_median << ", largest "
-                << *std::max_element(u.begin(), u.end()) << " sqrt(g H)");
-        CHECK(rms_median < 0.005);
-        CHECK(u_median < 0.01);
+        test::figure(converged ? "still_water_from_rest.isph_converged_rms" : "still_water_from_rest.isph_rms", median(rms));
+        test::figure(converged ? "still_water_from_rest.isph_converged_speed" : "still_water_from_rest.isph_speed", median(u));
     }
     {
         Simulation sim(test::load("hydrostatic.toml", {"domain.initial_pressure=zero", "physics.gravity_ramp=0.5", "time.t_end=1.75"}));
         sim.run(nullptr, false);
         const auto [rms_samples, u_samples] = settled_samples(sim, 1.75, 0.007);   // their largest
-        const double rms = *std::max_element(rms_samples.begin(), rms_samples.end());
-        const double u = *std::max_element(u_samples.begin(), u_samples.end());
-        MESSAGE("WCSPH (fourtakas) from P = 0 with gravity raised over 0.5 s: RMS at its largest over 1.75-2 s " << rms
-                << " of rho0 g H, largest speed " << u << " sqrt(g H)");
-        CHECK(rms < 0.02);
-        CHECK(u < 0.01);
+        test::figure("still_water_from_rest.wcsph_ramp_rms", *std::max_element(rms_samples.begin(), rms_samples.end()));
+        test::figure("still_water_from_rest.wcsph_ramp_speed", *std::max_element(u_samples.begin(), u_samples.end()));
     }
     // WCSPH: the deep particles' RMS error at its largest over a quarter second (five
     // periods of the column's acoustic mode, 4H/c = 0.05 s), sampled every 7 ms: the mode's
@@ -289,7 +282,8 @@ TEST_CASE("still water from P = 0, 2 s: ISPH settles to rho0 g (H - z); WCSPH's 
     const double added_rate = std::log(early[1] / late[1]) / 1.5 - std::log(early[0] / late[0]) / 1.5;
     MESSAGE("decay rate density diffusion adds: " << added_rate << " / s (delta h c_s k^2 = " << theory_rate << " / s)");
     CHECK(late[1] < late[0]);
-    CHECK(added_rate > 0.5 * theory_rate);
+    CHECK(theory_rate == doctest::Approx(0.798).epsilon(1e-3));   // the bound below is half of it
+    test::figure("still_water_from_rest.wcsph_diffusion_decay_rate", added_rate);
 }
 
 // physics.gravity_ramp: the share of gravity is (1 - cos(pi t / T)) / 2 up to T, then 1;

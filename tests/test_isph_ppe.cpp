@@ -19,6 +19,7 @@
 #include "ppe_solver.hpp"
 #include "pressure_poisson.hpp"
 #include "kernel_cubic.hpp"
+#include "documented_figures.hpp"
 #include "test_support.hpp"
 
 using namespace wisp;
@@ -83,7 +84,7 @@ TEST_CASE("the assembled Eq. 18 Laplacian of x^2 + z^2 is 4 inside a lattice") {
     }
     MESSAGE("largest |Laplacian - 4| over " << checked << " rows: " << worst);
     CHECK(checked > 1000);
-    CHECK(worst < 0.12);   // 3 %
+    test::figure("ppe.laplacian", 100 * worst / 4.0);
 }
 
 TEST_CASE("a manufactured Poisson problem is solved through the PPE assembly and hypre, with the error falling with resolution") {
@@ -146,9 +147,8 @@ TEST_CASE_TEMPLATE("ISPH projections of still water give the hydrostatic pressur
     CHECK(r.residual <= 1e-8);
     CHECK(r.iterations > 0);
     const test::Profile p = test::hydrostatic_profile(w.ps, s);
-    MESSAGE("RMS pressure error / (rho0 g H) = " << p.rms << " over " << p.count << " particles");
     CHECK(p.count > 1000);
-    CHECK(p.rms < 0.01);
+    test::figure("ppe.projection", 100 * p.rms);
     // Surface particles hold P = 0 exactly; dummies hold their wall particle's pressure.
     for (std::size_t i = 0; i < w.ps.size(); ++i) {
         if (w.ps.surface[i] && w.ps.kind[i] != dummy) CHECK(w.ps.p[i] == 0.0);

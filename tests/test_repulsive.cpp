@@ -9,15 +9,16 @@
 // step 2635; 378 when it stops at step 1632, in the build for this machine's CPU with the
 // kernel in single precision), 584-648 at D = 4e-6, as tiny changes of the input vary. The
 // paper reports none for the first; if its D was a force on particles of mass rho0 dr0^2
-// the acceleration would be 40 times larger. The test holds the measured behaviour: the
-// paper's walls let at most 1 % through, the weak ones at least a quarter (a weak-wall run
-// that stops early counts what had gone through by then).
+// the acceleration would be 40 times larger. The counts and their bounds are README's
+// ("What the tests guarantee"; a weak-wall run that stops early counts what had gone
+// through by then).
 #include <doctest/doctest.h>
 
 #include <string>
 
 #include "errors.hpp"
 #include "simulation.hpp"
+#include "documented_figures.hpp"
 #include "test_support.hpp"
 
 using namespace wisp;
@@ -46,11 +47,9 @@ TEST_CASE("repulsive walls: the paper's settings hold the water, weak ones let i
     const std::size_t paper = through_walls({"boundary.D=4e-4"}, false);
     const std::size_t short_range = through_walls({"boundary.r_b=0.001"}, true);
     const std::size_t weak = through_walls({"boundary.D=4e-6"}, true);
-    MESSAGE("through the walls at t = 0.3 s: " << paper << " (r_b = 1.2 dr0, D = 4e-4), " << short_range
-                                               << " (r_b = 0.001 m), " << weak << " (D = 4e-6), of 800");
-    CHECK(paper <= 8);          // at most 1 %
-    CHECK(short_range >= 200);  // a quarter of the water, by t = 0.3 s or the run's stop
-    CHECK(weak >= 200);
+    test::figure("repulsive.paper", static_cast<double>(paper));
+    test::figure("repulsive.short_range", static_cast<double>(short_range));
+    test::figure("repulsive.weak", static_cast<double>(weak));
 }
 
 TEST_CASE("dummy walls hold the same dam break completely") {

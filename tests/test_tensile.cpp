@@ -1,25 +1,28 @@
 // Tensile instability correction (Monaghan 2000): water held at negative pressure, no
 // gravity, in a closed-bottom tank. Without the correction the particles pair up and
 // clump (the smallest pair distance collapses); with it the lattice stays regular.
-// Measured after 2000 steps from a 0.02 dr0 jitter: 0.021 dr0 without, 0.62 dr0 with, at the
-// paper's Courant number 0.1 (pinned: at WCSPH's default 0.3 the same 2000 steps cover three
-// times the time and end clumped with the correction too, 0.013 dr0).
+// Run for 0.12 s from a 0.02 dr0 jitter at WCSPH's default Courant number (0.3); the
+// figures are README's ("What the tests guarantee"). The correction delays the clumping, it
+// does not stop it: over three times as long (0.35 s) the corrected run clumps too (0.073
+// dr0 at Courant 0.3; at Courant 0.1 it goes through the floor), which README says. Over
+// the same 0.12 s the Courant number hardly matters (0.536 dr0 at 0.3, 0.539 at 0.1 and 0.2).
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <random>
 
 #include "simulation.hpp"
+#include "documented_figures.hpp"
 #include "test_support.hpp"
 
 using namespace wisp;
 
 namespace {
-// Smallest distance between two fluid particles, in units of dr0, after `steps` steps.
-double smallest_gap_after(bool tensile, int steps) {
+// Smallest distance between two fluid particles, in units of dr0, after `duration` s.
+double smallest_gap_after(bool tensile, double duration) {
     Simulation sim(test::load("hydrostatic.toml", {"domain.tank=[0.2, 0.2]", "domain.fluid=[[0.0, 0.0, 0.2, 0.2]]",
                                                    "domain.dr0=0.005", "domain.initial_pressure=zero", "physics.gravity=[0.0, 0.0]",
-                                                   "viscosity.model=laminar", "wcsph.c_s=10.0", "wcsph.density_diffusion=none", "time.courant=0.1",
+                                                   "viscosity.model=laminar", "wcsph.c_s=10.0", "wcsph.density_diffusion=none",
                                                    tensile ? "corrections.tensile=true" : "corrections.tensile=false"}));
     World& w = sim.world();
     ParticleStore& ps = w.ps;
@@ -30,7 +33,7 @@ double smallest_gap_after(bool tensile, int steps) {
         ps.rho[i] = 0.99 * w.settings.physics.rho0;   // P = B (0.99^7 - 1) < 0: water under tension
         if (ps.kind[i] == fluid) ps.x[i] += jitter(rng) * w.settings.domain.dr0, ps.z[i] += jitter(rng) * w.settings.domain.dr0;
     }
-    for (int s = 0; s < steps; ++s) {
+    while (w.t < duration) {
         sim.scheme().prepare(w);
         sim.scheme().advance(w, 1.0);
     }
@@ -49,9 +52,7 @@ double smallest_gap_after(bool tensile, int steps) {
 }  // namespace
 
 TEST_CASE("negative pressure: particles clump without the tensile correction, stay regular with it") {
-    const int steps = 2000;
-    const double without = smallest_gap_after(false, steps), with = smallest_gap_after(true, steps);
-    MESSAGE("smallest pair distance after " << steps << " steps: " << without << " dr0 without, " << with << " dr0 with");
-    CHECK(without < 0.2);
-    CHECK(with > 0.5);
+    CHECK(wisp::test::load("hydrostatic.toml").time.courant == 0.3);   // the default the figures hold at
+    test::figure("tensile.without", smallest_gap_after(false, 0.12));
+    test::figure("tensile.with", smallest_gap_after(true, 0.12));
 }
