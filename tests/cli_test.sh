@@ -16,7 +16,6 @@ expect 2 "expected one of" -- run "$src/cases/dambreak_wet.toml" --set method.sc
 expect 2 "threads" -- run "$src/cases/dambreak_wet.toml" --threads zero --out bad.h5
 expect 2 "unknown option" -- run "$src/cases/dambreak_wet.toml" --fast
 [ -e bad.h5 ] && fail "a result file was written for bad input"
-[ "$(wc -l < err.txt)" -eq 1 ] || fail "a bad-input error should be one line: $(cat err.txt)"
 
 expect 0 "scheme = \"wcsph\"" -- check "$src/cases/dambreak_wet.toml" --set method.density=continuity
 grep -q 'density = "continuity"' out.txt || fail "check does not print the resolved override"

@@ -52,7 +52,6 @@ expect 2 "cut.h5" -- run --restart cut.h5 --set time.t_end=0.2
 expect 2 "no such result file" -- run --restart nowhere.h5
 $py -c "import h5py; f=h5py.File('other.h5','w'); f['x']=[1.0]"
 expect 2 "not a wisp result file" -- run --restart other.h5
-[ "$(wc -l < err.txt)" -eq 1 ] || fail "a refused restart should say one line: $(cat err.txt)"
 same_results base.h5 base.h5   # every refusal left it readable
 $py -c "import h5py; f=h5py.File('base.h5'); assert 'restarts' not in f and 'summary' in f" || fail "a refused restart wrote to the file"
 

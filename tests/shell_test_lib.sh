@@ -19,6 +19,11 @@ expect() {   # expect STATUS PATTERN-IN-OUTPUT -- ARGS...
     local got=$?
     [ "$got" -eq "$want" ] || fail "wisp $* exited $got, expected $want: $(cat err.txt)"
     grep -q -- "$pattern" out.txt err.txt || fail "wisp $*: output lacks '$pattern': $(cat out.txt err.txt)"
+    # Bad input (exit 2) is one line, "wisp: error: ...", beside any notes about the case's keys.
+    if [ "$want" -eq 2 ]; then
+        [ "$(grep -vc '^wisp: note: ' err.txt)" -eq 1 ] && grep -q '^wisp: error: ' err.txt ||
+            fail "wisp $*: a bad-input error should be one line 'wisp: error: ...': $(cat err.txt)"
+    fi
 }
 
 # same_results A.h5 B.h5: every frame, series column (but wall time) and probe equal bit for bit.

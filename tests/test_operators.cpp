@@ -3,9 +3,11 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <random>
 
 #include "kernel_cubic.hpp"
 #include "pair_terms.hpp"
+#include "scheme.hpp"
 #include "test_support.hpp"
 
 using namespace wisp;
@@ -68,10 +70,37 @@ TEST_CASE("Eq. 15 pressure gradient: zero for uniform pressure at an interior po
     }
     CHECK(std::fabs(gx) < 1e-9);
     CHECK(std::fabs(gz) < 1e-9);
-    // The force of j on i is minus that of i on j (momentum is conserved).
-    const double rx = 0.7 * dr0, rz = -0.4 * dr0, F = kernel.F(std::hypot(rx, rz));
-    const double sij = pair::pressure_gradient(m, 1.0, 3.0, F), sji = pair::pressure_gradient(m, 3.0, 1.0, F);
-    CHECK(sij * rx == doctest::Approx(-(sji * -rx)));
+    // Eq. 15's pair factor, m_j (P_i / rho_i^2 + P_j / rho_j^2) F, with every input distinct.
+    const double F = kernel.F(0.8 * dr0);
+    CHECK(pair::pressure_gradient(0.3, 2.0, 5.0, F) == doctest::Approx(0.3 * 7.0 * F).epsilon(1e-15));
+}
+
+// The force of j on i is minus that of i on j, so the production force pass conserves
+// momentum: on a jittered drop with unequal densities (and so pressures and masses that
+// differ from pair to pair), no walls and no gravity, sum_i m_i a_i vanishes to round-off
+// against sum_i m_i |a_i|, pressure and artificial viscosity together, and laminar viscosity.
+TEST_CASE("the WCSPH force pass conserves momentum: sum_i m_i a_i = 0 with unequal densities and masses") {
+    for (const char* viscosity : {"viscosity.model=artificial", "viscosity.model=laminar"}) {
+        CAPTURE(viscosity);
+        World w(test::load("elliptical_drop.toml", {"domain.dr0=0.1", viscosity, "physics.nu=1e-3"}));
+        ParticleStore& ps = w.ps;
+        std::mt19937_64 rng(11);
+        std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            ps.x[i] += 0.1 * jitter(rng), ps.z[i] += 0.1 * jitter(rng);
+            ps.rho[i] *= 1.0 + 0.05 * jitter(rng);
+            ps.mass[i] *= 1.0 + jitter(rng);
+        }
+        const auto scheme = make_scheme(w.settings);
+        scheme->prepare(w);
+        scheme->compute_rates(w);
+        double px = 0, pz = 0, scale = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i)
+            px += ps.mass[i] * ps.ax[i], pz += ps.mass[i] * ps.az[i], scale += ps.mass[i] * std::hypot(ps.ax[i], ps.az[i]);
+        MESSAGE("|sum m a| / sum m |a| = " << std::hypot(px, pz) / scale);
+        CHECK(scale > 0);
+        CHECK(std::hypot(px, pz) < 1e-12 * scale);
+    }
 }
 
 TEST_CASE("Eq. 21 artificial viscosity acts only on approaching pairs; Eq. 17 is the Morris form") {
