@@ -19,6 +19,10 @@ expect 2 "unknown option" -- run "$src/cases/dambreak_wet.toml" --fast
 
 expect 0 "scheme = \"wcsph\"" -- check "$src/cases/dambreak_wet.toml" --set method.density=continuity
 grep -q 'density = "continuity"' out.txt || fail "check does not print the resolved override"
+# A key without effect in the case: a one-line note on stderr, and check lists every such key.
+expect 0 "viscosity.cs has no effect here: viscosity.turbulence = \"none\"" -- check "$src/cases/hydrostatic.toml" --set viscosity.cs=0.2
+grep -q '^#   wcsph.gamma: ISPH has no equation of state' out.txt && fail "check lists an ISPH-only inert key for WCSPH"
+expect 0 "^#   wcsph.gamma: ISPH has no equation of state" -- check "$src/cases/hydrostatic.toml" --set method.scheme=isph
 
 # --out into a folder that is not there: an error naming it, and no folder made.
 expect 2 "the folder missing/deeper does not exist" -- run "$src/cases/dambreak_wet.toml" --out missing/deeper/run.h5

@@ -101,8 +101,8 @@ TEST_CASE("antuono: zero on a linear density field to round-off, the renormalise
                                        std::fabs(grad_z[i] - b) / std::hypot(a, b)});
         }
         MESSAGE("largest |D rho/Dt| over delta h c_s |grad rho| / dr0: " << worst << "; gradient error " << worst_gradient);
-        CHECK(worst < 1e-10);
-        CHECK(worst_gradient < 1e-10);
+        CHECK(worst < 1e-12);            // measured 2.7e-13, 4.9e-13
+        CHECK(worst_gradient < 1e-12);   // measured 1.1e-13, 1.9e-13
     }
 }
 
@@ -133,7 +133,7 @@ TEST_CASE("fourtakas: nearly zero on the hydrostatic density, where molteni is n
             << largest_inside[0] / scale << "), fourtakas " << largest[1] / scale << " (inside " << largest_inside[1] / scale << ")");
     CHECK(largest[0] / scale > 10.0);      // truncated support at the floor and the surface
     CHECK(largest[1] < 0.04 * largest[0]);
-    CHECK(largest_inside[1] < 1e-3 * largest[0]);
+    CHECK(largest_inside[1] < 1.5e-4 * largest[0]);   // measured 6.9e-5
 }
 
 TEST_CASE("density diffusion needs the continuity density; ISPH is told it has no effect") {

@@ -58,7 +58,7 @@ TEST_CASE("Smagorinsky: nu_T = 0 for a rigid rotation, (cs dr0)^2 gamma for a sh
     MESSAGE(checked << " particles: rotation nu_T up to " << worst_rotation << " m^2/s, shear relative error " << worst_shear);
     CHECK(checked > 500);
     CHECK(worst_rotation < 1e-10 * expected);
-    CHECK(worst_shear < 1e-10);
+    CHECK(worst_shear < 1e-13);   // measured 2.7e-15
 }
 
 TEST_CASE("surface viscosity: nothing on a uniform flow; alpha_s dr0^2 (|u| / U_max) |div u| on a diverging one") {
@@ -88,5 +88,5 @@ TEST_CASE("surface viscosity: nothing on a uniform flow; alpha_s dr0^2 (|u| / U_
     }
     MESSAGE(surface << " surface particles; worst error relative to alpha_s dr0^2 |div u|: " << worst);
     CHECK(surface >= 20);
-    CHECK(worst < 1e-10);
+    CHECK(worst < 1e-13);   // measured 1.8e-16
 }

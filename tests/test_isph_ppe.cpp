@@ -369,7 +369,7 @@ TEST_CASE("DI's source: a uniform error passes the smoothing, a particle-scale o
             CHECK(std::abs(smoothed[i] / (-relaxation * error * sign(i) * kappa) - 1.0) < 1e-4);
         }
         CHECK(interior > 100);
-        CHECK(std::abs(kappa) < 0.1);   // what the smoothing is for: particle-scale noise mostly goes
+        CHECK(std::abs(kappa) < 0.011);   // measured 0.0053: what the smoothing is for: particle-scale noise mostly goes
     }
 }
 

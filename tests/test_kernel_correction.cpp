@@ -52,7 +52,7 @@ TEST_CASE("the corrected gradient of a linear field is exact to 1e-10, also at t
     CHECK(checked + fallbacks == w.fluid_count);
     CHECK(surface_checked >= 30);
     CHECK(fallbacks == 0);
-    CHECK(worst_corrected < 1e-10);
+    CHECK(worst_corrected < 1e-13);   // measured 4.7e-15
     CHECK(worst_plain_surface > 0.1);
 }
 
@@ -86,7 +86,7 @@ TEST_CASE("ISPH: the corrected divergence in the PPE assembly is exact for a lin
         MESSAGE(std::string(corrected ? "corrected" : "plain") << ": largest relative divergence error " << worst << ", within 2h of the surface "
                                                      << worst_near_surface << " (" << near_surface << " rows)");
         CHECK(near_surface > 20);
-        if (corrected) CHECK(worst < 1e-10);
+        if (corrected) CHECK(worst < 1e-13);   // measured 4.8e-16
         else CHECK(worst_near_surface > 0.05);
     }
 }
@@ -116,7 +116,7 @@ TEST_CASE("ISPH: the free-surface pressure gradient is exact for a linear pressu
         MESSAGE("surface correction " << std::string(on ? "on" : "off") << ": largest relative error " << worst << " over " << checked
                                       << " surface particles");
         CHECK(checked == 40);
-        if (on) CHECK(worst < 1e-10);
+        if (on) CHECK(worst < 1e-13);   // measured 3.7e-16
         else CHECK(worst > 0.05);
     }
 }
@@ -160,7 +160,7 @@ TEST_CASE("ISPH: the consistent PPE rows near the free surface are zero on a hyd
         }
         MESSAGE(std::string(consistent ? "consistent" : "brookshaw") << ": " << rows << " rows within 2h of the surface, largest |A P| / sum |A_ij P_j| " << worst);
         CHECK(rows >= 40);
-        if (consistent) CHECK(worst < 1e-12);
+        if (consistent) CHECK(worst < 1e-13);   // measured 2.0e-16
         else CHECK(worst > 1e-3);
     }
 }

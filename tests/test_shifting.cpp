@@ -122,7 +122,7 @@ TEST_CASE("a jittered lattice becomes more regular; a linear velocity field is c
     MESSAGE("RMS |grad C| h inside: " << before << " jittered, " << after << " after 20 shifts; Taylor step's velocity error "
             << worst_velocity << " of |G dr|");
     CHECK(after < 0.75 * before);
-    CHECK(worst_velocity < 1e-8);   // the corrected gradient is exact for a linear field
+    CHECK(worst_velocity < 5e-10);   // the corrected gradient is exact for a linear field: measured 2.2e-10
 }
 
 TEST_CASE("ISPH with laminar viscosity alone: shifting keeps the dry dam break inside the tank") {
