@@ -42,6 +42,6 @@ add_test(NAME bench_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke_t
 add_test(NAME restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
 # SIGKILL at three moments: every complete frame readable and equal to a clean run's; a restart finishes it.
 add_test(NAME kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
-# Long-run health, about 6 minutes: not in CI's run (ctest -LE soak); run it with ctest -L soak.
+# Long-run health, about 3.5 minutes: not in CI's run (ctest -LE soak); run it with ctest -L soak.
 add_test(NAME soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
 set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 3600)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Long-run health (CTest label "soak", not in CI's run; ctest -L soak runs it, about
-# 6 minutes on 2 cores):
+# 3.5 minutes on 2 cores):
 #  - still water for 10 s by each scheme stays still once settled (the largest speed after
 #    t = 3 s below 1e-2 sqrt(g H); WCSPH's start-up waves die out by 2.3 s), keeps its mass
 #    and loses no particle;
@@ -42,7 +42,7 @@ EOF
 
 # Only the notes a case is known to give may reach stderr.
 quiet_stderr() {
-    grep -v -e "^wisp: note: .*is a WCSPH setting" -e "^wisp: replacing" "$1" > unexplained.txt
+    grep -v -e "^wisp: note: .* has no effect here: " -e "^wisp: replacing" "$1" > unexplained.txt
     [ -s unexplained.txt ] && fail "unexplained output on stderr of $2: $(cat unexplained.txt)"
 }
 

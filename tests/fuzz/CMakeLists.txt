@@ -15,7 +15,7 @@ find_package(tomlplusplus REQUIRED)
 set(WISP_FUZZ_SECONDS 60 CACHE STRING "how long the fuzz test runs, in seconds")
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 
-add_executable(fuzz_case_file fuzz_case_file.cpp ${root}/io/case_file.cpp)
+add_executable(fuzz_case_file fuzz_case_file.cpp ${root}/io/case_file.cpp ${root}/io/case_keys.cpp)
 target_include_directories(fuzz_case_file PRIVATE ${root}/src ${root}/io)
 target_link_libraries(fuzz_case_file PRIVATE tomlplusplus::tomlplusplus)
 set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
