@@ -27,25 +27,25 @@ find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
 find_library(HYPRE_LIBRARY HYPRE REQUIRED)
 
 add_library(wisp_core STATIC
-  src/cell_grid.cpp
-  src/neighbour_list.cpp
-  src/scene_setup.cpp
-  src/world.cpp
-  src/mirror_walls.cpp
-  src/scheme_dispatch.cpp
-  src/dispatch_wcsph_cubic.cpp
-  src/dispatch_wcsph_wendland.cpp
-  src/simulation.cpp
-  src/pressure_poisson.cpp
-  src/ppe_solver_hypre.cpp
-  src/ppe_solver_eigen.cpp
+  src/particles/cell_grid.cpp
+  src/particles/neighbour_list.cpp
+  src/particles/scene_setup.cpp
+  src/particles/world.cpp
+  src/walls/mirror_walls.cpp
+  src/schemes/scheme_dispatch.cpp
+  src/schemes/dispatch_wcsph_cubic.cpp
+  src/schemes/dispatch_wcsph_wendland.cpp
+  src/schemes/simulation.cpp
+  src/pressure/pressure_poisson.cpp
+  src/pressure/ppe_solver_hypre.cpp
+  src/pressure/ppe_solver_eigen.cpp
   io/case_file.cpp
   io/case_keys.cpp
   io/probes.cpp
   io/result_file.cpp
   io/result_info.cpp
   io/restart.cpp)
-target_include_directories(wisp_core PUBLIC src kernels io)
+target_include_directories(wisp_core PUBLIC src src/particles src/schemes src/pressure src/walls kernels io)
 # Third-party headers as system headers: hypre's internal ones (ppe_solver_hypre.cpp) warn under -Wextra.
 target_include_directories(wisp_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS} ${HYPRE_INCLUDE_DIR})
 target_link_libraries(wisp_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus
@@ -59,7 +59,7 @@ if(WISP_NATIVE)
     target_compile_options(wisp_core PUBLIC -march=native)
     # GCC 12 warns inside its own AVX-512 header on Eigen's vector reductions (a false
     # positive of -Wmaybe-uninitialized, Eigen's BiCGSTAB norms); only that file includes them.
-    set_source_files_properties(src/ppe_solver_eigen.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+    set_source_files_properties(src/pressure/ppe_solver_eigen.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
   else()
     message(WARNING "WISP_NATIVE: the compiler does not take -march=native; building for any CPU of its target")
   endif()

@@ -47,7 +47,7 @@ std::vector<InertKey> inert_keys(const Settings& s) {
     const bool artificial_on = artificial && s.viscosity.alpha > 0;
 
     // Beside artificial viscosity the laminar term carries only the turbulent and surface
-    // viscosities (src/wcsph.hpp, src/isph.hpp), never physics.nu.
+    // viscosities (src/schemes/wcsph.hpp, src/schemes/isph.hpp), never physics.nu.
     if (artificial) add("physics.nu", "viscosity.model = \"artificial\" has no molecular viscosity (a laminar term beside it, "
                                       "with viscosity.turbulence or viscosity.surface, carries only theirs)");
     if (s.physics.gx == 0 && s.physics.gz == 0) {
@@ -77,7 +77,7 @@ std::vector<InertKey> inert_keys(const Settings& s) {
     else if (isph && s.has_walls())
         add("boundary.wall_pressure", "ISPH solves its wall particles' pressure in the PPE");
     if (isph && s.has_walls() && s.boundary.treatment != BoundaryTreatment::repulsive)
-        add("boundary.dummy_pressure", "ISPH's wall rows already carry the fluid's weight (src/pressure_poisson.hpp), so "
+        add("boundary.dummy_pressure", "ISPH's wall rows already carry the fluid's weight (src/pressure/pressure_poisson.hpp), so "
                                        "its dummies copy their wall particle's pressure");
     if (s.wcsph.c_s > 0) {
         add("wcsph.c_factor", "wcsph.c_s is given");

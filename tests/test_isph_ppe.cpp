@@ -300,7 +300,7 @@ TEST_CASE("a BoomerAMG set-up reused over changing systems gives the fresh set-u
     compare_reuse(0.2, 6);
 }
 
-// DI's density-error source (src/density_error_source.hpp) on the still tank's lattice.
+// DI's density-error source (src/schemes/density_error_source.hpp) on the still tank's lattice.
 // Exact answers: Shepard's average of a uniform error is that error; of an error that
 // alternates from particle to particle (the particle-scale noise the smoothing is for) it
 // is the kernel's own ratio kappa = sum_o W(|o|) (-1)^(o_x + o_z) / sum_o W(|o|) over the
