@@ -131,7 +131,7 @@ TEST_CASE("fourtakas: nearly zero on the hydrostatic density, where molteni is n
     const double scale = s.wcsph.delta * s.h() * s.sound_speed * per_spacing / s.domain.dr0;
     MESSAGE("largest |D rho/Dt| over delta h c_s (d rho_H/dz) / dr0: molteni " << largest[0] / scale << " (inside "
             << largest_inside[0] / scale << "), fourtakas " << largest[1] / scale << " (inside " << largest_inside[1] / scale << ")");
-    CHECK(largest[0] / scale > 10.0);      // truncated support at the floor and the surface
+    CHECK(largest[0] / scale > 45.0);      // truncated support at the floor and the surface: measured 93
     CHECK(largest[1] < 0.04 * largest[0]);
     CHECK(largest_inside[1] < 1.5e-4 * largest[0]);   // measured 6.9e-5
 }

@@ -372,7 +372,7 @@ TEST_CASE("no-slip mirror walls brake a uniform stream in the viscous term only"
     }
     MESSAGE("free slip: largest |ax| " << free_worst << " m/s^2; no slip: bottom row's " << braked << " m/s^2");
     CHECK(free_worst < 1e-9);
-    CHECK(braked < -1.0);
+    CHECK(braked < -90.0);   // measured -179 m/s^2
     CHECK(drho_diff < 1e-9);
     CHECK(far_diff < 1e-9);
 }

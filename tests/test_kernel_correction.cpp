@@ -53,7 +53,7 @@ TEST_CASE("the corrected gradient of a linear field is exact to 1e-10, also at t
     CHECK(surface_checked >= 30);
     CHECK(fallbacks == 0);
     CHECK(worst_corrected < 1e-13);   // measured 4.7e-15
-    CHECK(worst_plain_surface > 0.1);
+    CHECK(worst_plain_surface > 0.19);   // measured 0.38
 }
 
 // ISPH: the divergence of the PPE's right-hand side (Eq. 16) with L_i from ISPH's volumes
@@ -87,7 +87,7 @@ TEST_CASE("ISPH: the corrected divergence in the PPE assembly is exact for a lin
                                                      << worst_near_surface << " (" << near_surface << " rows)");
         CHECK(near_surface > 20);
         if (corrected) CHECK(worst < 1e-13);   // measured 4.8e-16
-        else CHECK(worst_near_surface > 0.05);
+        else CHECK(worst_near_surface > 0.18);   // measured 0.356
     }
 }
 
@@ -117,7 +117,7 @@ TEST_CASE("ISPH: the free-surface pressure gradient is exact for a linear pressu
                                       << " surface particles");
         CHECK(checked == 40);
         if (on) CHECK(worst < 1e-13);   // measured 3.7e-16
-        else CHECK(worst > 0.05);
+        else CHECK(worst > 0.28);   // measured 0.555
     }
 }
 
@@ -161,6 +161,6 @@ TEST_CASE("ISPH: the consistent PPE rows near the free surface are zero on a hyd
         MESSAGE(std::string(consistent ? "consistent" : "brookshaw") << ": " << rows << " rows within 2h of the surface, largest |A P| / sum |A_ij P_j| " << worst);
         CHECK(rows >= 40);
         if (consistent) CHECK(worst < 1e-13);   // measured 2.0e-16
-        else CHECK(worst > 1e-3);
+        else CHECK(worst > 5e-3);   // measured 0.0101
     }
 }

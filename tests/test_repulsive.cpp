@@ -5,9 +5,9 @@
 //
 // Measured here, with Eq. 25 as an acceleration (force per unit mass, Monaghan 1994):
 // 0 or 1 of 800 particles goes through at r_b = 1.2 dr0, D = 4e-4 (where the surge hits the
-// right wall at about 2.5 m/s), 798-800 at r_b = 0.001 m (610 when that run stops at
-// step 2635; 378 when it stops at step 1632, in the build for this machine's CPU with the
-// kernel in single precision), 584-648 at D = 4e-6, as tiny changes of the input vary. The
+// right wall at about 2.5 m/s), 378-800 at r_b = 0.001 m (a chaotic run: 640 today, when it
+// stops at step 2262; 798-800 when it runs to 0.3 s, 378 when it stops at step 1632, as the
+// build and tiny changes of the input vary), 584-648 at D = 4e-6 (643 today). The
 // paper reports none for the first; if its D was a force on particles of mass rho0 dr0^2
 // the acceleration would be 40 times larger. The counts and their bounds are README's
 // ("What the tests guarantee"; a weak-wall run that stops early counts what had gone

@@ -89,7 +89,7 @@ TEST_CASE("a perfect lattice in uniform flow does not shift inside; the top row 
     MESSAGE("largest shift " << largest << " m; inside " << inside << " m; top row's largest vertical shift " << top_dz
                              << " m, " << top_unprojected << " m without the surface's projection");
     CHECK(inside < 1e-12 * w.settings.domain.dr0);
-    CHECK(top_unprojected > 1e-6);
+    CHECK(top_unprojected > 5e-4);   // measured 1.1e-3 m
     CHECK(top_dz < 1e-9 * top_unprojected);
 }
 

@@ -89,7 +89,7 @@ TEST_CASE("a jet over each top corner spills and the run goes on: dummy and mirr
                 MESSAGE(jet.name << " jet, " << treatment << " walls, " << scheme << ": " << r.spilled << " of " << r.particles
                                  << " particles spilled by t = " << r.t << " s");
                 CHECK(r.t == doctest::Approx(0.12));
-                CHECK(r.spilled > r.particles / 10);
+                CHECK(r.spilled > r.particles / 5);   // measured 17 of 36 to 58 of 60
                 CHECK(r.fluid_outside == 0);
                 const ParticleStore& ps = sim.world().ps;
                 long on_its_side = 0;   // (some splash high and fall beside the other wall)
