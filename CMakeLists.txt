@@ -39,13 +39,14 @@ add_library(wisp_core STATIC
   src/pressure/pressure_poisson.cpp
   src/pressure/ppe_solver_hypre.cpp
   src/pressure/ppe_solver_eigen.cpp
+  src/ranks/decomposition.cpp
   io/case_file.cpp
   io/case_keys.cpp
   io/probes.cpp
   io/result_file.cpp
   io/result_info.cpp
   io/restart.cpp)
-target_include_directories(wisp_core PUBLIC src src/particles src/schemes src/pressure src/walls kernels io)
+target_include_directories(wisp_core PUBLIC src src/particles src/schemes src/pressure src/walls src/ranks kernels io)
 # Third-party headers as system headers: hypre's internal ones (ppe_solver_hypre.cpp) warn under -Wextra.
 target_include_directories(wisp_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS} ${HYPRE_INCLUDE_DIR})
 target_link_libraries(wisp_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5_C_LIBRARIES} tomlplusplus::tomlplusplus

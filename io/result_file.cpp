@@ -256,6 +256,8 @@ void ResultFile::write_summary(const RunSummary& s) {
     h5::attr(g, "mean_dt", s.mean_dt);
     h5::attr(g, "ppe_iters_mean", s.ppe_iters_mean);
     h5::attr(g, "ppe_unconverged", static_cast<std::int64_t>(s.ppe_unconverged));
+    h5::attr(g, "ranks", static_cast<std::int64_t>(s.ranks));
+    h5::attr(g, "threads", static_cast<std::int64_t>(s.threads));
     h5::attr(g, "neighbours", s.times.neighbours);
     h5::attr(g, "density", s.times.density);
     h5::attr(g, "forces", s.times.forces);

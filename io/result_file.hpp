@@ -37,6 +37,7 @@ struct RunSummary {
     long spilled = 0;                // fluid particles that went over a side wall's top
     double ppe_iters_mean = 0;
     long ppe_unconverged = 0;        // ISPH solves that hit isph.max_iter (on_no_converge = "warn")
+    int ranks = 1, threads = 1;      // the MPI ranks (one so far) and each one's OpenMP threads
     PhaseTimes times;
 };
 

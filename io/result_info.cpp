@@ -91,7 +91,10 @@ void print_result_info(const std::string& path, std::ostream& os) {
         os << "summary:     " << string_attr(g, "status") << "; t = " << number_attr(g, "t") << " s, steps = "
            << number_attr(g, "steps") << ", particles = " << number_attr(g, "particles") << " fluid + "
            << number_attr(g, "boundary_particles") << " boundary, wall_s = " << number_attr(g, "wall_s")
-           << ", mean_dt = " << number_attr(g, "mean_dt") << "\n"
+           << ", mean_dt = " << number_attr(g, "mean_dt");
+        if (H5Aexists(g, "ranks") > 0)   // files before 2026-12-22 do not say
+            os << ", ranks = " << number_attr(g, "ranks") << ", threads = " << number_attr(g, "threads");
+        os << "\n"
            << "phases (s):  neighbours " << number_attr(g, "neighbours") << ", density " << number_attr(g, "density")
            << ", forces " << number_attr(g, "forces") << ", integration " << number_attr(g, "integration")
            << ", output " << number_attr(g, "output") << ", ppe_assemble " << number_attr(g, "ppe_assemble")

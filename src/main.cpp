@@ -12,6 +12,8 @@
 #include "case_file.hpp"
 #include "case_keys.hpp"
 #include "errors.hpp"
+#include "decomposition.hpp"
+#include "launch.hpp"
 #include "result_file.hpp"
 #include "restart.hpp"
 #include "result_info.hpp"
@@ -26,13 +28,14 @@ usage:
   wisp run CASE.toml [--set KEY=VALUE]... [--out FILE.h5] [--threads N] [--quiet]
   wisp run --restart FILE.h5 [--from-frame N] [CASE.toml] [--set KEY=VALUE]... [--out NEW.h5]
            [--force] [--threads N] [--quiet]
-  wisp check CASE.toml [--set KEY=VALUE]...
+  wisp check CASE.toml [--set KEY=VALUE]... [--ranks P]
   wisp info FILE.h5
   wisp --help | --version
 
 run     runs the case and writes FILE.h5 (HDF5) and FILE.xdmf (for ParaView);
         prints one summary line on stdout
-check   validates the case file and prints the resolved settings as TOML
+check   validates the case file and prints the resolved settings as TOML, then the
+        keys without effect in the case (and with --ranks P the cut into P slabs)
 info    prints what a result file holds
 
 options:
@@ -42,6 +45,7 @@ options:
   --out FILE.h5     result file (default: output.file of the case, else CASE_NAME.h5)
   --threads N       OpenMP threads (default: OMP_NUM_THREADS, else every core)
   --quiet           no progress line
+  --ranks P         (check) the slabs of cell columns P MPI ranks would hold
   --restart FILE.h5 continues the run of FILE.h5 from its last complete frame, with the
                     settings stored in it (or CASE.toml's, if given), appending to it
                     (or to a copy, with --out); only time.t_end and [output] may change
@@ -55,7 +59,7 @@ exit status: 0 success, 1 the run failed (diverged), 2 bad input
 struct Args {
     std::string command, target, out, restart;
     std::vector<std::string> overrides;
-    int threads = 0, from_frame = -1;
+    int threads = 0, from_frame = -1, ranks = 0;
     bool quiet = false, force = false;
 };
 
@@ -87,6 +91,7 @@ Args parse_args(int argc, char** argv) {
         } else if (arg == "--restart") a.restart = value();
         else if (arg == "--from-frame") a.from_frame = static_cast<int>(whole_number(arg, value(), 0));
         else if (arg == "--force") a.force = true;
+        else if (arg == "--ranks") a.ranks = static_cast<int>(whole_number(arg, value(), 1));
         else if (arg == "--quiet") a.quiet = true;
         else if (arg.rfind("--", 0) == 0) throw wisp::InputError("unknown option " + arg + "; try wisp --help");
         else if (a.target.empty()) a.target = arg;
@@ -98,6 +103,7 @@ Args parse_args(int argc, char** argv) {
     if (a.restart.empty() && (a.from_frame >= 0 || a.force))
         throw wisp::InputError("--from-frame and --force belong to a restart (--restart FILE.h5)");
     if (a.command == "info" && !a.overrides.empty()) throw wisp::InputError("info: --set belongs to 'wisp run' and 'wisp check'");
+    if (a.command != "check" && a.ranks) throw wisp::InputError(a.command + ": --ranks belongs to 'wisp check'");
     return a;
 }
 
@@ -107,9 +113,9 @@ int run_into(wisp::Simulation& sim, wisp::ResultFile& out, const Args& a) {
     try {
         const wisp::RunSummary r = sim.run(&out, !a.quiet);
         std::printf("wisp: scheme=%s particles=%zu steps=%ld t=%.6g wall_s=%.3f mean_dt=%.4g ppe_iters_mean=%.3g "
-                    "boundary=%zu outside=%zu in_walls=%zu bounces=%ld spilled=%ld threads=%d frames=%d status=\"%s\" out=%s\n",
+                    "boundary=%zu outside=%zu in_walls=%zu bounces=%ld spilled=%ld ranks=%d threads=%d frames=%d status=\"%s\" out=%s\n",
                     scheme, r.particles, r.steps, r.t, r.wall_s, r.mean_dt, r.ppe_iters_mean, r.boundary_particles, r.fluid_outside, r.fluid_in_walls,
-                    r.mirror_bounces, r.spilled, omp_get_max_threads(), out.frames(), r.status.c_str(), out.path().c_str());
+                    r.mirror_bounces, r.spilled, r.ranks, r.threads, out.frames(), r.status.c_str(), out.path().c_str());
         return 0;
     } catch (const wisp::RunFailure& e) {
         std::fprintf(stderr, "wisp: error: %s\nwisp: %d frames written before it are kept in %s\n", e.what(),
@@ -156,6 +162,11 @@ int restart(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Started by mpirun as several ranks: one line from the first, exit 2 from every one.
+    if (const int ranks = wisp::launched_ranks(); ranks > 1) {
+        if (wisp::launched_rank() == 0) std::fprintf(stderr, "wisp: error: %s\n", wisp::ranks_refusal(ranks).c_str());
+        return 2;
+    }
     try {
         if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" || std::string(argv[1]) == "help")) {
             std::fputs(usage, stdout);
@@ -171,11 +182,14 @@ int main(int argc, char** argv) {
             const wisp::Settings s = wisp::load_case(a.target, a.overrides);
             wisp::make_scheme(s);   // the same refusals as 'run'
             for (const std::string& note : s.notes) std::fprintf(stderr, "wisp: note: %s\n", note.c_str());
+            // The cut into slabs first: a refusal (too many ranks) prints nothing else.
+            const std::string slabs = a.ranks ? wisp::describe(wisp::decompose(wisp::World(s), a.ranks)) : std::string();
             std::fputs(wisp::settings_to_toml(s).c_str(), stdout);
             // The keys whose value cannot change this run, as TOML comments (io/case_keys.hpp).
             const auto inert = wisp::inert_keys(s);
             if (!inert.empty()) std::fputs("\n# Keys without effect in this case (a case that sets one gets a note):\n", stdout);
             for (const auto& k : inert) std::fprintf(stdout, "#   %s: %s\n", k.key.c_str(), k.reason.c_str());
+            if (!slabs.empty()) std::fprintf(stdout, "\n%s", slabs.c_str());
             return 0;
         }
         if (a.command == "info") {

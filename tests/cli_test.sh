@@ -24,6 +24,24 @@ expect 0 "viscosity.cs has no effect here: viscosity.turbulence = \"none\"" -- c
 grep -q '^#   wcsph.gamma: ISPH has no equation of state' out.txt && fail "check lists an ISPH-only inert key for WCSPH"
 expect 0 "^#   wcsph.gamma: ISPH has no equation of state" -- check "$src/cases/hydrostatic.toml" --set method.scheme=isph
 
+# The cut into slabs P ranks would hold; too many ranks for the case's width refused.
+expect 0 "^# Decomposition over 3 ranks: slabs of cell columns along x (75 columns" -- check "$src/cases/dambreak_wet.toml" --ranks 3
+[ "$(grep -c '^#   rank [0-2]: columns' out.txt)" -eq 3 ] || fail "check --ranks 3 does not list 3 slabs: $(cat out.txt)"
+expect 2 "300 ranks need slabs of at least 1 cell column (the halo), and this case is 75 cell columns wide" -- \
+    check "$src/cases/dambreak_wet.toml" --ranks 300
+[ -s out.txt ] && fail "a refused check --ranks printed settings"
+expect 2 "run: --ranks belongs to 'wisp check'" -- run "$src/cases/dambreak_wet.toml" --ranks 2 --out bad.h5
+# Started by mpirun as 2 ranks: refused once, exit 2, no file (not two runs into one file).
+if command -v mpirun >/dev/null; then
+    OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 "$wisp" run "$src/cases/dambreak_wet.toml" \
+        --set time.t_end=0.01 --out mpi.h5 >out.txt 2>err.txt && fail "mpirun -np 2 wisp run exited 0"
+    [ "$(grep -c '^wisp: error: started as 2 MPI ranks (mpirun -np 2)' err.txt)" -eq 1 ] ||
+        fail "mpirun -np 2: not one refusal: $(cat err.txt)"
+    [ -e mpi.h5 ] && fail "mpirun -np 2 wrote a result file"
+else
+    fail "mpirun is not installed (.ci/install-deps installs openmpi-bin)"
+fi
+
 # --out into a folder that is not there: an error naming it, and no folder made.
 expect 2 "the folder missing/deeper does not exist" -- run "$src/cases/dambreak_wet.toml" --out missing/deeper/run.h5
 # An unwritable place (even for root): exit 2, naming the file.
@@ -33,9 +51,10 @@ expect 2 "makes about" -- run "$src/cases/dambreak_wet.toml" --set domain.dr0=0.
 [ -e big.h5 ] && fail "a result file was written for a refused particle count"
 [ -e missing ] && fail "a folder was created for --out"
 mkdir ok
-expect 0 "wisp: scheme=wcsph particles=820 steps=" -- run "$src/cases/dambreak_wet.toml" --set domain.dr0=0.01 --set time.t_end=0.01 --out ok/run.h5 --threads 2 --quiet
+expect 0 "wisp: scheme=wcsph particles=820 steps=.* ranks=1 threads=2 frames=2" -- run "$src/cases/dambreak_wet.toml" --set domain.dr0=0.01 --set time.t_end=0.01 --out ok/run.h5 --threads 2 --quiet
 [ -s ok/run.h5 ] && [ -s ok/run.xdmf ] || fail "run did not write its HDF5 and XDMF"
 expect 0 "frames:      2" -- info ok/run.h5
+grep -q "ranks = 1, threads = 2" out.txt || fail "info does not say how many ranks and threads ran: $(cat out.txt)"
 expect 0 "floor_x0.4" -- info ok/run.h5
 expect 2 "not an HDF5 file" -- info "$src/cases/dambreak_wet.toml"
 

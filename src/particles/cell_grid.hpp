@@ -42,6 +42,8 @@ public:
     // All particles of the cells (cx-reach..cx+reach, cz), clipped to the grid.
     IndexRange row(int cx, int cz) const;
     int reach() const { return reach_; }
+    double xmin() const { return xmin_; }
+    double cell_size() const { return 1.0 / inv_cell_; }
 
     // Calls visit(j) for every particle j of the (2 reach + 1)^2 cells around (x, z),
     // row by row, in index order.

@@ -104,6 +104,7 @@ RunSummary Simulation::summary(const std::string& status, double wall_s) const {
     s.fluid_in_walls = world_.fluid_in_walls();
     s.mirror_bounces = world_.mirror_bounces;
     s.spilled = world_.spilled_count;
+    s.threads = omp_get_max_threads();
     s.times = world_.times;
     s.ppe_iters_mean = world_.step ? static_cast<double>(world_.ppe_iterations) / world_.step : 0.0;
     s.ppe_unconverged = world_.ppe_unconverged;
