@@ -396,13 +396,38 @@ void check_probe_positions(const KeyReader& r, const Settings& s) {
 // About how many particles a case makes (its fluid lattice and wall particles), against
 // domain.max_particles: a dr0 typed a digit short must not start a run that fills the
 // memory. The sizes per particle are those measured at 350 k particles (perf/README.md, "Memory").
-void check_particle_count(KeyReader& r, const Settings& s) {
+struct ParticleEstimate {
+    double fluid = 0, walls = 0, wall_lines = 0;   // walls: the wall line and its dummies; wall_lines: the wall line alone
+};
+
+ParticleEstimate estimate_particles(const Settings& s) {
     const double dr0 = s.domain.dr0, cell = dr0 * dr0;
-    double fluid = 0.0;
-    for (const Rect& f : s.domain.fluid) fluid += f.width * f.height / cell;
-    for (const Circle& c : s.domain.circles) fluid += 3.141592653589793 * c.radius * c.radius / cell;
-    const double lines = s.dummy_layers + 1.0;
-    const double walls = s.has_walls() ? lines * ((s.domain.tank_length + 2.0 * s.domain.tank_height) / dr0 + 2.0 * lines) : 0.0;
+    ParticleEstimate e;
+    for (const Rect& f : s.domain.fluid) e.fluid += f.width * f.height / cell;
+    for (const Circle& c : s.domain.circles) e.fluid += 3.141592653589793 * c.radius * c.radius / cell;
+    const double lines = s.dummy_layers + 1.0, perimeter = (s.domain.tank_length + 2.0 * s.domain.tank_height) / dr0;
+    e.walls = s.has_walls() ? lines * (perimeter + 2.0 * lines) : 0.0;
+    e.wall_lines = s.has_walls() && s.boundary.treatment != BoundaryTreatment::mirror ? perimeter + 2.0 : 0.0;
+    return e;
+}
+
+// isph.preconditioner = "auto": BoomerAMG where it is the faster over a run, measured on case A
+// (perf/README.md, "Jacobi or BoomerAMG"): below tol 1e-3 at any size (at 1e-3 the two tie at
+// 17 k rows; at 1e-6 BoomerAMG is 1.8-2.7 times faster), and from 2e5 rows, where Jacobi's
+// iterations from a cold start grow as N^0.35 while BoomerAMG's stay near 2; else Jacobi
+// (at tol 0.01 1.3-1.6 times faster over 0.3 s of case A from 1.8 k to 60 k rows). Eigen has
+// only Jacobi.
+void resolve_preconditioner(Settings& s) {
+    if (!s.isph.preconditioner_auto || s.method.scheme != SchemeKind::isph) return;
+    const ParticleEstimate e = estimate_particles(s);
+    s.isph.ppe_rows_estimate = e.fluid + e.wall_lines;
+    const bool amg = s.isph.tol < Settings::amg_below_tol || s.isph.ppe_rows_estimate >= Settings::amg_from_rows;
+    s.isph.preconditioner = amg && s.isph.solver == PpeBackendKind::hypre_bicgstab ? Preconditioner::boomeramg : Preconditioner::jacobi;
+}
+
+void check_particle_count(KeyReader& r, const Settings& s) {
+    const ParticleEstimate e = estimate_particles(s);
+    const double fluid = e.fluid, walls = e.walls, dr0 = s.domain.dr0;
     if (fluid + walls <= s.domain.max_particles) return;
     const double kb = s.method.scheme == SchemeKind::isph ? (s.ppe_read_in_place() ? 0.9 : 1.3) : 0.45;
     std::ostringstream os;
@@ -578,14 +603,18 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     s.isph.zero_negative_pressure = r.choice("isph.negative_pressure", true, {{"zero", true}, {"keep", false}});
     s.isph.solver = r.choice("isph.solver", PpeBackendKind::hypre_bicgstab,
                              {{"hypre-bicgstab", PpeBackendKind::hypre_bicgstab}, {"eigen-bicgstab", PpeBackendKind::eigen_bicgstab}});
-    s.isph.preconditioner = r.choice("isph.preconditioner", Preconditioner::jacobi,
-                                     {{"jacobi", Preconditioner::jacobi}, {"boomeramg", Preconditioner::boomeramg}});
+    // "auto" (the default) is resolved once the case's size is known (resolve_preconditioner).
+    const std::string preconditioner = r.choice("isph.preconditioner", std::string("auto"),
+                                                {{"auto", std::string("auto")}, {"jacobi", std::string("jacobi")},
+                                                 {"boomeramg", std::string("boomeramg")}});
+    s.isph.preconditioner_auto = preconditioner == "auto";
+    s.isph.preconditioner = preconditioner == "boomeramg" ? Preconditioner::boomeramg : Preconditioner::jacobi;
     if (s.isph.solver == PpeBackendKind::eigen_bicgstab && s.isph.preconditioner == Preconditioner::boomeramg)
         r.fail("isph.preconditioner", "\"boomeramg\" needs isph.solver = \"hypre-bicgstab\"");
     s.isph.tol = r.number_at_least("isph.tol", s.isph.tol, 0.0, true);
     s.isph.max_iter = r.integer("isph.max_iter", s.isph.max_iter, 1);
-    if (r.has("isph.amg_reuse_steps") && s.isph.preconditioner != Preconditioner::boomeramg)
-        r.fail("isph.amg_reuse_steps", "applies to isph.preconditioner = \"boomeramg\" only");
+    if (r.has("isph.amg_reuse_steps") && !s.isph.preconditioner_auto && s.isph.preconditioner != Preconditioner::boomeramg)
+        r.fail("isph.amg_reuse_steps", "applies to isph.preconditioner = \"boomeramg\" (or \"auto\") only");
     s.isph.amg_reuse_steps = r.integer("isph.amg_reuse_steps", s.isph.amg_reuse_steps, 1);
     s.isph.fail_on_no_converge = r.choice("isph.on_no_converge", false, {{"warn", false}, {"fail", true}});
     s.isph.shifting = r.choice("isph.shifting", true, {{"none", false}, {"lind", true}});
@@ -644,6 +673,7 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     check_probe_positions(r, s);
     r.reject_unknown(root, "");
     resolve_derived(s);
+    resolve_preconditioner(s);
     note_inert_keys(r, s);
     check_particle_count(r, s);
     const bool needs_c_s = s.method.scheme == SchemeKind::wcsph || s.viscosity.model == ViscosityModel::artificial;
@@ -684,6 +714,15 @@ const char* density_diffusion_name(DensityDiffusionKind k) {
         case DensityDiffusionKind::fourtakas: return "fourtakas";
         default: return "none";
     }
+}
+// Why "auto" chose what it chose, for wisp check and the result file's case_toml.
+std::string auto_preconditioner_reason(const Settings& s) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "about " << s.isph.ppe_rows_estimate << " rows at tol " << s.isph.tol << " (BoomerAMG from "
+       << Settings::amg_from_rows << " rows or below tol " << Settings::amg_below_tol << ")";
+    if (s.isph.solver == PpeBackendKind::eigen_bicgstab) os << "; Eigen has only Jacobi";
+    return os.str();
 }
 }  // namespace
 
@@ -755,7 +794,9 @@ std::string settings_to_toml(const Settings& s) {
            << (s.isph.consistent_laplacian ? "consistent" : "brookshaw") << "\"\nnegative_pressure = \""
            << (s.isph.zero_negative_pressure ? "zero" : "keep") << "\"\nsolver = \""
            << (s.isph.solver == PpeBackendKind::hypre_bicgstab ? "hypre-bicgstab" : "eigen-bicgstab") << "\"\npreconditioner = \""
-       << (s.isph.preconditioner == Preconditioner::jacobi ? "jacobi" : "boomeramg") << "\"\ntol = " << num(s.isph.tol)
+       << (s.isph.preconditioner == Preconditioner::jacobi ? "jacobi" : "boomeramg") << "\""
+       << (s.isph.preconditioner_auto ? "   # chosen by \"auto\": " + auto_preconditioner_reason(s) : std::string())
+       << "\ntol = " << num(s.isph.tol)
        << "\nmax_iter = " << s.isph.max_iter
        << (s.isph.preconditioner == Preconditioner::boomeramg ? "\namg_reuse_steps = " + std::to_string(s.isph.amg_reuse_steps) : std::string())
        << "\non_no_converge = \"" << (s.isph.fail_on_no_converge ? "fail" : "warn")

@@ -97,6 +97,8 @@ std::vector<InertKey> inert_keys(const Settings& s) {
         }
         if (s.isph.solver == PpeBackendKind::eigen_bicgstab)
             add("isph.preconditioner", "isph.solver = \"eigen-bicgstab\" has only its diagonal (Jacobi) preconditioner");
+        if (s.isph.preconditioner != Preconditioner::boomeramg)   // "auto" chose Jacobi (an explicit one refuses the key)
+            add("isph.amg_reuse_steps", "the PPE is preconditioned by Jacobi here (isph.preconditioner = \"auto\" chose it)");
     }
     return out;
 }

@@ -258,6 +258,7 @@ void ResultFile::write_summary(const RunSummary& s) {
     h5::attr(g, "ppe_unconverged", static_cast<std::int64_t>(s.ppe_unconverged));
     h5::attr(g, "ranks", static_cast<std::int64_t>(s.ranks));
     h5::attr(g, "threads", static_cast<std::int64_t>(s.threads));
+    if (!s.preconditioner.empty()) h5::attr(g, "preconditioner", s.preconditioner);
     h5::attr(g, "neighbours", s.times.neighbours);
     h5::attr(g, "density", s.times.density);
     h5::attr(g, "forces", s.times.forces);

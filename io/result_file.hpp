@@ -38,6 +38,7 @@ struct RunSummary {
     double ppe_iters_mean = 0;
     long ppe_unconverged = 0;        // ISPH solves that hit isph.max_iter (on_no_converge = "warn")
     int ranks = 1, threads = 1;      // the MPI ranks (one so far) and each one's OpenMP threads
+    std::string preconditioner;      // ISPH: the PPE's, as resolved ("jacobi", "boomeramg"); WCSPH: ""
     PhaseTimes times;
 };
 

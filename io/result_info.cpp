@@ -103,7 +103,9 @@ void print_result_info(const std::string& path, std::ostream& os) {
            << number_attr(g, "fluid_in_walls") << ", mirror_bounces "
            << number_attr(g, "mirror_bounces") << ", spilled " << number_attr(g, "spilled") << "\n";
         if (number_attr(g, "ppe_iters_mean") > 0)
-            os << "PPE:         " << number_attr(g, "ppe_iters_mean") << " BiCGSTAB iterations a step, "
+            os << "PPE:         " << number_attr(g, "ppe_iters_mean") << " BiCGSTAB iterations a step"
+               << (H5Aexists(g, "preconditioner") > 0 ? " (preconditioner " + string_attr(g, "preconditioner") + ")" : std::string())
+               << ", "
                << number_attr(g, "ppe_unconverged") << " solves stopped at isph.max_iter\n";
         H5Gclose(g);
     } else {

@@ -40,7 +40,7 @@ from wisp_reader import FLUID  # noqa: E402
 RHO0, G = 1000.0, 9.81
 # The paper's ISPH: DV's source, Brookshaw's rows beside the surface, no shifting (the
 # engine's defaults: DI, the consistent rows, Lind's shifting).
-PAPER_ISPH = ["isph.variant=dv", "isph.surface_laplacian=brookshaw", "isph.shifting=none"]
+PAPER_ISPH = ["isph.variant=dv", "isph.surface_laplacian=brookshaw", "isph.shifting=none", "isph.preconditioner=jacobi"]
 
 # Each figure: (name, case file, snapshot time or None, [(panel, --set list)], the paper's finding).
 FIGURES = [

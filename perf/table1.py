@@ -33,7 +33,8 @@ PAPER = {
 PAPER_EXPONENT = {"isph": 1.7, "wcsph": 1.5}
 # The paper's ISPH: DV's source and Brookshaw's rows beside the surface (the engine's
 # defaults are DI and the consistent rows), no shifting.
-PAPER_ISPH = ["method.scheme=isph", "isph.variant=dv", "isph.surface_laplacian=brookshaw", "isph.shifting=none"]
+PAPER_ISPH = ["method.scheme=isph", "isph.variant=dv", "isph.surface_laplacian=brookshaw", "isph.shifting=none",
+              "isph.preconditioner=jacobi"]
 SCHEMES = {
     "isph": PAPER_ISPH,
     "wcsph": ["method.scheme=wcsph"],

@@ -121,7 +121,9 @@ struct Settings {
         bool surface_correction = true;       // Eq. 19 on the free surface's pressure gradient
         bool consistent_laplacian = true;     // surface_laplacian = "consistent" | "brookshaw" (PPE rows near the surface)
         PpeBackendKind solver = PpeBackendKind::hypre_bicgstab;
-        Preconditioner preconditioner = Preconditioner::jacobi;
+        Preconditioner preconditioner = Preconditioner::jacobi;   // as resolved (from "auto", by default)
+        bool preconditioner_auto = true;       // isph.preconditioner = "auto": chosen by the rows and tol
+        double ppe_rows_estimate = 0;          // "auto": the fluid and wall particles the case makes, about
         double tol = 0.01;           // ||r|| / ||b|| at which BiCGSTAB stops (the paper's 0.01)
         long max_iter = 500;
         long amg_reuse_steps = 100;   // BoomerAMG: most solves one set-up serves (1 = a set-up every solve)
@@ -145,6 +147,11 @@ struct Settings {
     } output;
 
     std::vector<ProbeSpec> probes;
+
+    // isph.preconditioner = "auto" picks BoomerAMG below this tolerance or from this many PPE
+    // rows (io/case_file.cpp, resolve_preconditioner: the measurements behind them).
+    static constexpr double amg_below_tol = 1e-3;
+    static constexpr double amg_from_rows = 2e5;
 
     // Derived values, filled by resolve_derived() once the keys are read.
     double h() const { return method.h_factor * domain.dr0; }

@@ -73,7 +73,10 @@ expect 0 "summary:     failed: PPE did not converge" -- info ppe_failed.h5
 # With on_no_converge = "warn" the run goes on, and the result file counts the solves.
 expect 0 "warning: PPE did not converge" -- run "$src/cases/hydrostatic.toml" --set method.scheme=isph \
     --set isph.max_iter=3 --set time.t_end=0.05 --out ppe_warned.h5 --quiet
-expect 0 "PPE: .* [1-9][0-9]* solves stopped at isph.max_iter" -- info ppe_warned.h5
+expect 0 "PPE: .* (preconditioner jacobi), [1-9][0-9]* solves stopped at isph.max_iter" -- info ppe_warned.h5
+# isph.preconditioner = "auto" says what it chose, and why.
+expect 0 'preconditioner = "boomeramg"   # chosen by "auto": about' -- check "$src/cases/hydrostatic.toml" --set method.scheme=isph \
+    --set isph.tol=1e-6
 
 # Every case file is valid, with either scheme.
 for case in "$src"/cases/*.toml; do

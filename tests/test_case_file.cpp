@@ -194,8 +194,13 @@ TEST_CASE("every option combines with either scheme; options of another choice a
     CHECK(error_of({"method.scheme=isph", "viscosity.model=laminar", "isph.solver=eigen-bicgstab",
                     "isph.preconditioner=boomeramg"}).find("needs isph.solver = \"hypre-bicgstab\"") != std::string::npos);
     // Reusing a set-up belongs to BoomerAMG, and needs a count of at least 1.
-    CHECK(error_of({"method.scheme=isph", "isph.amg_reuse_steps=5"}).find("applies to isph.preconditioner = \"boomeramg\" only") !=
-          std::string::npos);
+    CHECK(error_of({"method.scheme=isph", "isph.preconditioner=jacobi", "isph.amg_reuse_steps=5"})
+              .find("applies to isph.preconditioner = \"boomeramg\" (or \"auto\") only") != std::string::npos);
+    // With "auto" (the default) it is accepted, and noted where "auto" chose Jacobi.
+    const Settings reuse_auto = test::load("hydrostatic.toml", {"method.scheme=isph", "isph.amg_reuse_steps=5"});
+    CHECK(reuse_auto.isph.preconditioner == Preconditioner::jacobi);
+    CHECK(std::any_of(reuse_auto.notes.begin(), reuse_auto.notes.end(),
+                      [](const std::string& n) { return n.find("isph.amg_reuse_steps has no effect here") != std::string::npos; }));
     CHECK(error_of({"method.scheme=isph", "isph.preconditioner=boomeramg", "isph.amg_reuse_steps=0"}).find("isph.amg_reuse_steps") !=
           std::string::npos);
     CHECK(error_of({"method.scheme=isph", "isph.preconditioner=boomeramg", "isph.amg_reuse_steps=1"}).empty());
@@ -220,4 +225,29 @@ TEST_CASE("every option combines with either scheme; options of another choice a
     // Their off values are accepted.
     CHECK(error_of({"corrections.kernel_gradient=false", "viscosity.turbulence=none"}).empty());
     CHECK(error_of({"corrections.kernel_gradient=true"}).empty());
+}
+
+// isph.preconditioner = "auto", the default: BoomerAMG below tol 1e-3 or from 2e5 PPE rows
+// (fluid and wall particles, estimated from the case), else Jacobi; Eigen always Jacobi.
+TEST_CASE("isph.preconditioner = \"auto\" follows the tolerance and the case's size") {
+    const auto chosen = [](const std::vector<std::string>& extra) {
+        std::vector<std::string> o = {"method.scheme=isph"};
+        o.insert(o.end(), extra.begin(), extra.end());
+        return test::load("dambreak_wet.toml", o).isph.preconditioner;
+    };
+    CHECK(chosen({}) == Preconditioner::jacobi);                                       // 820 fluid particles, tol 0.01
+    CHECK(chosen({"isph.tol=1e-3"}) == Preconditioner::jacobi);                        // the measured tie
+    CHECK(chosen({"isph.tol=9e-4"}) == Preconditioner::boomeramg);
+    CHECK(chosen({"domain.dr0=0.00125"}) == Preconditioner::jacobi);                   // 52 k fluid particles
+    CHECK(chosen({"domain.dr0=0.000625"}) == Preconditioner::boomeramg);               // 210 k
+    CHECK(chosen({"domain.dr0=0.000625", "isph.solver=eigen-bicgstab"}) == Preconditioner::jacobi);
+    CHECK(chosen({"isph.preconditioner=jacobi", "isph.tol=1e-6"}) == Preconditioner::jacobi);   // an explicit choice stands
+    const Settings s = test::load("dambreak_wet.toml", {"method.scheme=isph", "domain.dr0=0.000625"});
+    CHECK(s.isph.ppe_rows_estimate == doctest::Approx(209920 + (0.88 + 2 * 0.8) / 0.000625 + 2).epsilon(1e-9));   // fluid, wall line
+    const std::string toml = settings_to_toml(s);
+    CHECK(toml.find("preconditioner = \"boomeramg\"   # chosen by \"auto\": about 2.14e+05 rows at tol 0.01") != std::string::npos);
+    // The resolved file reads back as the explicit choice (a restart keeps it).
+    const Settings again = load_case_text(toml, "resolved.toml", {});
+    CHECK_FALSE(again.isph.preconditioner_auto);
+    CHECK(again.isph.preconditioner == Preconditioner::boomeramg);
 }

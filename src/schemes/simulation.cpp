@@ -105,6 +105,10 @@ RunSummary Simulation::summary(const std::string& status, double wall_s) const {
     s.mirror_bounces = world_.mirror_bounces;
     s.spilled = world_.spilled_count;
     s.threads = omp_get_max_threads();
+    const Settings& settings = world_.settings;
+    if (settings.method.scheme == SchemeKind::isph)
+        s.preconditioner = settings.isph.solver == PpeBackendKind::eigen_bicgstab ? "eigen-jacobi"
+                           : settings.isph.preconditioner == Preconditioner::boomeramg ? "boomeramg" : "jacobi";
     s.times = world_.times;
     s.ppe_iters_mean = world_.step ? static_cast<double>(world_.ppe_iterations) / world_.step : 0.0;
     s.ppe_unconverged = world_.ppe_unconverged;
