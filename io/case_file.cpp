@@ -636,6 +636,12 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     const double default_courant = s.method.scheme == SchemeKind::wcsph ? 0.3 : 0.1;
     s.time.courant = r.number_at_least("time.courant", default_courant, 0.0, true);
     if (s.time.courant > 1.0) r.fail("time.courant", "expected a number in (0, 1]");
+    // Eq. 23 applies one C_t to its three bounds; each may have its own (by default courant's).
+    for (auto [key, value] : {std::pair{"time.courant_force", &s.time.courant_force},
+                              std::pair{"time.courant_viscous", &s.time.courant_viscous}}) {
+        *value = r.number_at_least(key, s.time.courant, 0.0, true);
+        if (*value > 1.0) r.fail(key, "expected a number in (0, 1]");
+    }
     s.time.dt_max = r.number_at_least("time.dt_max", s.time.dt_max, 0.0, false);
     s.time.max_steps = r.integer("time.max_steps", 0, 0);
 
@@ -804,7 +810,8 @@ std::string settings_to_toml(const Settings& s) {
        << (s.isph.shifting ? "shifting_a = " + num(s.isph.shifting_a) + "\nshifting_cap = " + num(s.isph.shifting_cap) + "\n"
                            : std::string())
        << "\n";
-    os << "[time]\nt_end = " << num(s.time.t_end) << "\ncourant = " << num(s.time.courant) << "\ndt_max = "
+    os << "[time]\nt_end = " << num(s.time.t_end) << "\ncourant = " << num(s.time.courant) << "\ncourant_force = "
+       << num(s.time.courant_force) << "\ncourant_viscous = " << num(s.time.courant_viscous) << "\ndt_max = "
        << num(s.time.dt_max) << "\nmax_steps = " << s.time.max_steps << "\n\n";
     os << "[output]\nfile = " << str(s.output.file) << "\nevery = " << num(s.output.every) << "\nfields = [";
     for (std::size_t k = 0; k < s.output.fields.size(); ++k) os << (k ? ", " : "") << str(s.output.fields[k]);

@@ -23,7 +23,7 @@ const std::vector<std::string>& case_keys() {
         "isph.surface_laplacian", "isph.negative_pressure", "isph.solver", "isph.preconditioner", "isph.tol",
         "isph.max_iter", "isph.amg_reuse_steps", "isph.on_no_converge", "isph.shifting", "isph.shifting_a",
         "isph.shifting_cap",
-        "time.t_end", "time.courant", "time.dt_max", "time.max_steps",
+        "time.t_end", "time.courant", "time.courant_force", "time.courant_viscous", "time.dt_max", "time.max_steps",
         "output.file", "output.every", "output.fields",
         "probes"};
     return keys;
@@ -67,6 +67,11 @@ std::vector<InertKey> inert_keys(const Settings& s) {
         add("viscosity.alpha_wall", "repulsive wall particles are massless, so no viscous force acts between them and the fluid");
     }
     if (!s.viscosity.smagorinsky) add("viscosity.cs", "viscosity.turbulence = \"none\"");
+    // Eq. 23's viscous bound h^2 / nu_max needs a viscosity.
+    const bool viscous_bound = s.viscosity.variable() || (artificial ? artificial_on : s.physics.nu > 0);
+    if (!viscous_bound)
+        add("time.courant_viscous", "this case has no viscosity (viscosity.alpha = 0, or physics.nu = 0 with laminar viscosity), "
+                                    "so Eq. 23 has no viscous bound");
     if (!s.viscosity.surface) add("viscosity.alpha_s", "viscosity.surface = false");
     if (s.boundary.treatment == BoundaryTreatment::mirror && !laminar_term)
         add("boundary.slip", "only the laminar viscous terms see no-slip images, and this case has none (viscosity.model = "

@@ -1,6 +1,7 @@
 #include "result_file.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -49,7 +50,22 @@ void create_probe_group(hid_t probes, const ProbeSpec& spec) {
 }
 
 const char* series_names[] = {"t", "dt", "mean_density_error", "max_speed", "kinetic_energy",
-                              "ppe_iterations", "ppe_residual", "step_wall_s"};
+                              "ppe_iterations", "ppe_residual", "step_wall_s",
+                              "dt_velocity", "dt_force", "dt_viscous", "dt_limit"};
+bool integer_series(const std::string& name) { return name == "ppe_iterations" || name == "dt_limit"; }
+
+// A column a file written before it existed lacks: made, its earlier rows filled with
+// "not recorded" (NaN, or -1 for dt_limit), so that a restart appends to every column.
+void add_missing_column(hid_t series, const char* name, hsize_t rows) {
+    if (h5::exists(series, name)) return;
+    if (integer_series(name)) {
+        h5::create_growing<int>(series, name);
+        h5::append(series, name, std::vector<int>(rows, -1));
+    } else {
+        h5::create_growing<double>(series, name);
+        h5::append(series, name, std::vector<double>(rows, std::numeric_limits<double>::quiet_NaN()));
+    }
+}
 
 }  // namespace
 
@@ -75,7 +91,7 @@ ResultFile::ResultFile(const std::string& path, const World& w, const std::strin
 
     const hid_t series = H5Gcreate2(file_, "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     for (const char* name : series_names) {
-        if (std::string(name) == "ppe_iterations") h5::create_growing<int>(series, name);
+        if (integer_series(name)) h5::create_growing<int>(series, name);
         else h5::create_growing<double>(series, name);
     }
     H5Gclose(series);
@@ -120,6 +136,8 @@ ResultFile::ResultFile(const std::string& path, const World& w, const Continuati
         for (const char* column : columns) h5::truncate(g, column, keep);
     };
     const hid_t series = H5Gopen2(file_, "series", H5P_DEFAULT);
+    const hsize_t rows = h5::read<double>(series, "t", path).size();
+    for (const char* name : series_names) add_missing_column(series, name, rows);
     keep_until_frame(series, std::vector<const char*>(std::begin(series_names), std::end(series_names)));
     H5Gclose(series);
     const hid_t probes = H5Gopen2(file_, "probes", H5P_DEFAULT);
@@ -224,6 +242,10 @@ void ResultFile::flush() {
         column("ppe_iterations", &SeriesRow::ppe_iterations);
         column("ppe_residual", &SeriesRow::ppe_residual);
         column("step_wall_s", &SeriesRow::step_wall_s);
+        column("dt_velocity", &SeriesRow::dt_velocity);
+        column("dt_force", &SeriesRow::dt_force);
+        column("dt_viscous", &SeriesRow::dt_viscous);
+        column("dt_limit", &SeriesRow::dt_limit);
         H5Gclose(g);
         series_.clear();
     }

@@ -24,6 +24,8 @@ struct SeriesRow {
     double t, dt, mean_density_error, max_speed, kinetic_energy;
     int ppe_iterations;
     double ppe_residual, step_wall_s;
+    double dt_velocity, dt_force, dt_viscous;   // Eq. 23's bounds with their coefficients (inf: none)
+    int dt_limit;                               // what set dt (DtLimit, src/time_step.hpp)
 };
 
 struct RunSummary {

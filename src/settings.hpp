@@ -135,7 +135,9 @@ struct Settings {
 
     struct {
         double t_end = 0.0;      // s
-        double courant = 0.1;    // C_t of Eq. 23 (a case file's default: 0.3 for WCSPH, 0.1 for ISPH)
+        double courant = 0.1;    // C_t of Eq. 23's velocity bound (a case file's default: 0.3 for WCSPH, 0.1 for ISPH)
+        double courant_force = 0.1;     // its force bound's coefficient (a case file's default: courant)
+        double courant_viscous = 0.1;   // its viscous bound's coefficient (a case file's default: courant)
         double dt_max = 0.0;     // s; 0 = no cap
         long max_steps = 0;      // 0 = no cap (the run stops at t_end)
     } time;

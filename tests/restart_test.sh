@@ -34,6 +34,21 @@ amg=(--set method.scheme=isph --set isph.preconditioner=boomeramg --set isph.amg
 "$wisp" run --restart half_amg.h5 --set time.t_end=0.2 --quiet >/dev/null || fail "restart with BoomerAMG"
 same_results full_amg.h5 half_amg.h5
 
+# A file written before /series held the time step's bounds (2026-12-22) restarts too: the
+# columns are made, their earlier rows "not recorded" (NaN; dt_limit -1).
+"$wisp" run "$case" --set domain.dr0=0.01 --set output.every=0.05 --set time.t_end=0.1 --out old.h5 --quiet >/dev/null
+$py -c "import h5py,sys; f=h5py.File(sys.argv[1],'a'); [f['series'].pop(c) for c in ('dt_velocity','dt_force','dt_viscous','dt_limit')]" old.h5
+"$wisp" run --restart old.h5 --set time.t_end=0.2 --quiet >/dev/null || fail "restart of a file without the step's bounds"
+$py - old.h5 <<'PY' || fail "a restarted older file's series lack the step's bounds, or mark the old rows wrongly"
+import sys, h5py, numpy as np
+s = h5py.File(sys.argv[1], "r")["series"]
+t, limit, velocity = s["t"][()], s["dt_limit"][()], s["dt_velocity"][()]
+old = t <= 0.1 + 1e-12
+assert len(limit) == len(t) == len(velocity) and old.any() and (~old).any()
+assert (limit[old] == -1).all() and np.isnan(velocity[old]).all(), "old rows"
+assert (limit[~old] >= 0).all() and np.isfinite(velocity[~old]).all(), "new rows"
+PY
+
 # Settings: the file's, and only time.t_end and [output] may change without --force.
 "$wisp" run "$case" --set domain.dr0=0.01 --set output.every=0.05 --set time.t_end=0.1 --out base.h5 --quiet >/dev/null
 expect 2 "viscosity.alpha: 0.1 -> 0.2" -- run --restart base.h5 --set time.t_end=0.2 --set viscosity.alpha=0.2

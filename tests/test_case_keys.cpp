@@ -121,6 +121,8 @@ const std::vector<KeyValue>& walked_keys() {
         {"isph.shifting_a", "6.0", {}},
         {"isph.shifting_cap", "1e-4", {}},
         {"time.courant", "0.15", {}},
+        {"time.courant_force", "1e-4", {}},     // small enough to set the step from rest
+        {"time.courant_viscous", "1e-7", {}},   // and laminar viscosity's bound (h^2 / nu: minutes)
         {"time.dt_max", "1e-5", {}},
     };
     return keys;

@@ -105,8 +105,20 @@ TEST_CASE("a short dam break writes frames, series, probes and summary as docs/d
             CHECK(read<double>(f, std::string("frames/") + frames[k] + "/" + field, H5T_NATIVE_DOUBLE).size() == id.size());
     }
     // One series row per step, one probe value per step and one at the start.
-    for (const char* col : {"t", "dt", "mean_density_error", "max_speed", "kinetic_energy", "ppe_iterations", "ppe_residual", "step_wall_s"})
+    for (const char* col : {"t", "dt", "mean_density_error", "max_speed", "kinetic_energy", "ppe_iterations", "ppe_residual", "step_wall_s",
+                            "dt_velocity", "dt_force", "dt_viscous", "dt_limit"})
         CHECK(read<double>(f, std::string("series/") + col, H5T_NATIVE_DOUBLE).size() == static_cast<std::size_t>(steps));
+    // Each step's dt is its smallest bound, or the landing on an output time (WCSPH: the
+    // sound speed's bound, C_t h / c_s, sets it here).
+    const auto dt_velocity = read<double>(f, "series/dt_velocity", H5T_NATIVE_DOUBLE);
+    const auto limit = read<double>(f, "series/dt_limit", H5T_NATIVE_DOUBLE);
+    const auto dt_steps = read<double>(f, "series/dt", H5T_NATIVE_DOUBLE);
+    for (std::size_t k = 0; k < dt_steps.size(); ++k) {
+        CHECK(dt_velocity[k] == doctest::Approx(s.time.courant * s.h() / s.sound_speed).epsilon(1e-12));
+        CHECK((limit[k] == 0 || limit[k] == 5));
+        if (limit[k] == 0) CHECK(dt_steps[k] == dt_velocity[k]);
+    }
+    CHECK(limit.back() == 5);   // the last steps land on t_end
     const auto t = read<double>(f, "series/t", H5T_NATIVE_DOUBLE);
     const auto dt = read<double>(f, "series/dt", H5T_NATIVE_DOUBLE);
     double sum = 0;
@@ -229,4 +241,47 @@ TEST_CASE("the series of a run with 1 thread and with 2 threads are the same, bi
         REQUIRE(one[c].size() > 100);
         CHECK(one[c] == two[c]);
     }
+}
+
+// Eq. 23's bounds, each with its coefficient, and the caps after them (src/time_step.hpp):
+// the smallest sets the step and is named; an output time dt_cap away is landed on whole, or
+// split over the last two steps.
+TEST_CASE("the time step is its smallest bound, then dt_max, the skin and the landing on an output time") {
+    TimeStepBounds b;
+    b.velocity = 3e-4, b.force = 2e-4, b.viscous = 5e-4;
+    TimeStep s = choose_time_step(b, 0.0, TimeStepBounds::none, 1.0);
+    CHECK(s.dt == 2e-4);
+    CHECK(s.limit == DtLimit::force);
+    b.viscous = 1e-4;
+    CHECK(choose_time_step(b, 0.0, TimeStepBounds::none, 1.0).limit == DtLimit::viscous);
+    CHECK(choose_time_step(b, 5e-5, TimeStepBounds::none, 1.0).limit == DtLimit::dt_max);
+    s = choose_time_step(b, 0.0, 4e-5, 1.0);
+    CHECK(s.dt == 4e-5);
+    CHECK(s.limit == DtLimit::skin);
+    s = choose_time_step(b, 0.0, TimeStepBounds::none, 1.5e-4);   // under two steps left: half of it
+    CHECK(s.dt == 0.75e-4);
+    CHECK(s.limit == DtLimit::output);
+    CHECK(choose_time_step(b, 0.0, TimeStepBounds::none, 0.5e-4).dt == 0.5e-4);
+    const TimeStepBounds none;   // ISPH at rest without gravity or viscosity: only the output time bounds it
+    CHECK(choose_time_step(none, 0.0, TimeStepBounds::none, 0.01).dt == 0.01);
+}
+
+// time.courant_force and time.courant_viscous default to time.courant (Eq. 23's one C_t),
+// and each bound takes its own.
+TEST_CASE("Eq. 23's coefficients: courant's by default, each its own when set") {
+    const Settings d = test::load("hydrostatic.toml");
+    CHECK(d.time.courant_force == d.time.courant);
+    CHECK(d.time.courant_viscous == d.time.courant);
+    const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", "time.courant=0.25", "time.courant_force=0.1",
+                                                       "time.courant_viscous=0.125"});
+    Simulation sim(s);
+    sim.scheme().prepare(sim.world());
+    sim.scheme().advance(sim.world(), 1.0);
+    const TimeStep& step = sim.world().last_step;
+    const double h = s.h(), nu = s.viscosity.alpha * s.sound_speed * h / 8.0;   // artificial viscosity's
+    CHECK(step.bounds.viscous == doctest::Approx(0.125 * h * h / nu).epsilon(1e-12));
+    CHECK(step.bounds.force == doctest::Approx(0.1 * std::sqrt(h / 9.81)).epsilon(1e-3));   // still water: f_a = g
+    CHECK(step.bounds.velocity == TimeStepBounds::none);   // at rest
+    CHECK(step.limit == DtLimit::force);
+    CHECK(sim.world().last_dt == step.dt);
 }

@@ -10,6 +10,7 @@
 #include "particle_store.hpp"
 #include "scene_setup.hpp"
 #include "settings.hpp"
+#include "time_step.hpp"
 
 namespace wisp {
 
@@ -37,6 +38,7 @@ struct World {
     double t = 0.0;
     long step = 0;
     double last_dt = 0.0;
+    TimeStep last_step;   // the step's bounds and what set it, for /series (schemes/time_step.hpp)
     std::size_t fluid_count = 0;
     // Particles that live through the run (fluid, wall, dummy walls); mirror walls' images
     // come and go above it.
@@ -83,6 +85,8 @@ struct World {
     // step's images; in an open domain, on a grid fitted to the particles); sets the
     // threads' blocks.
     void sort();
+    void record_time_step(const TimeStep& s) { last_step = s; }
+
     // With mirror walls: puts the images back in step with their fluid particles, after a
     // scheme has moved the fluid inside a step. Otherwise nothing.
     void refresh_images();

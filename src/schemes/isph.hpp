@@ -39,6 +39,7 @@
 #include "ppe_solver.hpp"
 #include "pressure_poisson.hpp"
 #include "scheme.hpp"
+#include "time_step.hpp"
 
 namespace wisp {
 
@@ -59,7 +60,8 @@ public:
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
           wall_av_ratio_(s.viscosity.alpha > 0 ? s.viscosity.alpha_wall / s.viscosity.alpha : 0.0),
           no_slip_images_(s.boundary.treatment == BoundaryTreatment::mirror && s.boundary.no_slip), gx_(s.physics.gx),
-          gz_(s.physics.gz), courant_(s.time.courant), dt_max_(s.time.dt_max),
+          gz_(s.physics.gz), courant_(s.time.courant), courant_force_(s.time.courant_force),
+          courant_viscous_(s.time.courant_viscous), dt_max_(s.time.dt_max),
           density_error_(s, s.physics.rho0 * lattice_density_ratio(kernel_, s.domain.dr0)),
           density_invariant_(s.isph.variant == IsphVariant::di),
           clamp_negative_(s.isph.zero_negative_pressure), surface_correction_(s.isph.surface_correction),
@@ -97,7 +99,9 @@ public:
         w.times.forces += omp_get_wtime() - t0;
 
         t0 = omp_get_wtime();
-        const double dt = time_step(w, dt_cap);
+        const TimeStep step = time_step(w, dt_cap);
+        const double dt = step.dt;
+        w.record_time_step(step);
         // Prediction (Eqs. 6, 8): u* = u^n + dt (g + viscous term); u^n kept for Eq. 11.
         for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
             for (std::uint32_t i = begin; i < end; ++i) {
@@ -256,21 +260,20 @@ private:
     // acceleration and the last step's whole acceleration; nu_max the laminar nu (plus the
     // largest turbulent and surface viscosity), or for artificial viscosity its equivalent
     // alpha c_s h / 8.
-    double time_step(const World& w, double dt_cap) const {
+    // Each bound has its own coefficient (time.courant, courant_force, courant_viscous).
+    TimeStep time_step(const World& w, double dt_cap) const {
         const ParticleStore& ps = w.ps;
         const double u_max = w.max_fluid_norm(ps.ux, ps.uz), a_max = w.max_fluid_norm(ps.ax, ps.az);
         const double h = kernel_.h;
-        double dt = std::numeric_limits<double>::infinity();
-        if (u_max > 0) dt = std::min(dt, h / u_max);
+        TimeStepBounds b;
+        if (u_max > 0) b.velocity = courant_ * h / u_max;
         const double fa = std::max(a_max, last_accel_);
-        if (fa > 0) dt = std::min(dt, std::sqrt(h / fa));
+        if (fa > 0) b.force = courant_force_ * std::sqrt(h / fa);
         double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
         if constexpr (variable_viscosity)
             nu_max += max_extra_viscosity(w);
-        if (nu_max > 0) dt = std::min(dt, h * h / nu_max);
-        dt *= courant_;
-        if (dt_max_ > 0) dt = std::min(dt, dt_max_);
-        return fit_to_output(dt, dt_cap);
+        if (nu_max > 0) b.viscous = courant_viscous_ * h * h / nu_max;
+        return choose_time_step(b, dt_max_, TimeStepBounds::none, dt_cap);
     }
 
     void on_no_converge(const World& w) {
@@ -287,7 +290,7 @@ private:
     double nu_, eta2_, alpha_cs_h_;
     double wall_av_ratio_;   // viscosity.alpha_wall / alpha
     bool no_slip_images_;    // mirror walls with no slip: the viscous terms add ps.noslip_u*
-    double gx_, gz_, courant_, dt_max_;
+    double gx_, gz_, courant_, courant_force_, courant_viscous_, dt_max_;
     // DI's source (isph.variant = "di"). Its target is the summation density at rest
     // spacing dr0, not rho0 itself (Wendland's lattice sums to 1.8 % above rho0; aimed at
     // rho0, DI expanded case A's fluid until it diverged at step 5).

@@ -24,14 +24,6 @@ public:
     virtual SolveReport last_solve() const { return {}; }
 };
 
-// A step of natural length dt that must not pass the next output time, dt_cap away:
-// what is left is split evenly over the last two steps rather than ending on a sliver.
-inline double fit_to_output(double dt, double dt_cap) {
-    if (dt_cap <= dt) return dt_cap;
-    if (dt_cap < 2.0 * dt) return 0.5 * dt_cap;
-    return dt;
-}
-
 // The one dispatch point (STYLE.md): case-file names become template parameters here.
 std::unique_ptr<Scheme> make_scheme(const Settings& s);
 // Its WCSPH half per kernel (wcsph_dispatch.hpp, instantiated in dispatch_wcsph_*.cpp).

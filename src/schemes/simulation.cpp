@@ -87,8 +87,9 @@ SeriesRow Simulation::series_row(double step_wall_s) const {
     long interior = 0;
     for (std::size_t c = 0; c < chunks; ++c) err += err_of[c], ke += ke_of[c], interior += interior_of[c];
     const SolveReport ppe = scheme_->last_solve();
+    const TimeStep& step = world_.last_step;
     return {world_.t, world_.last_dt, interior ? err / interior : 0.0, std::sqrt(u2max), ke, ppe.iterations, ppe.residual,
-            step_wall_s};
+            step_wall_s, step.bounds.velocity, step.bounds.force, step.bounds.viscous, static_cast<int>(step.limit)};
 }
 
 RunSummary Simulation::summary(const std::string& status, double wall_s) const {

@@ -27,6 +27,7 @@
 #include "pair_terms.hpp"
 #include "scheme.hpp"
 #include "wcsph_fields.hpp"
+#include "time_step.hpp"
 #include "wcsph_integrator.hpp"
 
 namespace wisp {
@@ -46,7 +47,8 @@ public:
           wall_av_ratio_(s.viscosity.alpha > 0 ? s.viscosity.alpha_wall / s.viscosity.alpha : 0.0),
           no_slip_images_(s.boundary.treatment == BoundaryTreatment::mirror && s.boundary.no_slip),
           gx_(s.physics.gx), gz_(s.physics.gz),
-          courant_(s.time.courant), dt_max_(s.time.dt_max), diffusion_(s) {
+          courant_(s.time.courant), courant_force_(s.time.courant_force), courant_viscous_(s.time.courant_viscous),
+          dt_max_(s.time.dt_max), diffusion_(s) {
         inv_W_dr0_ = 1.0 / fields_.kernel.W(s.domain.dr0);
         repulsive_D_ = s.boundary.D;
         repulsive_rb2_ = s.boundary.r_b * s.boundary.r_b;
@@ -71,7 +73,9 @@ public:
     double advance(World& w, double dt_cap) override {
         compute_forces(w);
         const double t0 = omp_get_wtime();
-        const double dt = time_step(w, dt_cap);
+        const TimeStep step = time_step(w, dt_cap);
+        const double dt = step.dt;
+        w.record_time_step(step);
         wcsph_integrator::predict<density_mode>(w, dt, fields_.extrapolated_walls);
         w.refresh_images();
         w.times.integration += omp_get_wtime() - t0;
@@ -239,8 +243,9 @@ private:
         return pair::density_diffusion(mj / rhoj, F, psi_over_F);
     }
 
-    // Eq. 23: dt = C_t min(h / c_s, sqrt(h / f_a), h^2 / nu_max), capped by dt_max and dt_cap.
-    double time_step(const World& w, double dt_cap) const {
+    // Eq. 23: dt = min(C_t h / c_s, C_f sqrt(h / f_a), C_nu h^2 / nu_max), capped by dt_max,
+    // the skin and dt_cap.
+    TimeStep time_step(const World& w, double dt_cap) const {
         const ParticleStore& ps = w.ps;
         const double a_max = w.max_fluid_norm(ps.ax, ps.az);
         const double h = fields_.kernel.h;
@@ -248,13 +253,11 @@ private:
         double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
         if constexpr (variable_viscosity)
             nu_max += max_extra_viscosity(w);
-        double dt = h / c_s_;
-        if (a_max > 0) dt = std::min(dt, std::sqrt(h / a_max));
-        if (nu_max > 0) dt = std::min(dt, h * h / nu_max);
-        dt *= courant_;
-        if (dt_max_ > 0) dt = std::min(dt, dt_max_);
-        dt = std::min(dt, dt_skin_);
-        return fit_to_output(dt, dt_cap);
+        TimeStepBounds b;
+        b.velocity = courant_ * h / c_s_;
+        if (a_max > 0) b.force = courant_force_ * std::sqrt(h / a_max);
+        if (nu_max > 0) b.viscous = courant_viscous_ * h * h / nu_max;
+        return choose_time_step(b, dt_max_, dt_skin_, dt_cap);
     }
 
     WcsphFields<Kernel> fields_;   // density, flags and pressure: one pass for every variant
@@ -265,7 +268,7 @@ private:
     double nu_, eta2_, alpha_cs_h_;
     double wall_av_ratio_;         // viscosity.alpha_wall / alpha: artificial viscosity against wall, dummy and image particles
     bool no_slip_images_;          // mirror walls with no slip: the viscous terms add ps.noslip_u* (mirror_walls.cpp)
-    double gx_, gz_, courant_, dt_max_;
+    double gx_, gz_, courant_, courant_force_, courant_viscous_, dt_max_;
     DensityDiffusionConstants diffusion_;
     std::vector<double> grad_rho_x_, grad_rho_z_;   // antuono's renormalised density gradient
 };
