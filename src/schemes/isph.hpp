@@ -266,13 +266,13 @@ private:
         const double u_max = w.max_fluid_norm(ps.ux, ps.uz), a_max = w.max_fluid_norm(ps.ax, ps.az);
         const double h = kernel_.h;
         TimeStepBounds b;
-        if (u_max > 0) b.velocity = courant_ * h / u_max;
+        if (u_max > 0) b.velocity = courant_ * (h / u_max);   // the coefficient last, as Eq. 23 has it
         const double fa = std::max(a_max, last_accel_);
         if (fa > 0) b.force = courant_force_ * std::sqrt(h / fa);
         double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
         if constexpr (variable_viscosity)
             nu_max += max_extra_viscosity(w);
-        if (nu_max > 0) b.viscous = courant_viscous_ * h * h / nu_max;
+        if (nu_max > 0) b.viscous = courant_viscous_ * (h * h / nu_max);
         return choose_time_step(b, dt_max_, TimeStepBounds::none, dt_cap);
     }
 

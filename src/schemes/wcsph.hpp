@@ -254,9 +254,9 @@ private:
         if constexpr (variable_viscosity)
             nu_max += max_extra_viscosity(w);
         TimeStepBounds b;
-        b.velocity = courant_ * h / c_s_;
+        b.velocity = courant_ * (h / c_s_);   // the coefficient last, as Eq. 23 has it
         if (a_max > 0) b.force = courant_force_ * std::sqrt(h / a_max);
-        if (nu_max > 0) b.viscous = courant_viscous_ * h * h / nu_max;
+        if (nu_max > 0) b.viscous = courant_viscous_ * (h * h / nu_max);
         return choose_time_step(b, dt_max_, dt_skin_, dt_cap);
     }
 
