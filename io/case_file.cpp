@@ -721,16 +721,18 @@ const char* density_diffusion_name(DensityDiffusionKind k) {
         default: return "none";
     }
 }
-// Why "auto" chose what it chose, for wisp check and the result file's case_toml.
-std::string auto_preconditioner_reason(const Settings& s) {
+}  // namespace
+
+std::string auto_preconditioner_choice(const Settings& s) {
+    if (s.method.scheme != SchemeKind::isph || !s.isph.preconditioner_auto) return "";
     std::ostringstream os;
     os.precision(3);
-    os << "about " << s.isph.ppe_rows_estimate << " rows at tol " << s.isph.tol << " (BoomerAMG from "
+    os << "isph.preconditioner = \"auto\" chose \"" << (s.isph.preconditioner == Preconditioner::boomeramg ? "boomeramg" : "jacobi")
+       << "\": about " << s.isph.ppe_rows_estimate << " rows at tol " << s.isph.tol << " (BoomerAMG from "
        << Settings::amg_from_rows << " rows or below tol " << Settings::amg_below_tol << ")";
     if (s.isph.solver == PpeBackendKind::eigen_bicgstab) os << "; Eigen has only Jacobi";
     return os.str();
 }
-}  // namespace
 
 std::string settings_to_toml(const Settings& s) {
     std::ostringstream os;
@@ -800,9 +802,7 @@ std::string settings_to_toml(const Settings& s) {
            << (s.isph.consistent_laplacian ? "consistent" : "brookshaw") << "\"\nnegative_pressure = \""
            << (s.isph.zero_negative_pressure ? "zero" : "keep") << "\"\nsolver = \""
            << (s.isph.solver == PpeBackendKind::hypre_bicgstab ? "hypre-bicgstab" : "eigen-bicgstab") << "\"\npreconditioner = \""
-       << (s.isph.preconditioner == Preconditioner::jacobi ? "jacobi" : "boomeramg") << "\""
-       << (s.isph.preconditioner_auto ? "   # chosen by \"auto\": " + auto_preconditioner_reason(s) : std::string())
-       << "\ntol = " << num(s.isph.tol)
+       << (s.isph.preconditioner == Preconditioner::jacobi ? "jacobi" : "boomeramg") << "\"\ntol = " << num(s.isph.tol)
        << "\nmax_iter = " << s.isph.max_iter
        << (s.isph.preconditioner == Preconditioner::boomeramg ? "\namg_reuse_steps = " + std::to_string(s.isph.amg_reuse_steps) : std::string())
        << "\non_no_converge = \"" << (s.isph.fail_on_no_converge ? "fail" : "warn")

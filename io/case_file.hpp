@@ -16,4 +16,8 @@ Settings load_case_text(const std::string& text, const std::string& origin, cons
 // The resolved settings as a complete TOML case file (every key, defaults filled in).
 std::string settings_to_toml(const Settings& s);
 
+// With ISPH and isph.preconditioner = "auto": what it chose and why, on one line ("" otherwise).
+// Not part of the TOML, which holds the choice itself, so that it reads back the same.
+std::string auto_preconditioner_choice(const Settings& s);
+
 }  // namespace wisp

@@ -189,6 +189,8 @@ int main(int argc, char** argv) {
             const auto inert = wisp::inert_keys(s);
             if (!inert.empty()) std::fputs("\n# Keys without effect in this case (a case that sets one gets a note):\n", stdout);
             for (const auto& k : inert) std::fprintf(stdout, "#   %s: %s\n", k.key.c_str(), k.reason.c_str());
+            if (const std::string why = wisp::auto_preconditioner_choice(s); !why.empty())
+                std::fprintf(stdout, "\n# %s\n", why.c_str());
             if (!slabs.empty()) std::fprintf(stdout, "\n%s", slabs.c_str());
             return 0;
         }

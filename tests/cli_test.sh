@@ -75,7 +75,7 @@ expect 0 "warning: PPE did not converge" -- run "$src/cases/hydrostatic.toml" --
     --set isph.max_iter=3 --set time.t_end=0.05 --out ppe_warned.h5 --quiet
 expect 0 "PPE: .* (preconditioner jacobi), [1-9][0-9]* solves stopped at isph.max_iter" -- info ppe_warned.h5
 # isph.preconditioner = "auto" says what it chose, and why.
-expect 0 'preconditioner = "boomeramg"   # chosen by "auto": about' -- check "$src/cases/hydrostatic.toml" --set method.scheme=isph \
+expect 0 '^# isph.preconditioner = "auto" chose "boomeramg": about' -- check "$src/cases/hydrostatic.toml" --set method.scheme=isph \
     --set isph.tol=1e-6
 
 # Every case file is valid, with either scheme.

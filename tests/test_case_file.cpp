@@ -244,8 +244,9 @@ TEST_CASE("isph.preconditioner = \"auto\" follows the tolerance and the case's s
     CHECK(chosen({"isph.preconditioner=jacobi", "isph.tol=1e-6"}) == Preconditioner::jacobi);   // an explicit choice stands
     const Settings s = test::load("dambreak_wet.toml", {"method.scheme=isph", "domain.dr0=0.000625"});
     CHECK(s.isph.ppe_rows_estimate == doctest::Approx(209920 + (0.88 + 2 * 0.8) / 0.000625 + 2).epsilon(1e-9));   // fluid, wall line
+    CHECK(auto_preconditioner_choice(s).find("isph.preconditioner = \"auto\" chose \"boomeramg\": about 2.14e+05 rows at tol 0.01") == 0);
     const std::string toml = settings_to_toml(s);
-    CHECK(toml.find("preconditioner = \"boomeramg\"   # chosen by \"auto\": about 2.14e+05 rows at tol 0.01") != std::string::npos);
+    CHECK(toml.find("preconditioner = \"boomeramg\"\n") != std::string::npos);
     // The resolved file reads back as the explicit choice (a restart keeps it).
     const Settings again = load_case_text(toml, "resolved.toml", {});
     CHECK_FALSE(again.isph.preconditioner_auto);
