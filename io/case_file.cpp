@@ -582,7 +582,7 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
 
     if (s.method.scheme != SchemeKind::isph)
         for (const char* key : {"isph.variant", "isph.di_relaxation", "isph.di_smoothing", "isph.di_timescale",
-                                "isph.negative_pressure", "isph.surface_correction",
+                                "isph.negative_pressure", "isph.surface_correction", "isph.pressure_gradient",
                                 "isph.surface_laplacian",
                                 "isph.solver", "isph.preconditioner", "isph.tol", "isph.max_iter", "isph.amg_reuse_steps",
                                 "isph.on_no_converge",
@@ -601,6 +601,10 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     s.isph.consistent_laplacian =
         r.choice("isph.surface_laplacian", s.isph.consistent_laplacian, {{"consistent", true}, {"brookshaw", false}});
     s.isph.zero_negative_pressure = r.choice("isph.negative_pressure", true, {{"zero", true}, {"keep", false}});
+    s.isph.difference_gradient = r.choice("isph.pressure_gradient", false, {{"symmetric", false}, {"difference", true}});
+    if (s.isph.difference_gradient && s.corrections.tensile)
+        r.fail("corrections.tensile", "the tensile correction is a term of the symmetric pressure gradient (Eq. 15); "
+                                      "isph.pressure_gradient = \"difference\" has no such term");
     s.isph.solver = r.choice("isph.solver", PpeBackendKind::hypre_bicgstab,
                              {{"hypre-bicgstab", PpeBackendKind::hypre_bicgstab}, {"eigen-bicgstab", PpeBackendKind::eigen_bicgstab}});
     // "auto" (the default) is resolved once the case's size is known (resolve_preconditioner).
@@ -800,7 +804,8 @@ std::string settings_to_toml(const Settings& s) {
                    : std::string())
            << "surface_correction = " << (s.isph.surface_correction ? "true" : "false") << "\nsurface_laplacian = \""
            << (s.isph.consistent_laplacian ? "consistent" : "brookshaw") << "\"\nnegative_pressure = \""
-           << (s.isph.zero_negative_pressure ? "zero" : "keep") << "\"\nsolver = \""
+           << (s.isph.zero_negative_pressure ? "zero" : "keep") << "\"\npressure_gradient = \""
+           << (s.isph.difference_gradient ? "difference" : "symmetric") << "\"\nsolver = \""
            << (s.isph.solver == PpeBackendKind::hypre_bicgstab ? "hypre-bicgstab" : "eigen-bicgstab") << "\"\npreconditioner = \""
        << (s.isph.preconditioner == Preconditioner::jacobi ? "jacobi" : "boomeramg") << "\"\ntol = " << num(s.isph.tol)
        << "\nmax_iter = " << s.isph.max_iter

@@ -20,7 +20,7 @@ const std::vector<std::string>& case_keys() {
         "wcsph.c_s", "wcsph.c_factor", "wcsph.u_ref", "wcsph.gamma", "wcsph.density_diffusion", "wcsph.delta",
         "wcsph.surface_pressure",
         "isph.variant", "isph.di_relaxation", "isph.di_smoothing", "isph.di_timescale", "isph.surface_correction",
-        "isph.surface_laplacian", "isph.negative_pressure", "isph.solver", "isph.preconditioner", "isph.tol",
+        "isph.pressure_gradient", "isph.surface_laplacian", "isph.negative_pressure", "isph.solver", "isph.preconditioner", "isph.tol",
         "isph.max_iter", "isph.amg_reuse_steps", "isph.on_no_converge", "isph.shifting", "isph.shifting_a",
         "isph.shifting_cap",
         "time.t_end", "time.courant", "time.courant_force", "time.courant_viscous", "time.dt_max", "time.max_steps",
@@ -100,6 +100,9 @@ std::vector<InertKey> inert_keys(const Settings& s) {
             add("wcsph.c_s", why);
             if (s.wcsph.c_s <= 0) add("wcsph.c_factor", why), add("wcsph.u_ref", why);
         }
+        if (s.isph.difference_gradient)
+            add("isph.surface_correction", "isph.pressure_gradient = \"difference\" is kernel-corrected everywhere, the "
+                                           "free surface included");
         if (s.isph.solver == PpeBackendKind::eigen_bicgstab)
             add("isph.preconditioner", "isph.solver = \"eigen-bicgstab\" has only its diagonal (Jacobi) preconditioner");
         if (s.isph.preconditioner != Preconditioner::boomeramg)   // "auto" chose Jacobi (an explicit one refuses the key)

@@ -141,6 +141,19 @@ RestartPlan plan_restart(const RestartRequest& rq) {
     std::vector<std::string> overrides = as_it_ran;
     overrides.insert(overrides.end(), rq.overrides.begin(), rq.overrides.end());
     plan.settings = rq.case_path.empty() ? load_case_text(stored, origin, overrides) : load_case(rq.case_path, rq.overrides);
+    // The stored case lists every key, so its keys without effect were noted when the run
+    // began; the restart notes only those its --set gives again.
+    if (rq.case_path.empty()) {
+        std::vector<std::string>& notes = plan.settings.notes;
+        notes.erase(std::remove_if(notes.begin(), notes.end(),
+                                   [&](const std::string& note) {
+                                       return std::none_of(rq.overrides.begin(), rq.overrides.end(), [&](const std::string& o) {
+                                           return note.find(": " + o.substr(0, o.find('=')) + " has no effect here") !=
+                                                  std::string::npos;
+                                       });
+                                   }),
+                    notes.end());
+    }
     plan.settings.output.file = before.output.file;   // the target is the file or --out, never the case's
     plan.changes = differences(before, plan.settings);
     plan.settings.output.file = plan.target;
@@ -219,6 +232,9 @@ void restore_frame(const std::string& path, int frame, World& w) {
     w.t = h5::number_attr(g.id(), "t");
     w.step = h5::integer_attr(g.id(), "step");
     w.last_dt = h5::number_attr(g.id(), "last_dt");
+    // Files before 2026-12-22 lack it: their restarts' first ISPH step bounds f_a by its own
+    // acceleration alone, as they always did.
+    if (H5Aexists(g.id(), "last_max_accel") > 0) w.last_max_accel = h5::number_attr(g.id(), "last_max_accel");
     w.spilled_count = h5::integer_attr(g.id(), "spilled");
     w.mirror_bounces = h5::integer_attr(g.id(), "mirror_bounces");
     w.ppe_iterations = h5::integer_attr(g.id(), "ppe_iterations");

@@ -206,6 +206,7 @@ void ResultFile::write_frame(const World& w) {
             if (ps.id[next] < particles_) out[k++] = ps.id[next];
     });
     h5::attr(g, "last_dt", w.last_dt);
+    h5::attr(g, "last_max_accel", w.last_max_accel);
     h5::attr(g, "spilled", static_cast<std::int64_t>(w.spilled_count));
     h5::attr(g, "mirror_bounces", static_cast<std::int64_t>(w.mirror_bounces));
     h5::attr(g, "ppe_iterations", static_cast<std::int64_t>(w.ppe_iterations));

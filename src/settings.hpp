@@ -119,6 +119,7 @@ struct Settings {
         bool di_gravity_timescale = true;     // di_timescale = "gravity" (the share per C_t sqrt(h / g) of time) | "step"
         bool zero_negative_pressure = true;   // negative_pressure = "zero" | "keep"
         bool surface_correction = true;       // Eq. 19 on the free surface's pressure gradient
+        bool difference_gradient = false;     // pressure_gradient = "difference" (kernel-corrected) | "symmetric" (Eq. 15)
         bool consistent_laplacian = true;     // surface_laplacian = "consistent" | "brookshaw" (PPE rows near the surface)
         PpeBackendKind solver = PpeBackendKind::hypre_bicgstab;
         Preconditioner preconditioner = Preconditioner::jacobi;   // as resolved (from "auto", by default)

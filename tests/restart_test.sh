@@ -38,7 +38,9 @@ same_results full_amg.h5 half_amg.h5
 # columns are made, their earlier rows "not recorded" (NaN; dt_limit -1).
 "$wisp" run "$case" --set domain.dr0=0.01 --set output.every=0.05 --set time.t_end=0.1 --out old.h5 --quiet >/dev/null
 $py -c "import h5py,sys; f=h5py.File(sys.argv[1],'a'); [f['series'].pop(c) for c in ('dt_velocity','dt_force','dt_viscous','dt_limit')]" old.h5
-"$wisp" run --restart old.h5 --set time.t_end=0.2 --quiet >/dev/null || fail "restart of a file without the step's bounds"
+"$wisp" run --restart old.h5 --set time.t_end=0.2 --quiet >/dev/null 2>restart_err.txt || fail "restart of a file without the step's bounds"
+# The stored case lists every key: its keys without effect were noted at the start, not again.
+grep -q "has no effect here" restart_err.txt && fail "a restart notes the stored case's keys again: $(cat restart_err.txt)"
 $py - old.h5 <<'PY' || fail "a restarted older file's series lack the step's bounds, or mark the old rows wrongly"
 import sys, h5py, numpy as np
 s = h5py.File(sys.argv[1], "r")["series"]

@@ -109,6 +109,7 @@ const std::vector<KeyValue>& walked_keys() {
         {"isph.di_smoothing", "3", {}},
         {"isph.di_timescale", "\"step\"", {}},
         {"isph.surface_correction", "false", {}},
+        {"isph.pressure_gradient", "\"difference\"", {}},
         {"isph.surface_laplacian", "\"brookshaw\"", {}},
         {"isph.negative_pressure", "\"keep\"", {}},
         {"isph.solver", "\"eigen-bicgstab\"", {}},
@@ -164,6 +165,7 @@ const std::vector<std::vector<std::string>> contexts = {
     {"method.scheme=isph", "domain.initial_pressure=hydrostatic"},
     {"method.scheme=isph", "isph.solver=eigen-bicgstab"},
     {"method.scheme=isph", "isph.preconditioner=boomeramg"},
+    {"method.scheme=isph", "isph.pressure_gradient=difference"},
 };
 
 // What 12 steps leave, in particle-id order, or the failure.
@@ -282,7 +284,7 @@ TEST_CASE("every row of README's table of figures is reported by a test") {
     std::ifstream readme(std::string(WISP_SOURCE_DIR) + "/README.md");
     std::string sources;
     for (const char* name : {"test_hydrostatic", "test_dambreak_dry", "test_isph_ppe", "test_tensile", "test_repulsive",
-                             "test_elliptical_drop"}) {
+                             "test_elliptical_drop", "test_kernel_correction"}) {
         std::ifstream in(std::string(WISP_SOURCE_DIR) + "/tests/" + name + ".cpp");
         sources += std::string(std::istreambuf_iterator<char>(in), {});
     }

@@ -6,7 +6,9 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <random>
 
+#include "documented_figures.hpp"
 #include "isph.hpp"
 #include "kernel_cubic.hpp"
 #include "pressure_poisson.hpp"
@@ -163,4 +165,88 @@ TEST_CASE("ISPH: the consistent PPE rows near the free surface are zero on a hyd
         if (consistent) CHECK(worst < 1e-13);   // measured 2.0e-16
         else CHECK(worst > 5e-3);   // measured 0.0101
     }
+}
+
+// isph.pressure_gradient = "difference": (1 / rho0) L_i sum_j V_j (P_j - P_i) grad W. On a
+// jittered still tank (walls, dummies and the free surface in the supports) it is exact for
+// a linear pressure at every fluid particle whose moment matrix is regular, the surface and
+// the rows beside the walls included; a uniform pressure gives no force at all.
+TEST_CASE("ISPH's difference pressure gradient: exact for a linear pressure everywhere, zero for a uniform one") {
+    const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", "isph.pressure_gradient=difference"});
+    World w(s);
+    PairFactors unused;
+    test::perturb_and_prepare(w, unused);
+    Isph<CubicSpline, ViscosityModel::artificial> isph(s);
+    isph.prepare(w);
+    ParticleStore& ps = w.ps;
+    const double ax = 3000.0, az = -9810.0, rho0 = s.physics.rho0, scale = std::hypot(ax, az) / rho0;
+    for (std::size_t j = 0; j < ps.size(); ++j) ps.p[j] = 5.0e4 + ax * ps.x[j] + az * ps.z[j];
+    double worst = 0, worst_surface = 0, worst_wall_side = 0;
+    std::size_t checked = 0, surface = 0, wall_side = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != fluid) continue;
+        const auto [gx, gz] = isph.pressure_gradient(w, static_cast<std::uint32_t>(i));
+        const double err = std::hypot(gx - ax / rho0, gz - az / rho0) / scale;
+        worst = std::max(worst, err), ++checked;
+        if (ps.surface[i]) worst_surface = std::max(worst_surface, err), ++surface;
+        if (ps.x[i] < 0.02 || ps.x[i] > 0.38 || ps.z[i] < 0.02) worst_wall_side = std::max(worst_wall_side, err), ++wall_side;
+    }
+    MESSAGE("difference form, linear pressure: largest relative error " << worst << " over " << checked << " fluid particles ("
+            << worst_surface << " over " << surface << " on the surface, " << worst_wall_side << " over " << wall_side
+            << " within 2 dr0 of a wall)");
+    CHECK(checked > 1000);
+    CHECK(surface > 30);
+    CHECK(wall_side > 100);
+    CHECK(worst < 2e-13);   // measured 7.0e-14: P_j - P_i of P about 5e4 Pa loses digits
+    for (std::size_t j = 0; j < ps.size(); ++j) ps.p[j] = -2.0e4;   // a uniform tension
+    double largest = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+        if (ps.kind[i] == fluid) {
+            const auto [gx, gz] = isph.pressure_gradient(w, static_cast<std::uint32_t>(i));
+            largest = std::max(largest, std::hypot(gx, gz));
+        }
+    CHECK(largest == 0.0);   // every P_j - P_i is exactly 0
+    // The symmetric form (Eq. 15) turns the same uniform tension into forces wherever the
+    // support is cut: that is what pulls particles together under tension.
+    Isph<CubicSpline, ViscosityModel::artificial> symmetric(test::load("hydrostatic.toml", {"method.scheme=isph"}));
+    symmetric.prepare(w);   // its own kernel values over the same particles
+    for (std::size_t j = 0; j < ps.size(); ++j) ps.p[j] = -2.0e4;
+    double largest_symmetric = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+        if (ps.kind[i] == fluid) {
+            const auto [gx, gz] = symmetric.pressure_gradient(w, static_cast<std::uint32_t>(i));
+            largest_symmetric = std::max(largest_symmetric, std::hypot(gx, gz));
+        }
+    MESSAGE("a uniform P = -2e4 Pa: largest |grad P / rho| " << largest << " (difference), " << largest_symmetric << " m/s^2 (symmetric)");
+    CHECK(largest_symmetric > 10.0);
+}
+
+// What the difference form costs: it does not conserve momentum pair by pair. On a jittered
+// drop (no walls, no gravity) with a pressure that is not linear, sum_i m_i (grad P / rho)_i
+// is a share of sum_i m_i |grad P / rho|_i that the symmetric form keeps at round-off
+// (without its Eq. 19 on the surface, which breaks the pairs' symmetry there too).
+TEST_CASE("ISPH's difference pressure gradient does not conserve momentum; the symmetric one does") {
+    double share[2];
+    for (const bool difference : {false, true}) {
+        const Settings s = test::load("elliptical_drop.toml", {"method.scheme=isph", "domain.dr0=0.1",
+                                                               difference ? "isph.pressure_gradient=difference"
+                                                                          : "isph.surface_correction=false"});
+        World w(s);
+        ParticleStore& ps = w.ps;
+        std::mt19937_64 rng(5);
+        std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+        for (std::size_t i = 0; i < ps.size(); ++i) ps.x[i] += jitter(rng), ps.z[i] += jitter(rng);
+        Isph<CubicSpline, ViscosityModel::laminar> isph(s);
+        isph.prepare(w);
+        for (std::size_t j = 0; j < ps.size(); ++j) ps.p[j] = 1000.0 * (1.0 - ps.x[j] * ps.x[j] - ps.z[j] * ps.z[j]);
+        double px = 0, pz = 0, sum = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            const auto [gx, gz] = isph.pressure_gradient(w, static_cast<std::uint32_t>(i));
+            px += ps.mass[i] * gx, pz += ps.mass[i] * gz, sum += ps.mass[i] * std::hypot(gx, gz);
+        }
+        share[difference] = std::hypot(px, pz) / sum;
+    }
+    MESSAGE("|sum m grad P / rho| / sum m |grad P / rho|: symmetric " << share[0] << ", difference " << share[1]);
+    CHECK(share[0] < 1e-14);
+    test::figure("isph_gradient.difference_momentum", 100 * share[1]);
 }

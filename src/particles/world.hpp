@@ -38,7 +38,10 @@ struct World {
     double t = 0.0;
     long step = 0;
     double last_dt = 0.0;
-    TimeStep last_step;   // the step's bounds and what set it, for /series (schemes/time_step.hpp)
+    TimeStep last_step;   // the step's bounds and what set it, for /series (src/time_step.hpp)
+    // ISPH: the largest fluid acceleration of the last step, which bounds the next step
+    // (Eq. 23's f_a); kept in the frames, so that a restart's first step is the same.
+    double last_max_accel = 0.0;
     std::size_t fluid_count = 0;
     // Particles that live through the run (fluid, wall, dummy walls); mirror walls' images
     // come and go above it.

@@ -66,7 +66,7 @@ public:
           density_invariant_(s.isph.variant == IsphVariant::di),
           clamp_negative_(s.isph.zero_negative_pressure), surface_correction_(s.isph.surface_correction),
           consistent_laplacian_(s.isph.consistent_laplacian),
-          fail_on_no_converge_(s.isph.fail_on_no_converge),
+          fail_on_no_converge_(s.isph.fail_on_no_converge), difference_gradient_(s.isph.difference_gradient),
           solver_(make_ppe_solver(s.isph.solver, s.isph.preconditioner, s.isph.tol, s.isph.max_iter,
                                           s.isph.amg_reuse_steps)),
           inv_W_dr0_(1.0 / kernel_.W(s.domain.dr0)), repulsive_D_(s.boundary.D),
@@ -145,9 +145,39 @@ public:
         predict_acceleration(w);
     }
 
-    // (grad P / rho)_i of fluid particle i at the current pressures (Eq. 15, with the
-    // tensile term and kernel correction where on, and Eq. 19 on the free surface).
+    // (grad P / rho)_i of fluid particle i at the current pressures, by the form the case
+    // chose (isph.pressure_gradient).
     std::pair<double, double> pressure_gradient(const World& w, std::uint32_t i) const {
+        return difference_gradient_ ? difference_gradient(w, i) : symmetric_gradient(w, i);
+    }
+
+    // The difference form (Xu, Stansby & Laurence 2009; Lind et al. 2012), kernel-corrected:
+    // (1 / rho0) L_i sum_j V_j (P_j - P_i) grad_i W_ij, V_j = m_j / rho0, L_i the inverse of
+    // the moment matrix (Eq. 19), built in the same loop. Exact for a linear pressure wherever
+    // the support allows the matrix (det >= 0.1: inside, at the surface, beside a wall), and a
+    // uniform offset of P gives no force, so a negative pressure does not by itself pull a
+    // pair together. It does not conserve momentum pair by pair (test_kernel_correction).
+    std::pair<double, double> difference_gradient(const World& w, std::uint32_t i) const {
+        const ParticleStore& ps = w.ps;
+        const std::uint32_t* nbr = w.neighbours.data();
+        const double inv_rho0 = 1.0 / rho0_, p_i = ps.p[i];
+        double vx = 0.0, vz = 0.0;
+        Moments a;
+        for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
+            const std::uint32_t j = nbr[k];
+            const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
+            const double vf = ps.mass[j] * inv_rho0 * pair_F_[k];   // V_j F; grad W = F r_ij
+            const double dp = ps.p[j] - p_i;
+            vx += vf * dp * dx, vz += vf * dp * dz;
+            a.xx -= vf * dx * dx, a.xz -= vf * dx * dz, a.zx -= vf * dz * dx, a.zz -= vf * dz * dz;
+        }
+        const auto [gx, gz] = a.corrected(vx, vz);
+        return {gx * inv_rho0, gz * inv_rho0};
+    }
+
+    // Eq. 15, with the tensile term and kernel correction where on, and Eq. 19 on the free
+    // surface.
+    std::pair<double, double> symmetric_gradient(const World& w, std::uint32_t i) const {
         const ParticleStore& ps = w.ps;
         const std::uint32_t* nbr = w.neighbours.data();
         const double inv_rho2 = 1.0 / (rho0_ * rho0_);
@@ -236,11 +266,18 @@ private:
         compute_kernel_correction(w, pair_F_, [&](std::uint32_t j) { return ps.mass[j] / rho0_; });
     }
 
-    // Correction (Eq. 10 with Eq. 15) and move (Eq. 11).
+    // Correction (Eq. 10 with Eq. 15, or the difference form) and move (Eq. 11); the form
+    // is chosen once a step, not per particle.
     void correct(World& w, double dt) {
+        if (difference_gradient_) correct_with<true>(w, dt);
+        else correct_with<false>(w, dt);
+    }
+
+    template <bool difference>
+    void correct_with(World& w, double dt) {
         ParticleStore& ps = w.ps;
         for_each_particle(w.grid, fluid, fluid, [&](std::uint32_t i) {
-            const auto [gx, gz] = pressure_gradient(w, i);
+            const auto [gx, gz] = difference ? difference_gradient(w, i) : symmetric_gradient(w, i);
             // ax, az now hold the whole acceleration of the step, for the next dt (Eq. 23).
             ps.ax[i] -= gx, ps.az[i] -= gz;
             ps.ux[i] -= dt * gx;
@@ -253,7 +290,7 @@ private:
                 ps.z[i] += 0.5 * dt * (ps.uz_n[i] + ps.uz[i]);
             }
         });
-        last_accel_ = w.max_fluid_norm(ps.ax, ps.az);
+        w.last_max_accel = w.max_fluid_norm(ps.ax, ps.az);
     }
 
     // Eq. 23 with U the largest particle speed; f_a the largest of this step's predicted
@@ -267,7 +304,7 @@ private:
         const double h = kernel_.h;
         TimeStepBounds b;
         if (u_max > 0) b.velocity = courant_ * (h / u_max);   // the coefficient last, as Eq. 23 has it
-        const double fa = std::max(a_max, last_accel_);
+        const double fa = std::max(a_max, w.last_max_accel);
         if (fa > 0) b.force = courant_force_ * std::sqrt(h / fa);
         double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
         if constexpr (variable_viscosity)
@@ -296,6 +333,7 @@ private:
     // rho0, DI expanded case A's fluid until it diverged at step 5).
     DensityErrorSource density_error_;
     bool density_invariant_, clamp_negative_, surface_correction_, consistent_laplacian_, fail_on_no_converge_;
+    bool difference_gradient_;   // isph.pressure_gradient = "difference"
     std::unique_ptr<PpeSolver> solver_;
     PressurePoisson ppe_;
     LinearSystem system_;
@@ -304,7 +342,6 @@ private:
     PairFactors pair_W_;   // W per entry, kept only for the tensile correction, shifting and DI's smoothing
     double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction
     double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2
-    double last_accel_ = 0.0;
     int warnings_ = 0;
     std::unique_ptr<ParticleShifting<Kernel>> shifting_;   // isph.shifting = "lind", else null
 };
