@@ -600,7 +600,10 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     s.isph.surface_correction = r.boolean("isph.surface_correction", true);
     s.isph.consistent_laplacian =
         r.choice("isph.surface_laplacian", s.isph.consistent_laplacian, {{"consistent", true}, {"brookshaw", false}});
-    s.isph.zero_negative_pressure = r.choice("isph.negative_pressure", true, {{"zero", true}, {"keep", false}});
+    const std::string negative = r.choice("isph.negative_pressure", std::string("zero"),
+                                          {{"zero", std::string("zero")}, {"keep", std::string("keep")}, {"walls", std::string("walls")}});
+    s.isph.zero_negative_pressure = negative == "zero";
+    s.isph.zero_negative_wall_pressure = negative != "keep";
     s.isph.difference_gradient = r.choice("isph.pressure_gradient", false, {{"symmetric", false}, {"difference", true}});
     if (s.isph.difference_gradient && s.corrections.tensile)
         r.fail("corrections.tensile", "the tensile correction is a term of the symmetric pressure gradient (Eq. 15); "
@@ -804,7 +807,7 @@ std::string settings_to_toml(const Settings& s) {
                    : std::string())
            << "surface_correction = " << (s.isph.surface_correction ? "true" : "false") << "\nsurface_laplacian = \""
            << (s.isph.consistent_laplacian ? "consistent" : "brookshaw") << "\"\nnegative_pressure = \""
-           << (s.isph.zero_negative_pressure ? "zero" : "keep") << "\"\npressure_gradient = \""
+           << (s.isph.zero_negative_pressure ? "zero" : s.isph.zero_negative_wall_pressure ? "walls" : "keep") << "\"\npressure_gradient = \""
            << (s.isph.difference_gradient ? "difference" : "symmetric") << "\"\nsolver = \""
            << (s.isph.solver == PpeBackendKind::hypre_bicgstab ? "hypre-bicgstab" : "eigen-bicgstab") << "\"\npreconditioner = \""
        << (s.isph.preconditioner == Preconditioner::jacobi ? "jacobi" : "boomeramg") << "\"\ntol = " << num(s.isph.tol)

@@ -117,7 +117,8 @@ struct Settings {
         double di_relaxation = 0.1;           // share of the density error the DI source undoes per step (see di_timescale)
         int di_smoothing = 1;                 // kernel-weighted averages of the density error before it is used (0 = none)
         bool di_gravity_timescale = true;     // di_timescale = "gravity" (the share per C_t sqrt(h / g) of time) | "step"
-        bool zero_negative_pressure = true;   // negative_pressure = "zero" | "keep"
+        bool zero_negative_pressure = true;        // negative_pressure = "zero": the fluid's tension set to 0 ("keep", "walls": kept)
+        bool zero_negative_wall_pressure = true;   // "zero" or "walls": the wall particles' tension set to 0
         bool surface_correction = true;       // Eq. 19 on the free surface's pressure gradient
         bool difference_gradient = false;     // pressure_gradient = "difference" (kernel-corrected) | "symmetric" (Eq. 15)
         bool consistent_laplacian = true;     // surface_laplacian = "consistent" | "brookshaw" (PPE rows near the surface)

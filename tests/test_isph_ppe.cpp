@@ -379,3 +379,45 @@ TEST_CASE("DI's share per step: C_t sqrt(h / g) with isph.di_timescale = \"gravi
               test::load("hydrostatic.toml", {"method.scheme=isph", "isph.di_timescale=step"})) == 0.0);
     CHECK(DensityErrorSource::reference_step(test::load("elliptical_drop.toml", {"method.scheme=isph"})) == 0.0);   // no gravity
 }
+
+// isph.negative_pressure: the solved pressures written back with the fluid's and the wall
+// particles' tension each kept or set to 0 ("keep", "walls": only the walls', "zero": both),
+// P = 0 on the free surface, every dummy its wall particle's.
+TEST_CASE("the PPE's solution written back: negative pressures kept or set to 0 by kind") {
+    World w(test::load("hydrostatic.toml", {"method.scheme=isph", "domain.initial_pressure=zero"}));
+    ParticleStore& ps = w.ps;
+    w.sort();
+    PairFactors pair_F;
+    w.find_neighbours(0.0);
+    summation_density(w, CubicSpline(w.settings.h()), pair_F, [&](std::uint32_t i, double sum) {
+        ps.rho[i] = sum;
+        ps.surface[i] = sum < 0.9 * w.settings.physics.rho0;
+    });
+    PressurePoisson ppe;
+    LinearSystem system;
+    const double h = w.settings.h();
+    ppe.assemble(w, pair_F, w.settings.physics.rho0, 0.01 * h * h, 1e-3, nullptr, system);
+    for (const auto& [fluid_zero, walls_zero] : {std::pair{false, false}, std::pair{false, true}, std::pair{true, true}}) {
+        const bool fluid_clamped = fluid_zero, walls_clamped = walls_zero;
+        CAPTURE(fluid_clamped);
+        CAPTURE(walls_clamped);
+        system.solution.assign(system.rows(), -5.0);   // tension everywhere
+        ppe.scatter(w, system, fluid_zero, walls_zero);
+        std::size_t fluid_rows = 0, wall_rows = 0;
+        for (std::uint32_t i = 0; i < ps.size(); ++i) {
+            if (ps.kind[i] == dummy) {
+                CHECK(ps.p[i] == ps.p[ps.index_of_id[ps.anchor[i]]]);
+                continue;
+            }
+            if (ps.surface[i]) {
+                CHECK(ps.p[i] == 0.0);
+                continue;
+            }
+            const bool zero = ps.kind[i] == wall ? walls_zero : fluid_zero;
+            CHECK(ps.p[i] == (zero ? 0.0 : -5.0));
+            (ps.kind[i] == wall ? wall_rows : fluid_rows) += 1;
+        }
+        CHECK(fluid_rows > 900);
+        CHECK(wall_rows > 50);
+    }
+}

@@ -200,12 +200,14 @@ WISP_ASSEMBLE(true, false)
 WISP_ASSEMBLE(true, true)
 #undef WISP_ASSEMBLE
 
-void PressurePoisson::scatter(World& w, const LinearSystem& system, bool zero_negative) const {
+void PressurePoisson::scatter(World& w, const LinearSystem& system, bool zero_negative_fluid, bool zero_negative_walls) const {
     ParticleStore& ps = w.ps;
-    const double floor = zero_negative ? 0.0 : -std::numeric_limits<double>::infinity();
+    constexpr double none = -std::numeric_limits<double>::infinity();
+    const double fluid_floor = zero_negative_fluid ? 0.0 : none, wall_floor = zero_negative_walls ? 0.0 : none;
     for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
         for (std::uint32_t i = begin; i < end; ++i)
-            if (row_of_[i] >= 0) ps.p[i] = ps.surface[i] ? 0.0 : std::max(system.solution[row_of_[i]], floor);
+            if (row_of_[i] >= 0)
+                ps.p[i] = ps.surface[i] ? 0.0 : std::max(system.solution[row_of_[i]], ps.kind[i] == wall ? wall_floor : fluid_floor);
     });
     for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
         for (std::uint32_t i = begin; i < end; ++i)

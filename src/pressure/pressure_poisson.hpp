@@ -47,9 +47,10 @@ public:
     void assemble(const World& w, const PairFactors& pair_F, double rho0, double eta2, double dt,
                   const std::vector<double>* density_source, LinearSystem& system);
 
-    // Writes the solution back to the particles: rows to their particles (negative values
-    // as 0 if zero_negative), P = 0 on the free surface, dummies from their wall particle.
-    void scatter(World& w, const LinearSystem& system, bool zero_negative) const;
+    // Writes the solution back to the particles: rows to their particles (a fluid or wall
+    // particle's negative value as 0 where zero_negative_fluid or zero_negative_walls says),
+    // P = 0 on the free surface, dummies from their wall particle.
+    void scatter(World& w, const LinearSystem& system, bool zero_negative_fluid, bool zero_negative_walls) const;
 
 private:
     void number_rows_by_id(const ParticleStore& ps, int rows, std::vector<int>& stable_row);

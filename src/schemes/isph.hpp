@@ -64,7 +64,8 @@ public:
           courant_viscous_(s.time.courant_viscous), dt_max_(s.time.dt_max),
           density_error_(s, s.physics.rho0 * lattice_density_ratio(kernel_, s.domain.dr0)),
           density_invariant_(s.isph.variant == IsphVariant::di),
-          clamp_negative_(s.isph.zero_negative_pressure), surface_correction_(s.isph.surface_correction),
+          clamp_negative_(s.isph.zero_negative_pressure), clamp_negative_walls_(s.isph.zero_negative_wall_pressure),
+          surface_correction_(s.isph.surface_correction),
           consistent_laplacian_(s.isph.consistent_laplacian),
           fail_on_no_converge_(s.isph.fail_on_no_converge), difference_gradient_(s.isph.difference_gradient),
           solver_(make_ppe_solver(s.isph.solver, s.isph.preconditioner, s.isph.tol, s.isph.max_iter,
@@ -122,7 +123,7 @@ public:
         t0 = omp_get_wtime();
         report_ = solver_->solve(system_);
         w.times.ppe_solve += omp_get_wtime() - t0;
-        ppe_.scatter(w, system_, clamp_negative_);
+        ppe_.scatter(w, system_, clamp_negative_, clamp_negative_walls_);
         if (!report_.converged) on_no_converge(w);
 
         t0 = omp_get_wtime();
@@ -332,7 +333,7 @@ private:
     // spacing dr0, not rho0 itself (Wendland's lattice sums to 1.8 % above rho0; aimed at
     // rho0, DI expanded case A's fluid until it diverged at step 5).
     DensityErrorSource density_error_;
-    bool density_invariant_, clamp_negative_, surface_correction_, consistent_laplacian_, fail_on_no_converge_;
+    bool density_invariant_, clamp_negative_, clamp_negative_walls_, surface_correction_, consistent_laplacian_, fail_on_no_converge_;
     bool difference_gradient_;   // isph.pressure_gradient = "difference"
     std::unique_ptr<PpeSolver> solver_;
     PressurePoisson ppe_;
