@@ -78,14 +78,21 @@ inline std::map<std::string, DocumentedFigure> read_table() {
         const std::size_t close = cells.at(0).find('`', 1);
         const std::string id = cells[0].substr(1, close - 1);
         if (cells.size() < 5) throw std::runtime_error(path + ": row '" + id + "' has fewer than 5 cells");
-        rows[id] = parse_row(cells[1], cells[2], path + ", row '" + id + "'");
+        if (!rows.emplace(id, parse_row(cells[1], cells[2], path + ", row '" + id + "'")).second)
+            throw std::runtime_error(path + ": two rows '" + id + "'");
     }
     return rows;
 }
 }  // namespace detail
 
-inline const DocumentedFigure& documented_figure(const std::string& id) {
+// README's table, read once, by id.
+inline const std::map<std::string, DocumentedFigure>& documented_figures() {
     static const std::map<std::string, DocumentedFigure> table = detail::read_table();
+    return table;
+}
+
+inline const DocumentedFigure& documented_figure(const std::string& id) {
+    const auto& table = documented_figures();
     const auto it = table.find(id);
     if (it == table.end()) throw std::runtime_error("README.md, \"What the tests guarantee\": no row '" + id + "'");
     return it->second;

@@ -281,26 +281,18 @@ TEST_CASE("every key in every context: refused by name, or noted and without eff
 
 // README's table of figures ("What the tests guarantee"): every row is read by a test.
 TEST_CASE("every row of README's table of figures is reported by a test") {
-    std::ifstream readme(std::string(WISP_SOURCE_DIR) + "/README.md");
     std::string sources;
     for (const char* name : {"test_hydrostatic", "test_dambreak_dry", "test_isph_ppe", "test_tensile", "test_repulsive",
                              "test_elliptical_drop", "test_kernel_correction"}) {
         std::ifstream in(std::string(WISP_SOURCE_DIR) + "/tests/" + name + ".cpp");
         sources += std::string(std::istreambuf_iterator<char>(in), {});
     }
-    std::string line;
-    bool inside = false;
-    int rows = 0;
-    while (std::getline(readme, line)) {
-        if (line.rfind("## ", 0) == 0) inside = line == "## What the tests guarantee";
-        if (!inside || line.rfind("| `", 0) != 0) continue;
-        const std::string id = line.substr(3, line.find('`', 3) - 3);
+    for (const auto& [id, figure] : test::documented_figures()) {
         CAPTURE(id);
-        CHECK(test::documented_figure(id).hi >= test::documented_figure(id).lo);
+        CHECK(figure.hi >= figure.lo);
         CHECK_MESSAGE(sources.find('"' + id + '"') != std::string::npos, "no test reports figure " << id);
-        ++rows;
     }
-    CHECK(rows >= 30);
+    CHECK(test::documented_figures().size() >= 30);
 }
 
 TEST_CASE("a documented figure is an interval: its last digit's rounding, a ± or a range") {

@@ -45,6 +45,18 @@ TEST_CASE_TEMPLATE("hydrostatic tank, WCSPH, 1 s: pressure profile, containment,
     test::figure(Corrected::value ? "still_tank.wcsph_kernel_correction" : "still_tank.wcsph", 100 * p.rms);
     CHECK(p.outside == 0);
     CHECK(std::fabs(fluid_mass(ps) - mass0) <= 1e-12 * mass0);
+    if (Corrected::value) return;
+    // The default walls are extrapolated (boundary.wall_pressure): the floor's wall particles
+    // carry the hydrostatic pressure too.
+    CHECK(sim.world().settings.boundary.extrapolated_walls);
+    const double rho0 = 1000.0, g = 9.81, H = 0.3;
+    double floor_sq = 0.0;
+    std::size_t floor_count = 0;
+    for (std::uint32_t i = 0; i < ps.size(); ++i)
+        if (ps.kind[i] == wall && ps.z[i] < 0.0 && ps.x[i] > 0.05 && ps.x[i] < 0.35)   // the floor's line
+            floor_sq += std::pow((ps.p[i] - rho0 * g * (H - ps.z[i])) / (rho0 * g * H), 2), ++floor_count;
+    CHECK(floor_count > 20);
+    test::figure("still_tank.wcsph_floor_walls", 100 * std::sqrt(floor_sq / floor_count));
 }
 
 // Mirror walls (Colagrossi & Landrini 2003), both schemes.
@@ -149,9 +161,9 @@ TEST_CASE("hydrostatic dummies carry p_w + rho0 g . (r_d - r_w); ISPH is told it
 // boundary.wall_pressure = "extrapolated" (Adami, Hu & Adams 2012): on a hydrostatic field
 // (p_f = rho0 g (H - z_f), rho_f = rho0) every wall particle with fluid within 2h gets
 // rho0 g (H - z_w) to round-off, whatever its kernel weights; one with none gets 0 and rho0;
-// its density is the Tait equation's inverse. Then the tank over 1 s keeps the bound of
-// the dummy walls' test, and the floor's wall particles carry the hydrostatic pressure.
-TEST_CASE("extrapolated wall pressure: exact on a hydrostatic field; the still tank keeps its profile") {
+// its density is the Tait equation's inverse. (The default, so the still tank over 1 s, the
+// first test above, runs with it and checks the floor's wall particles there.)
+TEST_CASE("extrapolated wall pressure: exact on a hydrostatic field") {
     Simulation sim(test::load("hydrostatic.toml", {"boundary.wall_pressure=extrapolated"}));
     World& w = sim.world();
     const Settings& s = w.settings;
@@ -177,24 +189,6 @@ TEST_CASE("extrapolated wall pressure: exact on a hydrostatic field; the still t
     CHECK(wet > 100);
     CHECK(dry > 10);
 
-    Simulation run(test::load("hydrostatic.toml", {"boundary.wall_pressure=extrapolated"}));
-    const double mass0 = fluid_mass(run.world().ps);
-    CHECK(run.run(nullptr, false).t == 1.0);
-    const ParticleStore& after = run.world().ps;
-    const test::Profile p = test::hydrostatic_profile(after, run.world().settings);
-    double floor_sq = 0.0;
-    std::size_t floor_count = 0;
-    for (std::uint32_t i = 0; i < after.size(); ++i)
-        if (after.kind[i] == wall && after.z[i] < 0.0 && after.x[i] > 0.05 && after.x[i] < 0.35)   // the floor's line
-            floor_sq += std::pow((after.p[i] - rho0 * g * (H - after.z[i])) / (rho0 * g * H), 2), ++floor_count;
-    const double floor_rms = std::sqrt(floor_sq / floor_count);
-    MESSAGE("extrapolated walls: fluid RMS pressure error / (rho0 g H) = " << p.rms << ", floor wall particles' " << floor_rms
-                                                                           << " over " << floor_count);
-    test::figure("still_tank.wcsph", 100 * p.rms);   // extrapolated walls are the default: the first test's run
-    CHECK(floor_count > 20);
-    test::figure("still_tank.wcsph_floor_walls", 100 * floor_rms);
-    CHECK(p.outside == 0);
-    CHECK(std::fabs(fluid_mass(after) - mass0) <= 1e-12 * mass0);
 }
 
 namespace {

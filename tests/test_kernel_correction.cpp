@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "documented_figures.hpp"
 #include "isph.hpp"
@@ -93,17 +95,30 @@ TEST_CASE("ISPH: the corrected divergence in the PPE assembly is exact for a lin
     }
 }
 
+namespace {
+// ISPH's still tank with its fluid jittered (test_support.hpp) and prepared: the lists,
+// kernel values and flags that a step's pressure gradient reads.
+struct JitteredIsphTank {
+    Settings settings;
+    World world;
+    Isph<CubicSpline, ViscosityModel::artificial> isph;
+    explicit JitteredIsphTank(const std::vector<std::string>& overrides)
+        : settings(test::load("hydrostatic.toml", overrides)), world(settings), isph(settings) {
+        PairFactors unused;
+        test::perturb_and_prepare(world, unused);
+        isph.prepare(world);
+    }
+};
+}  // namespace
+
 // ISPH: on a free-surface particle (P_i = 0) the kernel-corrected pressure gradient is
 // exact for a linear pressure; without isph.surface_correction it is not.
 TEST_CASE("ISPH: the free-surface pressure gradient is exact for a linear pressure with isph.surface_correction") {
     for (const bool on : {true, false}) {
-        const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", on ? "isph.surface_correction=true"
-                                                                                      : "isph.surface_correction=false"});
-        World w(s);
-        PairFactors unused;
-        test::perturb_and_prepare(w, unused);
-        Isph<CubicSpline, ViscosityModel::artificial> isph(s);
-        isph.prepare(w);
+        JitteredIsphTank tank({"method.scheme=isph", on ? "isph.surface_correction=true" : "isph.surface_correction=false"});
+        const Settings& s = tank.settings;
+        World& w = tank.world;
+        const auto& isph = tank.isph;
         ParticleStore& ps = w.ps;
         const double ax = 3000.0, az = -9810.0, rho0 = s.physics.rho0;
         double worst = 0;
@@ -172,12 +187,10 @@ TEST_CASE("ISPH: the consistent PPE rows near the free surface are zero on a hyd
 // a linear pressure at every fluid particle whose moment matrix is regular, the surface and
 // the rows beside the walls included; a uniform pressure gives no force at all.
 TEST_CASE("ISPH's difference pressure gradient: exact for a linear pressure everywhere, zero for a uniform one") {
-    const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", "isph.pressure_gradient=difference"});
-    World w(s);
-    PairFactors unused;
-    test::perturb_and_prepare(w, unused);
-    Isph<CubicSpline, ViscosityModel::artificial> isph(s);
-    isph.prepare(w);
+    JitteredIsphTank tank({"method.scheme=isph", "isph.pressure_gradient=difference"});
+    const Settings& s = tank.settings;
+    World& w = tank.world;
+    const auto& isph = tank.isph;
     ParticleStore& ps = w.ps;
     const double ax = 3000.0, az = -9810.0, rho0 = s.physics.rho0, scale = std::hypot(ax, az) / rho0;
     for (std::size_t j = 0; j < ps.size(); ++j) ps.p[j] = 5.0e4 + ax * ps.x[j] + az * ps.z[j];

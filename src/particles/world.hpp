@@ -88,8 +88,6 @@ struct World {
     // step's images; in an open domain, on a grid fitted to the particles); sets the
     // threads' blocks.
     void sort();
-    void record_time_step(const TimeStep& s) { last_step = s; }
-
     // With mirror walls: puts the images back in step with their fluid particles, after a
     // scheme has moved the fluid inside a step. Otherwise nothing.
     void refresh_images();

@@ -43,7 +43,6 @@ Decomposition cut_into_slabs(const std::vector<std::size_t>& counts, int ranks, 
             const double target = static_cast<double>(d.particles) * k / ranks;
             end = first + halo;
             while (end < columns && static_cast<double>(before[end]) < target) ++end;
-            end = std::max(end, first + halo);
             end = std::min(end, columns - (ranks - k) * halo);   // room for the slabs after it
         }
         Slab s;

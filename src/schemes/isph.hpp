@@ -102,7 +102,7 @@ public:
         t0 = omp_get_wtime();
         const TimeStep step = time_step(w, dt_cap);
         const double dt = step.dt;
-        w.record_time_step(step);
+        w.last_step = step;
         // Prediction (Eqs. 6, 8): u* = u^n + dt (g + viscous term); u^n kept for Eq. 11.
         for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
             for (std::uint32_t i = begin; i < end; ++i) {

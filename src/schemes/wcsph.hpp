@@ -75,7 +75,7 @@ public:
         const double t0 = omp_get_wtime();
         const TimeStep step = time_step(w, dt_cap);
         const double dt = step.dt;
-        w.record_time_step(step);
+        w.last_step = step;
         wcsph_integrator::predict<density_mode>(w, dt, fields_.extrapolated_walls);
         w.refresh_images();
         w.times.integration += omp_get_wtime() - t0;
