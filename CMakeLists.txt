@@ -40,6 +40,7 @@ add_library(wisp_core STATIC
   src/pressure/ppe_solver_hypre.cpp
   src/pressure/ppe_solver_eigen.cpp
   src/ranks/decomposition.cpp
+  src/ranks/rank_team.cpp
   io/case_file.cpp
   io/case_keys.cpp
   io/probes.cpp

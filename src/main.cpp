@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "errors.hpp"
 #include "decomposition.hpp"
 #include "launch.hpp"
+#include "rank_team.hpp"
 #include "result_file.hpp"
 #include "restart.hpp"
 #include "result_info.hpp"
@@ -35,7 +37,7 @@ usage:
 run     runs the case and writes FILE.h5 (HDF5) and FILE.xdmf (for ParaView);
         prints one summary line on stdout
 check   validates the case file and prints the resolved settings as TOML, then the
-        keys without effect in the case (and with --ranks P the cut into P slabs)
+        keys without effect in the case (and with --ranks P how P ranks share the cells)
 info    prints what a result file holds
 
 options:
@@ -45,7 +47,7 @@ options:
   --out FILE.h5     result file (default: output.file of the case, else CASE_NAME.h5)
   --threads N       OpenMP threads (default: OMP_NUM_THREADS, else every core)
   --quiet           no progress line
-  --ranks P         (check) the slabs of cell columns P MPI ranks would hold
+  --ranks P         (check) how P MPI ranks (mpirun -np P wisp run) would share the cells
   --restart FILE.h5 continues the run of FILE.h5 from its last complete frame, with the
                     settings stored in it (or CASE.toml's, if given), appending to it
                     (or to a copy, with --out); only time.t_end and [output] may change
@@ -107,65 +109,121 @@ Args parse_args(int argc, char** argv) {
     return a;
 }
 
-// Runs to the end into `out`; prints the summary line, or the failure and what was kept.
-int run_into(wisp::Simulation& sim, wisp::ResultFile& out, const Args& a) {
+// The ranks of this run (rank_team.hpp): every rank of mpirun's, else this process alone.
+wisp::RankTeam team = wisp::RankTeam::single();
+
+// Prints on the first rank only (every rank finds the same).
+bool leads() { return team.leads(); }
+
+// Several ranks: whether the first rank's `ok` holds, told to every rank, so that all of
+// them stop, or none, where only the first rank can fail (its result file).
+bool first_rank_says(bool ok) {
+    if (!team.many()) return ok;
+    int flag = ok;
+    MPI_Bcast(&flag, 1, MPI_INT, 0, team.comm());
+    return flag != 0;
+}
+
+// The result file, opened by the first rank alone; the others write nothing.
+template <class... Args>
+std::unique_ptr<wisp::ResultFile> open_output(const std::string& path, Args&&... args) {
+    std::unique_ptr<wisp::ResultFile> out;
+    std::string why;
+    if (leads()) {
+        try {
+            out = std::make_unique<wisp::ResultFile>(path, std::forward<Args>(args)...);
+        } catch (const std::exception& e) {
+            why = e.what();
+        }
+    }
+    if (!first_rank_says(why.empty())) throw wisp::InputError(leads() ? why : "the first rank could not open " + path);
+    return out;
+}
+
+// Runs to the end into `out` (null on every rank but the first); the first rank prints the
+// summary line, or the failure and what was kept.
+int run_into(wisp::Simulation& sim, wisp::ResultFile* out, const Args& a) {
     const char* scheme = sim.world().settings.method.scheme == wisp::SchemeKind::isph ? "isph" : "wcsph";
     try {
-        const wisp::RunSummary r = sim.run(&out, !a.quiet);
+        const wisp::RunSummary r = sim.run(out, !a.quiet && leads());
+        if (!out) return 0;
         std::printf("wisp: scheme=%s particles=%zu steps=%ld t=%.6g wall_s=%.3f mean_dt=%.4g ppe_iters_mean=%.3g "
                     "boundary=%zu outside=%zu in_walls=%zu bounces=%ld spilled=%ld ranks=%d threads=%d frames=%d status=\"%s\" out=%s\n",
                     scheme, r.particles, r.steps, r.t, r.wall_s, r.mean_dt, r.ppe_iters_mean, r.boundary_particles, r.fluid_outside, r.fluid_in_walls,
-                    r.mirror_bounces, r.spilled, r.ranks, r.threads, out.frames(), r.status.c_str(), out.path().c_str());
+                    r.mirror_bounces, r.spilled, r.ranks, r.threads, out->frames(), r.status.c_str(), out->path().c_str());
         return 0;
-    } catch (const wisp::RunFailure& e) {
-        std::fprintf(stderr, "wisp: error: %s\nwisp: %d frames written before it are kept in %s\n", e.what(),
-                     out.frames(), out.path().c_str());
+    } catch (const wisp::RunFailure& e) {   // found alike on every rank (World::check_health)
+        if (out)
+            std::fprintf(stderr, "wisp: error: %s\nwisp: %d frames written before it are kept in %s\n", e.what(),
+                         out->frames(), out->path().c_str());
         return 1;
     }
+}
+
+// Several ranks: OpenMP threads alike on every rank (the fewest any has), since the ranks
+// cut the cells into ranks x threads blocks alike (cell_grid.hpp).
+void set_threads(const Args& a) {
+    if (a.threads) omp_set_num_threads(a.threads);
+    if (!team.many()) return;
+    int threads = omp_get_max_threads(), fewest = threads;
+    MPI_Allreduce(&threads, &fewest, 1, MPI_INT, MPI_MIN, team.comm());
+    omp_set_num_threads(fewest);
 }
 
 int run(const Args& a) {
     wisp::Settings s = wisp::load_case(a.target, a.overrides);
     if (!a.out.empty()) s.output.file = a.out;
-    if (a.threads) omp_set_num_threads(a.threads);
-    wisp::Simulation sim(s);   // any refusal comes before a file is written
-    for (const std::string& note : s.notes) std::fprintf(stderr, "wisp: note: %s\n", note.c_str());
-    if (std::filesystem::exists(s.output.file))   // said even with --quiet: it is data being replaced
-        std::fprintf(stderr, "wisp: replacing %s\n", s.output.file.c_str());
+    set_threads(a);
+    wisp::Simulation sim(s, team);   // any refusal comes before a file is written
+    if (leads()) {
+        for (const std::string& note : s.notes) std::fprintf(stderr, "wisp: note: %s\n", note.c_str());
+        if (std::filesystem::exists(s.output.file))   // said even with --quiet: it is data being replaced
+            std::fprintf(stderr, "wisp: replacing %s\n", s.output.file.c_str());
+    }
     const char* scheme = s.method.scheme == wisp::SchemeKind::isph ? "isph" : "wcsph";
-    wisp::ResultFile out(s.output.file, sim.world(), scheme, wisp::settings_to_toml(s));
-    return run_into(sim, out, a);
+    const auto out = open_output(s.output.file, sim.world(), scheme, wisp::settings_to_toml(s));
+    return run_into(sim, out.get(), a);
 }
 
 // wisp run --restart FILE.h5: everything is checked before anything is written.
 int restart(const Args& a) {
     const wisp::RestartPlan plan = wisp::plan_restart({a.restart, a.from_frame, a.target, a.overrides, a.out, a.force});
-    if (a.threads) omp_set_num_threads(a.threads);
-    wisp::Simulation sim(plan.settings);
-    for (const std::string& note : plan.settings.notes) std::fprintf(stderr, "wisp: note: %s\n", note.c_str());
+    set_threads(a);
+    wisp::Simulation sim(plan.settings, team);
     std::string changes;
     for (const std::string& c : plan.changes) changes += (changes.empty() ? "" : "; ") + c;
-    if (plan.forced) std::fprintf(stderr, "wisp: note: forced, and recorded in the file: %s\n", changes.c_str());
+    if (leads()) {
+        for (const std::string& note : plan.settings.notes) std::fprintf(stderr, "wisp: note: %s\n", note.c_str());
+        if (plan.forced) std::fprintf(stderr, "wisp: note: forced, and recorded in the file: %s\n", changes.c_str());
+    }
+    // Every rank reads the frame (the file does not depend on how many ranks wrote it), and
+    // has closed it before the first rank writes to it.
     sim.resume_from(plan.source, plan.frame);
-    if (!plan.in_place) {
+    if (team.many()) MPI_Barrier(team.comm());
+    if (leads() && !plan.in_place) {
         if (std::filesystem::exists(plan.target)) std::fprintf(stderr, "wisp: replacing %s\n", plan.target.c_str());
         std::filesystem::copy_file(plan.source, plan.target, std::filesystem::copy_options::overwrite_existing);
     }
-    if (!a.quiet)
+    if (!a.quiet && leads())
         std::fprintf(stderr, "wisp: continuing %s from frame %d (t = %.6g s, step %ld) into %s\n", plan.source.c_str(),
                      plan.frame, plan.t, sim.world().step, plan.target.c_str());
     const wisp::Continuation c{plan.frame, plan.source, wisp::settings_to_toml(plan.settings), changes, plan.forced};
-    wisp::ResultFile out(plan.target, sim.world(), c);
-    return run_into(sim, out, a);
+    const auto out = open_output(plan.target, sim.world(), c);
+    return run_into(sim, out.get(), a);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    // Started by mpirun as several ranks: one line from the first, exit 2 from every one.
+    // Started by mpirun as several ranks: 'wisp run' runs the case across them; the other
+    // commands refuse, with one line from the first rank and exit 2 from every one.
     if (const int ranks = wisp::launched_ranks(); ranks > 1) {
-        if (wisp::launched_rank() == 0) std::fprintf(stderr, "wisp: error: %s\n", wisp::ranks_refusal(ranks).c_str());
-        return 2;
+        if (argc < 2 || std::string(argv[1]) != "run") {
+            if (wisp::launched_rank() == 0) std::fprintf(stderr, "wisp: error: %s\n", wisp::ranks_refusal(ranks).c_str());
+            return 2;
+        }
+        wisp::initialise_mpi();
+        team = wisp::RankTeam::of(MPI_COMM_WORLD);
     }
     try {
         if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" || std::string(argv[1]) == "help")) {
@@ -182,8 +240,8 @@ int main(int argc, char** argv) {
             const wisp::Settings s = wisp::load_case(a.target, a.overrides);
             wisp::make_scheme(s);   // the same refusals as 'run'
             for (const std::string& note : s.notes) std::fprintf(stderr, "wisp: note: %s\n", note.c_str());
-            // The cut into slabs first: a refusal (too many ranks) prints nothing else.
-            const std::string slabs = a.ranks ? wisp::describe(wisp::decompose(wisp::World(s), a.ranks)) : std::string();
+            // The ranks' shares first: a refusal prints nothing else.
+            const std::string shares = a.ranks ? wisp::describe(wisp::decompose(s, a.ranks)) : std::string();
             std::fputs(wisp::settings_to_toml(s).c_str(), stdout);
             // The keys whose value cannot change this run, as TOML comments (io/case_keys.hpp).
             const auto inert = wisp::inert_keys(s);
@@ -191,7 +249,7 @@ int main(int argc, char** argv) {
             for (const auto& k : inert) std::fprintf(stdout, "#   %s: %s\n", k.key.c_str(), k.reason.c_str());
             if (const std::string why = wisp::auto_preconditioner_choice(s); !why.empty())
                 std::fprintf(stdout, "\n# %s\n", why.c_str());
-            if (!slabs.empty()) std::fprintf(stdout, "\n%s", slabs.c_str());
+            if (!shares.empty()) std::fprintf(stdout, "\n%s", shares.c_str());
             return 0;
         }
         if (a.command == "info") {
@@ -199,14 +257,16 @@ int main(int argc, char** argv) {
             return 0;
         }
         throw wisp::InputError("unknown command '" + a.command + "'; try wisp --help");
-    } catch (const wisp::InputError& e) {
-        std::fprintf(stderr, "wisp: error: %s\n", e.what());
+    } catch (const wisp::InputError& e) {   // the case and the command line: alike on every rank
+        if (leads()) std::fprintf(stderr, "wisp: error: %s\n", e.what());
         return 2;
     } catch (const wisp::RunFailure& e) {
-        std::fprintf(stderr, "wisp: error: %s\n", e.what());
+        if (leads()) std::fprintf(stderr, "wisp: error: %s\n", e.what());
         return 1;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "wisp: internal error: %s\n", e.what());
+    } catch (const std::exception& e) {   // may be one rank's alone: the others are stopped with it
+        std::fprintf(stderr, "wisp: internal error%s: %s\n", team.many() ? (" on rank " + std::to_string(team.rank())).c_str() : "",
+                     e.what());
+        if (team.many()) MPI_Abort(team.comm(), 1);
         return 1;
     }
 }

@@ -25,6 +25,18 @@ set_tests_properties(test_threads PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
 add_test(NAME test_threads_small_team COMMAND test_threads)
 set_tests_properties(test_threads_small_team PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_THREAD_LIMIT=1;OMP_DYNAMIC=true")
 
+# One case on 2 and 3 MPI ranks against one process (its own main: MPI_Init).
+add_executable(test_across_ranks test_across_ranks.cpp)
+target_include_directories(test_across_ranks PRIVATE ${DOCTEST_INCLUDE_DIR})
+target_compile_definitions(test_across_ranks PRIVATE WISP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WISP_TEST_SCRATCH="${WISP_TEST_SCRATCH}")
+target_link_libraries(test_across_ranks PRIVATE wisp_core)
+find_program(WISP_MPIRUN mpirun REQUIRED)
+foreach(ranks 2 3)
+  add_test(NAME test_across_ranks_${ranks} COMMAND ${WISP_MPIRUN} --oversubscribe -np ${ranks} $<TARGET_FILE:test_across_ranks>)
+  set_tests_properties(test_across_ranks_${ranks} PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+                                                             PROCESSORS ${ranks})
+endforeach()
+
 # The command line as users meet it: exit codes, messages, files written or not.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
 # The Python reader and the plotting script on a short run (Debian's python3).

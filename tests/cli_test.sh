@@ -24,20 +24,35 @@ expect 0 "viscosity.cs has no effect here: viscosity.turbulence = \"none\"" -- c
 grep -q '^#   wcsph.gamma: ISPH has no equation of state' out.txt && fail "check lists an ISPH-only inert key for WCSPH"
 expect 0 "^#   wcsph.gamma: ISPH has no equation of state" -- check "$src/cases/hydrostatic.toml" --set method.scheme=isph
 
-# The cut into slabs P ranks would hold; too many ranks for the case's width refused.
-expect 0 "^# Decomposition over 3 ranks: slabs of cell columns along x (75 columns" -- check "$src/cases/dambreak_wet.toml" --ranks 3
-[ "$(grep -c '^#   rank [0-2]: columns' out.txt)" -eq 3 ] || fail "check --ranks 3 does not list 3 slabs: $(cat out.txt)"
-expect 2 "300 ranks need slabs of at least 1 cell column (the halo), and this case is 75 cell columns wide" -- \
-    check "$src/cases/dambreak_wet.toml" --ranks 300
-[ -s out.txt ] && fail "a refused check --ranks printed settings"
+# How P ranks would share the cells; 0 ranks refused.
+expect 0 "^# Over 3 ranks: each computes a contiguous range of the" -- check "$src/cases/dambreak_wet.toml" --ranks 3
+[ "$(grep -c '^#   rank [0-2]: cells' out.txt)" -eq 3 ] || fail "check --ranks 3 does not list 3 shares: $(cat out.txt)"
 expect 2 "run: --ranks belongs to 'wisp check'" -- run "$src/cases/dambreak_wet.toml" --ranks 2 --out bad.h5
-# Started by mpirun as 2 ranks: refused once, exit 2, no file (not two runs into one file).
+# Started by mpirun as 2 ranks: 'wisp run' runs once across them (one summary line, one file,
+# the particles of a one-process run bit for bit); 'wisp check' is refused once, exit 2.
 if command -v mpirun >/dev/null; then
-    OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 "$wisp" run "$src/cases/dambreak_wet.toml" \
-        --set time.t_end=0.01 --out mpi.h5 >out.txt 2>err.txt && fail "mpirun -np 2 wisp run exited 0"
-    [ "$(grep -c '^wisp: error: started as 2 MPI ranks (mpirun -np 2)' err.txt)" -eq 1 ] ||
-        fail "mpirun -np 2: not one refusal: $(cat err.txt)"
-    [ -e mpi.h5 ] && fail "mpirun -np 2 wrote a result file"
+    mpi() { OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe "$@"; }
+    "$wisp" run "$src/cases/dambreak_wet.toml" --set time.t_end=0.01 --set domain.dr0=0.01 --out one.h5 --quiet >out.txt 2>err.txt ||
+        fail "the one-process run failed: $(cat err.txt)"
+    mpi -np 2 "$wisp" run "$src/cases/dambreak_wet.toml" --set time.t_end=0.01 --set domain.dr0=0.01 --out mpi.h5 --threads 1 \
+        >out.txt 2>err.txt || fail "mpirun -np 2 wisp run failed: $(cat err.txt)"
+    [ "$(grep -c '^wisp: scheme=wcsph .* ranks=2 threads=1 ' out.txt)" -eq 1 ] || fail "mpirun -np 2: not one summary line: $(cat out.txt)"
+    /usr/bin/python3 - one.h5 mpi.h5 <<'PY' || fail "mpirun -np 2: not the one-process particles"
+import sys, h5py, numpy as np
+a, b = h5py.File(sys.argv[1]), h5py.File(sys.argv[2])
+assert sorted(a["frames"]) == sorted(b["frames"])
+for f in a["frames"]:
+    for k in ("x", "z", "ux", "uz", "rho", "p", "id", "kind", "surface"):
+        assert np.array_equal(a["frames"][f][k][...], b["frames"][f][k][...]), (f, k)
+PY
+    mpi -np 2 "$wisp" check "$src/cases/dambreak_wet.toml" >out.txt 2>err.txt && fail "mpirun -np 2 wisp check exited 0"
+    [ "$(grep -c "^wisp: error: started as 2 MPI ranks (mpirun -np 2): only 'wisp run'" err.txt)" -eq 1 ] ||
+        fail "mpirun -np 2 wisp check: not one refusal: $(cat err.txt)"
+    mpi -np 2 "$wisp" run "$src/cases/dambreak_wet.toml" --set method.scheme=isph --set isph.solver=eigen-bicgstab \
+        --set time.t_end=0.01 --out eigen.h5 >out.txt 2>err.txt && fail "mpirun -np 2 with the Eigen solver exited 0"
+    [ "$(grep -c '^wisp: error: isph.solver = "eigen-bicgstab" solves on one process' err.txt)" -eq 1 ] ||
+        fail "mpirun -np 2 with the Eigen solver: not one refusal: $(cat err.txt)"
+    [ -e eigen.h5 ] && fail "a refused run across ranks wrote a result file"
 else
     fail "mpirun is not installed (.ci/install-deps installs openmpi-bin)"
 fi

@@ -87,7 +87,7 @@ TEST_CASE("antuono: zero on a linear density field to round-off, the renormalise
     for (const bool jitter : {false, true}) {
         CAPTURE(jitter);
         const auto p = diffusion_of("antuono", [&](double x, double z) { return rho0 + a * x + b * z; }, jitter);
-        const World& w = p->world;
+        World& w = p->world;
         const ParticleStore& ps = w.ps;
         // Scale: the Molteni term of the same gradient over one spacing, delta h c_s |grad rho| / dr0.
         const double scale = w.settings.wcsph.delta * w.settings.h() * w.settings.sound_speed * std::hypot(a, b) / w.settings.domain.dr0;

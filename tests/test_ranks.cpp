@@ -1,6 +1,6 @@
-// The cut of a case into slabs along x for P ranks (src/ranks/decomposition.hpp): equal
-// shares of the fluid and wall particles, no slab narrower than its halo, a clear refusal
-// when P slabs do not fit; and how wisp reads the rank count a launcher gives it.
+// How P ranks share a case's cells (src/ranks/decomposition.hpp): contiguous ranges that
+// cover the grid with equal shares of the particles; and how wisp reads the rank count a
+// launcher gives it. test_across_ranks runs cases on several ranks.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
@@ -15,62 +15,29 @@
 
 using namespace wisp;
 
-TEST_CASE("slabs cut a uniform row of columns into equal shares, contiguous and covering it") {
-    const std::vector<std::size_t> counts(12, 10);
-    const Decomposition d = cut_into_slabs(counts, 3, 1, 0.0, 0.5);
-    REQUIRE(d.slabs.size() == 3);
-    for (int r = 0; r < 3; ++r) {
-        CHECK(d.slabs[r].first_column == 4 * r);
-        CHECK(d.slabs[r].end_column == 4 * r + 4);
-        CHECK(d.slabs[r].particles == 40);
-        CHECK(d.slabs[r].x0 == doctest::Approx(2.0 * r));
-    }
-    CHECK(d.imbalance() == 1.0);
-}
-
-TEST_CASE("a slab is never narrower than the halo, even where the particles crowd") {
-    std::vector<std::size_t> counts(10, 0);
-    counts[0] = 1000;   // all the water in the first column
-    const Decomposition d = cut_into_slabs(counts, 4, 2, 0.0, 1.0);
-    REQUIRE(d.slabs.size() == 4);
-    int first = 0;
-    for (const Slab& s : d.slabs) {
-        CHECK(s.first_column == first);
-        CHECK(s.end_column - s.first_column >= 2);
-        first = s.end_column;
-    }
-    CHECK(first == 10);
-    CHECK(d.slabs[0].particles == 1000);
-    CHECK(d.imbalance() == doctest::Approx(4.0));
-}
-
-TEST_CASE("more ranks than the halo allows: refused, naming the rank count and the width in columns") {
-    const std::vector<std::size_t> counts(7, 1);
-    CHECK_THROWS_WITH_AS(cut_into_slabs(counts, 4, 2, 0.0, 1.0),
-                         "4 ranks need slabs of at least 2 cell columns (the halo), and this case is 7 cell columns wide: "
-                         "at most 3 ranks",
-                         InputError);
-    CHECK_NOTHROW(cut_into_slabs(counts, 3, 2, 0.0, 1.0));
-}
-
-TEST_CASE("case A on 1, 2 and 3 ranks: every fluid and wall particle in one slab, near-equal shares") {
-    const World w(test::load("dambreak_wet.toml"));
-    const std::vector<std::size_t> counts = particles_per_column(w);
-    std::size_t total = 0;
-    for (std::size_t i = 0; i < w.ps.size(); ++i) total += w.ps.kind[i] == fluid || w.ps.kind[i] == wall;
-    CHECK(std::accumulate(counts.begin(), counts.end(), std::size_t{0}) == total);
+TEST_CASE("case A on 1, 2 and 3 ranks: contiguous ranges of cells that cover the grid, near-equal shares") {
+    const Settings s = test::load("dambreak_wet.toml");
+    const World w(s);
     for (const int ranks : {1, 2, 3}) {
         CAPTURE(ranks);
-        const Decomposition d = decompose(w, ranks);
-        std::size_t held = 0;
-        for (const Slab& s : d.slabs) held += s.particles;
-        CHECK(held == total);
-        CHECK(d.slabs.back().end_column == w.grid.cells_x());
+        const Decomposition d = decompose(s, ranks);
+        CHECK(d.shares.size() == static_cast<std::size_t>(ranks));
+        std::size_t held = 0, fluid_held = 0;
+        int next_cell = 0;
+        for (const RankShare& share : d.shares) {
+            CHECK(share.first_cell == next_cell);
+            next_cell = share.end_cell;
+            held += share.particles, fluid_held += share.fluid;
+        }
+        CHECK(next_cell == d.cells_x * d.cells_z);
+        CHECK(held == w.ps.size());
+        CHECK(fluid_held == w.fluid_count);
         MESSAGE(ranks << " ranks: imbalance " << d.imbalance());
-        // A column holds at most about 1 / 70 of case A's particles: the cut's rounding.
-        CHECK(d.imbalance() < 1.07);
-        CHECK(describe(d).find("# Decomposition over " + std::to_string(ranks) + " ranks") == 0);
+        // The cut is off the mean by at most one cell's particles (about 1 / 200 of case A's).
+        CHECK(d.imbalance() < 1.01);
+        CHECK(describe(d).find("# Over " + std::to_string(ranks) + " ranks") == 0);
     }
+    CHECK_THROWS_AS(decompose(s, 0), InputError);
 }
 
 TEST_CASE("the rank count comes from the launcher's environment, 1 without one") {

@@ -72,13 +72,14 @@ void CellGrid::sort(const ParticleStore& ps, std::vector<std::uint32_t>& order, 
     start[bins] = static_cast<std::uint32_t>(n);
     for (std::size_t i = n; i-- > 0;) order[--start[bin_of[i]]] = static_cast<std::uint32_t>(i);
 
-    // Blocks of cells with about n / threads particles each.
-    const int threads = std::max(1, omp_get_max_threads());
-    block_cell_.assign(threads + 1, cell_count());
+    // Blocks of cells with about n / blocks particles each, threads of them a rank (the
+    // ranks agree on the thread count: main.cpp).
+    const int blocks = ranks_ * std::max(1, omp_get_max_threads());
+    block_cell_.assign(blocks + 1, cell_count());
     block_cell_[0] = 0;
     int c = 0;
-    for (int b = 1; b < threads; ++b) {   // the first cell that starts at or after n b / threads
-        const std::size_t goal = n * b / threads;
+    for (int b = 1; b < blocks; ++b) {   // the first cell that starts at or after n b / blocks
+        const std::size_t goal = n * b / blocks;
         int past = cell_count();
         while (c < past) {
             const int mid = c + (past - c) / 2;

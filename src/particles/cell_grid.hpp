@@ -60,37 +60,52 @@ public:
     // Each thread owns one contiguous block of cells, and so one contiguous range of
     // particle indices, with about the same number of particles; every pass uses the
     // same blocks, so a particle's data stays in the cache of the core that owns it.
+    // With several MPI ranks (src/ranks/rank_team.hpp) the blocks are ranks x threads, cut
+    // alike on every rank, and rank r computes the threads' blocks from r x threads on:
+    // its blocks [first_block(), end_block()), one contiguous range of particles.
+    void set_ranks(int ranks, int rank) { ranks_ = ranks, rank_ = rank; }
     int blocks() const { return static_cast<int>(block_cell_.size()) - 1; }
+    int blocks_per_rank() const { return blocks() / ranks_; }
+    int first_block() const { return rank_ * blocks_per_rank(); }
+    int end_block() const { return first_block() + blocks_per_rank(); }
+    int ranks() const { return ranks_; }
     int block_first_cell(int b) const { return block_cell_[b]; }
     std::uint32_t block_first_particle(int b) const { return bin_start_[kind_count * block_cell_[b]]; }
 
 private:
     double xmin_ = 0, zmin_ = 0, inv_cell_ = 1;
     int ncx_ = 0, ncz_ = 0, reach_ = 1;
+    int ranks_ = 1, rank_ = 0;
     std::vector<std::uint32_t> bin_start_;  // kind_count * cells + 1 offsets
     std::vector<int> block_cell_;           // blocks() + 1 cell offsets, set by sort()
 };
 
-// Runs body(b) for every block of cells b = 0 .. blocks - 1, spread over the team OpenMP
+// Runs body(b) for every block of cells b = first .. end - 1, spread over the team OpenMP
 // gives. Asked for one thread per block, it usually gets them, and each thread keeps its
 // block's particles in its cache from pass to pass; a smaller team (OMP_DYNAMIC, a thread
 // limit, a nested region) takes several blocks per thread. A block writes only its own
 // outputs, so the result is the same, bit for bit, for any team.
 template <class Body>
-void for_each_block_index(int blocks, Body&& body) {
-#pragma omp parallel num_threads(blocks)
+void for_each_block_index(int first, int end, Body&& body) {
+#pragma omp parallel num_threads(end - first)
     {
         const int team = omp_get_num_threads();
-        for (int b = omp_get_thread_num(); b < blocks; b += team) body(b);
+        for (int b = first + omp_get_thread_num(); b < end; b += team) body(b);
     }
 }
 
-// Runs body(i) for every particle of a kind in [first, last], block by block. Each call
-// writes only particle i's outputs (gather form): no atomics, and the result is the same
-// for any thread count.
+// This rank's blocks (all of them on one rank).
+template <class Body>
+void for_each_block_index(const CellGrid& grid, Body&& body) {
+    for_each_block_index(grid.first_block(), grid.end_block(), body);
+}
+
+// Runs body(i) for every particle of a kind in [first, last] of this rank's blocks, block
+// by block. Each call writes only particle i's outputs (gather form): no atomics, and the
+// result is the same for any thread count.
 template <class Body>
 void for_each_particle(const CellGrid& grid, Kind first, Kind last, Body&& body) {
-    for_each_block_index(grid.blocks(), [&](int b) {
+    for_each_block_index(grid, [&](int b) {
         for (int c = grid.block_first_cell(b); c < grid.block_first_cell(b + 1); ++c) {
             const IndexRange r = grid.range(c, first, last);
             for (std::uint32_t i = r.begin; i < r.end; ++i) body(i);
@@ -98,12 +113,28 @@ void for_each_particle(const CellGrid& grid, Kind first, Kind last, Body&& body)
     });
 }
 
-// Combines value(i) over every particle with `combine` (an exact one such as max or
-// min, so the result does not depend on the thread count), block by block.
+// The same over every rank's blocks, on this rank: for cheap passes that read what other
+// ranks' particles hold once it is shared (a dummy copies its wall particle, a mirror image
+// its fluid particle), which is then cheaper done everywhere than shared again.
+template <class Body>
+void for_each_particle_of_all_ranks(const CellGrid& grid, Kind first, Kind last, Body&& body) {
+    const int per_rank = grid.blocks_per_rank();
+    for_each_block_index(0, per_rank, [&](int t) {
+        for (int b = t; b < grid.blocks(); b += per_rank)
+            for (int c = grid.block_first_cell(b); c < grid.block_first_cell(b + 1); ++c) {
+                const IndexRange r = grid.range(c, first, last);
+                for (std::uint32_t i = r.begin; i < r.end; ++i) body(i);
+            }
+    });
+}
+
+// Combines value(i) over every particle of this rank's blocks with `combine` (an exact one
+// such as max or min, so the result does not depend on the thread count), block by block;
+// World combines the ranks' results (World::max_fluid_norm).
 template <class T, class Combine, class Value>
 T reduce_particles(const CellGrid& grid, T init, Combine&& combine, Value&& value) {
     std::vector<T> partial(grid.blocks(), init);
-    for_each_block_index(grid.blocks(), [&](int b) {
+    for_each_block_index(grid, [&](int b) {
         T acc = init;
         for (std::uint32_t i = grid.block_first_particle(b), e = grid.block_first_particle(b + 1); i < e; ++i)
             acc = combine(acc, value(i));
@@ -114,10 +145,10 @@ T reduce_particles(const CellGrid& grid, T init, Combine&& combine, Value&& valu
     return result;
 }
 
-// Runs body(begin, end) once per block over its particle index range.
+// Runs body(begin, end) once per block of this rank over its particle index range.
 template <class Body>
 void for_each_block(const CellGrid& grid, Body&& body) {
-    for_each_block_index(grid.blocks(),
+    for_each_block_index(grid,
                          [&](int b) { body(grid.block_first_particle(b), grid.block_first_particle(b + 1)); });
 }
 

@@ -104,7 +104,7 @@ void NeighbourList::build(const ParticleStore& ps, const CellGrid& grid, double 
     block_needed_.resize(blocks, 0);
     block_widest_row_.resize(blocks, 0);
     region_.resize(blocks + 1);
-    block_fits_.resize(blocks);
+    block_fits_.assign(blocks, 1);   // another rank's blocks are built there (rank_team.hpp)
     // Each block fills a region of its own of the one list; the regions follow the blocks,
     // which are contiguous in index, so the list is the same for any thread count. A
     // region is what the block needed last time, a fiftieth more, and its widest row of
@@ -123,7 +123,7 @@ void NeighbourList::build(const ParticleStore& ps, const CellGrid& grid, double 
         std::uint32_t* slot = nbr_.data();
         if (distances) distances->resize(nbr_.size());
         float* slot_d2 = distances ? distances->data() : nullptr;
-        for_each_block_index(blocks, [&](int b) {
+        for_each_block_index(grid, [&](int b) {
             const std::size_t limit = region_[b + 1];
             std::size_t k = region_[b];
             bool full = false;

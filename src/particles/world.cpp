@@ -13,7 +13,8 @@
 
 namespace wisp {
 
-World::World(const Settings& s) : settings(s) {
+World::World(const Settings& s, RankTeam ranks) : settings(s), team(std::move(ranks)) {
+    grid.set_ranks(team.size(), team.rank());
     extent = build_scene(settings, ps);
     fluid_count = static_cast<std::size_t>(std::count(ps.kind.begin(), ps.kind.end(), fluid));
     persistent_count = ps.size();
@@ -47,6 +48,13 @@ void World::sort() {
     if (!settings.has_walls()) follow_particles();
     grid.sort(ps, order, ps.index_of_id);   // scratch until reorder() rebuilds it
     reorder(ps, order, reorder_bytes);
+    if (team.many()) {   // each rank's share: the particles of its blocks
+        std::vector<int> counts(team.size());
+        const int per_rank = grid.blocks_per_rank();
+        for (int r = 0; r < team.size(); ++r)
+            counts[r] = static_cast<int>(grid.block_first_particle((r + 1) * per_rank) - grid.block_first_particle(r * per_rank));
+        team.set_shares(std::move(counts));
+    }
     const double m0 = ps.size() > 0 ? ps.mass[0] : 0.0;
     common_mass_ = std::all_of(ps.mass.begin(), ps.mass.end(), [m0](double m) { return m == m0; }) ? m0 : 0.0;
     // The images' no-slip velocities are scratch, not reordered: made again in the new order.
@@ -91,21 +99,21 @@ void World::find_neighbours(double skin, PairFactors* distances) {
 }
 
 double World::max_fluid_norm(const std::vector<double>& a, const std::vector<double>& b) const {
-    return std::sqrt(reduce_particles(grid, 0.0, [](double u, double v) { return std::max(u, v); }, [&](std::uint32_t i) {
+    return std::sqrt(team.max(reduce_particles(grid, 0.0, [](double u, double v) { return std::max(u, v); }, [&](std::uint32_t i) {
         return ps.kind[i] == fluid ? a[i] * a[i] + b[i] * b[i] : 0.0;
-    }));
+    })));
 }
 
 std::size_t World::count_fluid(WallSide where) const {
     if (!settings.has_walls()) return 0;
-    return reduce_particles(grid, std::size_t{0}, [](std::size_t a, std::size_t b) { return a + b; }, [&](std::uint32_t i) {
+    return team.sum(reduce_particles(grid, std::size_t{0}, [](std::size_t a, std::size_t b) { return a + b; }, [&](std::uint32_t i) {
         return std::size_t{ps.kind[i] == fluid && wall_side(i) == where};
-    });
+    }));
 }
 
 void World::check_health(bool walls_may_leak) const {
     constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-    const std::uint32_t bad = reduce_particles(grid, none, [](std::uint32_t a, std::uint32_t b) { return std::min(a, b); },
+    const std::uint32_t bad = team.min(reduce_particles(grid, none, [](std::uint32_t a, std::uint32_t b) { return std::min(a, b); },
                                                [&](std::uint32_t i) {
         if (ps.kind[i] != fluid) return none;
         const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]) && std::isfinite(ps.ux[i]) &&
@@ -113,7 +121,7 @@ void World::check_health(bool walls_may_leak) const {
         const bool inside = walls_may_leak || wall_side(i) != WallSide::through;
         const bool plausible = ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i] <= speed_limit * speed_limit;
         return finite && inside && plausible ? none : ps.id[i];
-    });
+    }));
     if (bad == none) return;
     const std::uint32_t i = ps.index_of_id[bad];
     const bool finite = std::isfinite(ps.x[i] + ps.z[i] + ps.ux[i] + ps.uz[i] + ps.p[i]);

@@ -1,6 +1,8 @@
 #pragma once
 // Everything a scheme advances: the particles, their cell grid and neighbour list,
 // the clock, and where the step's time went.
+#include <omp.h>
+
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -8,6 +10,7 @@
 #include "cell_grid.hpp"
 #include "neighbour_list.hpp"
 #include "particle_store.hpp"
+#include "rank_team.hpp"
 #include "scene_setup.hpp"
 #include "settings.hpp"
 #include "time_step.hpp"
@@ -24,10 +27,12 @@ struct PhaseTimes {
     double output = 0;        // probes, series, frames
     double ppe_assemble = 0;  // ISPH: building the pressure Poisson system
     double ppe_solve = 0;     // ISPH: solving it
+    double exchange = 0;      // several ranks: sending and receiving the shares (part of the above)
 };
 
 struct World {
     Settings settings;
+    RankTeam team;   // the ranks that run the case (one by default)
     ParticleStore ps;
     SceneExtent extent{};
     CellGrid grid;
@@ -55,7 +60,18 @@ struct World {
     // speed of a free fall from the tank's top (infinite without gravity).
     double speed_limit = 0.0;
 
-    explicit World(const Settings& s);
+    explicit World(const Settings& s, RankTeam ranks = RankTeam::single());
+
+    // Several ranks: sends this rank's share of each field (the particles of its blocks) to
+    // every rank, so that every rank holds all of them (rank_team.hpp). A pass that reads
+    // what another particle's pass wrote comes after the share of it; nothing on one rank.
+    template <class... Fields>
+    void share(Fields&... fields) {
+        if (!team.many()) return;
+        const double t0 = omp_get_wtime();
+        (team.share(fields), ...);
+        times.exchange += omp_get_wtime() - t0;
+    }
 
     // The pressure a dummy particle (or mirror image) i carries beyond its anchor a's:
     // rho0 g . (r_i - r_a) with boundary.dummy_pressure = "hydrostatic" (Adami, Hu & Adams

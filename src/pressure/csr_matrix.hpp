@@ -5,6 +5,8 @@
 
 namespace wisp {
 
+class RankTeam;
+
 struct LinearSystem {
     std::vector<int> row_start;   // rows + 1 offsets into col and value
     std::vector<int> col;
@@ -19,6 +21,10 @@ struct LinearSystem {
     // leaves it empty otherwise.
     std::vector<int> stable_row;
     bool number_rows_by_id = true;
+    // Several ranks (rank_team.hpp): these are this rank's rows, first_row .. first_row +
+    // rows() - 1 of global_rows, their columns in the global numbering. One rank: 0, rows().
+    int first_row = 0, global_rows = 0;
+    const RankTeam* team = nullptr;   // who solves it (null: one process alone)
     int rows() const { return static_cast<int>(rhs.size()); }
 };
 

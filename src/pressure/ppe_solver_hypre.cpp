@@ -9,27 +9,16 @@
 #include <cstdlib>
 
 #include "errors.hpp"
+#include "launch.hpp"
+#include "rank_team.hpp"
 
 namespace wisp {
 
 namespace {
-// One MPI rank for the whole process: initialised on first use, finalised at exit.
-void ensure_mpi() {
-    int initialised = 0;
-    MPI_Initialized(&initialised);
-    if (initialised) return;
-    int provided = 0;
-    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-    std::atexit([] {
-        int finalised = 0;
-        MPI_Finalized(&finalised);
-        if (!finalised) MPI_Finalize();
-    });
-}
-
-HYPRE_IJVector make_vector(int n, const std::vector<int>& rows, const std::vector<double>& values) {
+// Rows first_row .. first_row + n - 1 of a vector across comm; rows holds their numbers.
+HYPRE_IJVector make_vector(MPI_Comm comm, int first_row, int n, const std::vector<int>& rows, const std::vector<double>& values) {
     HYPRE_IJVector v;
-    HYPRE_IJVectorCreate(MPI_COMM_WORLD, 0, n - 1, &v);
+    HYPRE_IJVectorCreate(comm, first_row, first_row + n - 1, &v);
     HYPRE_IJVectorSetObjectType(v, HYPRE_PARCSR);
     HYPRE_IJVectorInitialize(v);
     HYPRE_IJVectorSetValues(v, n, rows.data(), values.data());
@@ -38,9 +27,9 @@ HYPRE_IJVector make_vector(int n, const std::vector<int>& rows, const std::vecto
 }
 
 // A hypre vector over values it does not own (and so does not free).
-hypre_ParVector* wrap_vector(int n, double* values) {
+hypre_ParVector* wrap_vector(MPI_Comm comm, int n, double* values) {
     HYPRE_BigInt starts[2] = {0, n};
-    hypre_ParVector* v = hypre_ParVectorCreate(MPI_COMM_WORLD, n, starts);
+    hypre_ParVector* v = hypre_ParVectorCreate(comm, n, starts);
     hypre_Vector* local = hypre_ParVectorLocalVector(v);
     hypre_VectorData(local) = values;
     hypre_VectorOwnsData(local) = 0;
@@ -52,7 +41,7 @@ hypre_ParVector* wrap_vector(int n, double* values) {
 HypreBicgstab::HypreBicgstab(Preconditioner preconditioner, double tol, long max_iter, long amg_reuse_steps)
     : preconditioner_(preconditioner), tol_(tol), max_iter_(max_iter), amg_reuse_steps_(amg_reuse_steps) {
     static_assert(sizeof(HYPRE_Int) == sizeof(int), "Debian's hypre uses 32-bit HYPRE_Int");
-    ensure_mpi();
+    initialise_mpi();   // where main has not (one rank)
 }
 
 HypreBicgstab::~HypreBicgstab() { destroy_solver(); }
@@ -60,7 +49,7 @@ HypreBicgstab::~HypreBicgstab() { destroy_solver(); }
 // BiCGSTAB sizes its work vectors at its first set-up, so a new row count needs new objects.
 void HypreBicgstab::create_solver(int rows) {
     destroy_solver();
-    HYPRE_ParCSRBiCGSTABCreate(MPI_COMM_WORLD, &solver_);
+    HYPRE_ParCSRBiCGSTABCreate(comm_, &solver_);
     HYPRE_BiCGSTABSetTol(solver_, tol_);
     HYPRE_BiCGSTABSetMaxIter(solver_, static_cast<HYPRE_Int>(max_iter_));
     if (preconditioner_ == Preconditioner::jacobi) {
@@ -103,7 +92,7 @@ bool HypreBicgstab::needs_setup() const {
 int HypreBicgstab::attempt(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, const std::vector<int>& rows, LinearSystem& system,
                             long max_iter, bool set_up, SolveReport& report) {
     const int n = system.rows();
-    HYPRE_IJVector x = make_vector(n, rows, system.solution);
+    HYPRE_IJVector x = make_vector(comm_, system.first_row, n, rows, system.solution);
     HYPRE_ParVector parx;
     HYPRE_IJVectorGetObject(x, reinterpret_cast<void**>(&parx));
     const int iterations = run_bicgstab(A, b, parx, max_iter, set_up, report);
@@ -149,7 +138,7 @@ void HypreBicgstab::to_hypre_layout(LinearSystem& system, bool renumber) {
     for (int i = 0; i < n; ++i) {
         if (renumber) row_of_stable_[rows[i]] = i;
         const int begin = system.row_start[i], end = system.row_start[i + 1];
-        const int d = static_cast<int>(std::find(col + begin, col + end, i) - col);   // the assembly writes every diagonal
+        const int d = static_cast<int>(std::find(col + begin, col + end, system.first_row + i) - col);   // the assembly writes every diagonal
         diagonal_at_[i] = d - begin;
         std::rotate(col + begin, col + d, col + d + 1);
         std::rotate(value + begin, value + d, value + d + 1);
@@ -174,6 +163,8 @@ void HypreBicgstab::from_hypre_layout(LinearSystem& system, bool renumber) const
 }
 
 SolveReport HypreBicgstab::solve(LinearSystem& system) {
+    comm_ = system.team ? system.team->comm() : MPI_COMM_SELF;
+    if (system.team && system.team->many()) return solve_across_ranks(system);
     const int n = system.rows();
     if (n == 0) return {0, 0.0, true};
     if (hypre_reads_in_place(preconditioner_)) return solve_in_place(system);
@@ -187,7 +178,7 @@ SolveReport HypreBicgstab::solve(LinearSystem& system) {
     to_hypre_layout(system, true);
 
     HYPRE_IJMatrix A;
-    HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &A);
+    HYPRE_IJMatrixCreate(comm_, 0, n - 1, 0, n - 1, &A);
     HYPRE_IJMatrixSetObjectType(A, HYPRE_PARCSR);
     // Exact row sizes (the assembly writes one entry per column) for the diagonal block, and
     // none off it (one rank): hypre then writes the values straight into its ParCSR matrix,
@@ -201,7 +192,7 @@ SolveReport HypreBicgstab::solve(LinearSystem& system) {
     HYPRE_ParCSRMatrix parA;
     HYPRE_IJMatrixGetObject(A, reinterpret_cast<void**>(&parA));
 
-    HYPRE_IJVector b = make_vector(n, rows, system.rhs);
+    HYPRE_IJVector b = make_vector(comm_, 0, n, rows, system.rhs);
     HYPRE_ParVector parb;
     HYPRE_IJVectorGetObject(b, reinterpret_cast<void**>(&parb));
 
@@ -242,15 +233,15 @@ SolveReport HypreBicgstab::solve_in_place(LinearSystem& system) {
     const int n = system.rows();
     to_hypre_layout(system, false);
     HYPRE_BigInt starts[2] = {0, n};
-    hypre_ParCSRMatrix* A = hypre_ParCSRMatrixCreate(MPI_COMM_WORLD, n, n, starts, starts, 0, system.row_start[n], 0);
+    hypre_ParCSRMatrix* A = hypre_ParCSRMatrixCreate(comm_, n, n, starts, starts, 0, system.row_start[n], 0);
     hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(A);
     hypre_CSRMatrixI(diag) = system.row_start.data();
     hypre_CSRMatrixJ(diag) = system.col.data();
     hypre_CSRMatrixData(diag) = system.value.data();
     hypre_CSRMatrixOwnsData(diag) = 0;
     hypre_ParCSRMatrixInitialize(A);   // allocates only the empty off-diagonal block
-    hypre_ParVector* b = wrap_vector(n, system.rhs.data());
-    hypre_ParVector* x = wrap_vector(n, system.solution.data());   // the warm start, then the result
+    hypre_ParVector* b = wrap_vector(comm_, n, system.rhs.data());
+    hypre_ParVector* x = wrap_vector(comm_, n, system.solution.data());   // the warm start, then the result
 
     if (n != solver_rows_) create_solver(n);
     SolveReport report;
@@ -262,6 +253,49 @@ SolveReport HypreBicgstab::solve_in_place(LinearSystem& system) {
     hypre_CSRMatrixI(diag) = nullptr;   // hypre frees a matrix's row offsets whoever owns its data
     hypre_ParCSRMatrixDestroy(A);
     from_hypre_layout(system, false);
+    HYPRE_ClearAllErrors();   // a non-converged solve sets hypre's error flag; it is reported instead
+    return report;
+}
+
+// Several ranks: each enters its rows (first_row ..) with their global columns through the
+// IJ interface, which splits them into hypre's diagonal and off-diagonal blocks. The rows
+// follow the cell sort, which moves them every step, so BoomerAMG is set up at every solve
+// (isph.amg_reuse_steps serves one rank).
+SolveReport HypreBicgstab::solve_across_ranks(LinearSystem& system) {
+    const int n = system.rows(), first = system.first_row, last = first + n - 1;
+    if (system.global_rows == 0) return {0, 0.0, true};
+    to_hypre_layout(system, false);
+    std::vector<int> rows(n), diag_sizes(n), offd_sizes(n);
+    row_sizes_.resize(n);
+    for (int i = 0; i < n; ++i) {
+        rows[i] = first + i;
+        row_sizes_[i] = system.row_start[i + 1] - system.row_start[i];
+        int inside = 0;
+        for (int k = system.row_start[i]; k < system.row_start[i + 1]; ++k) inside += system.col[k] >= first && system.col[k] <= last;
+        diag_sizes[i] = inside, offd_sizes[i] = row_sizes_[i] - inside;
+    }
+    HYPRE_IJMatrix A;
+    HYPRE_IJMatrixCreate(comm_, first, last, first, last, &A);
+    HYPRE_IJMatrixSetObjectType(A, HYPRE_PARCSR);
+    HYPRE_IJMatrixSetDiagOffdSizes(A, diag_sizes.data(), offd_sizes.data());
+    HYPRE_IJMatrixInitialize(A);
+    if (n > 0) HYPRE_IJMatrixSetValues(A, n, row_sizes_.data(), rows.data(), system.col.data(), system.value.data());
+    from_hypre_layout(system, false);
+    HYPRE_IJMatrixAssemble(A);
+    HYPRE_ParCSRMatrix parA;
+    HYPRE_IJMatrixGetObject(A, reinterpret_cast<void**>(&parA));
+    HYPRE_IJVector b = make_vector(comm_, first, n, rows, system.rhs);
+    HYPRE_ParVector parb;
+    HYPRE_IJVectorGetObject(b, reinterpret_cast<void**>(&parb));
+
+    // BiCGSTAB keeps work vectors of its first set-up's rows on each rank, and a rank's share
+    // of the rows changes from step to step: new objects every solve (on every rank alike).
+    create_solver(system.global_rows);
+    SolveReport report;
+    attempt(parA, parb, rows, system, max_iter_, true, report);
+
+    HYPRE_IJVectorDestroy(b);
+    HYPRE_IJMatrixDestroy(A);
     HYPRE_ClearAllErrors();   // a non-converged solve sets hypre's error flag; it is reported instead
     return report;
 }

@@ -18,6 +18,7 @@
 // (a spill). The policy counts iterations, not seconds, so a run repeats bit for bit.
 #include <HYPRE_IJ_mv.h>
 #include <HYPRE_parcsr_ls.h>
+#include <mpi.h>
 
 #include <vector>
 
@@ -41,6 +42,7 @@ public:
 
 private:
     SolveReport solve_in_place(LinearSystem& system);   // Jacobi
+    SolveReport solve_across_ranks(LinearSystem& system);
     void to_hypre_layout(LinearSystem& system, bool renumber);
     void from_hypre_layout(LinearSystem& system, bool renumber) const;
     void create_solver(int rows);
@@ -57,6 +59,7 @@ private:
     std::vector<int> row_sizes_, stable_row_sizes_, no_offd_sizes_;
     std::vector<int> row_of_stable_, diagonal_at_;   // to_hypre_layout's, for from_hypre_layout
     HYPRE_Solver solver_ = nullptr, amg_ = nullptr;
+    MPI_Comm comm_ = MPI_COMM_SELF;     // the system's ranks (rank_team.hpp)
     int solver_rows_ = -1;              // rows the BiCGSTAB work vectors were made for
     long solves_since_setup_ = 0;
     long iterations_since_setup_ = 0;

@@ -76,9 +76,25 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
     const ParticleStore& ps = w.ps;
     const std::size_t n = ps.size();
     row_of_.resize(n);
-    int rows = 0;
-    for (std::size_t i = 0; i < n; ++i) row_of_[i] = ps.kind[i] == fluid || ps.kind[i] == wall ? rows++ : -1;
-    if (system.number_rows_by_id) number_rows_by_id(ps, rows, system.stable_row);
+    // Rows are numbered over every particle in the cell sort's order, so that each rank's
+    // rows, those of its blocks' particles, are one range: [first_row, first_row + rows)
+    // of global_rows (rank_team.hpp; all of them on one rank). The CSR arrays hold this
+    // rank's rows, their columns in the global numbering.
+    const int first_block = w.grid.first_block(), end_block = w.grid.end_block();
+    const std::uint32_t own_begin = w.grid.block_first_particle(first_block), own_end = w.grid.block_first_particle(end_block);
+    int global_rows = 0, first_row = 0, end_row = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i == own_begin) first_row = global_rows;
+        if (i == own_end) end_row = global_rows;
+        row_of_[i] = ps.kind[i] == fluid || ps.kind[i] == wall ? global_rows++ : -1;
+    }
+    if (own_end == n) end_row = global_rows;
+    if (own_begin == n) first_row = global_rows;
+    const int rows = end_row - first_row;
+    system.first_row = first_row;
+    system.global_rows = global_rows;
+    system.team = &w.team;
+    if (system.number_rows_by_id && !w.team.many()) number_rows_by_id(ps, rows, system.stable_row);   // one rank
     else system.stable_row.clear();
     system.row_start.resize(rows + 1);
     system.rhs.resize(rows);
@@ -86,8 +102,8 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
     system.row_start[0] = 0;
     const int blocks = w.grid.blocks();
     block_entries_.resize(blocks);
-    block_offset_.resize(blocks + 1);
-    block_count_.resize(blocks);
+    block_offset_.assign(blocks + 1, 0);
+    block_count_.assign(blocks, 0);
     const double coefficient = 8.0 / (4.0 * rho0 * rho0);
     const std::uint32_t* nbr = w.neighbours.data();
 
@@ -95,18 +111,18 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
     // leaves room for its longest possible rows (at most one entry per neighbour, plus the
     // diagonal); the blocks are then moved down in order to close the gaps. One copy of the
     // matrix, not a copy per block joined into a second one.
-    for_each_block_index(blocks, [&](int b) {   // block b's room, summed into offsets below
+    for_each_block_index(w.grid, [&](int b) {   // block b's room, summed into offsets below
         std::size_t room = 0;
         for (std::uint32_t i = w.grid.block_first_particle(b), e = w.grid.block_first_particle(b + 1); i < e; ++i)
             if (row_of_[i] >= 0) room += w.neighbours.end(i) - w.neighbours.begin(i) + 1;
         block_offset_[b + 1] = room;
     });
-    block_offset_[0] = 0;
-    for (int b = 0; b < blocks; ++b) block_offset_[b + 1] += block_offset_[b];
-    system.col.resize(block_offset_[blocks]);
-    system.value.resize(block_offset_[blocks]);
+    block_offset_[first_block] = 0;
+    for (int b = first_block; b < end_block; ++b) block_offset_[b + 1] += block_offset_[b];
+    system.col.resize(block_offset_[end_block]);
+    system.value.resize(block_offset_[end_block]);
 
-    for_each_block_index(blocks, [&](int b) {
+    for_each_block_index(w.grid, [&](int b) {
         int* cols = system.col.data() + block_offset_[b];
         double* values = system.value.data() + block_offset_[b];
         int count = 0;   // entries written by this block
@@ -118,11 +134,12 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
         for (std::uint32_t i = first; i < last; ++i) {
             const int row = row_of_[i];
             if (row < 0) continue;
-            system.solution[row] = ps.p[i];
+            const int local = row - first_row;
+            system.solution[local] = ps.p[i];
             if (ps.surface[i]) {
                 cols[count] = row, values[count] = 1.0, ++count;
-                system.rhs[row] = 0.0;
-                system.row_start[row + 1] = count;
+                system.rhs[local] = 0.0;
+                system.row_start[local + 1] = count;
                 continue;
             }
             entries.clear();
@@ -164,8 +181,8 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
             }
             double source = divergence / dt;
             if (density_source) source += (*density_source)[i] / (dt * dt);
-            system.rhs[row] = -source;
-            system.row_start[row + 1] = count;
+            system.rhs[local] = -source;
+            system.row_start[local + 1] = count;
         }
         block_count_[b] = count;
         entries.swap(block_entries_[b]);
@@ -173,7 +190,7 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
     // Close the gaps, block after block: each moves down (or stays), never onto a block
     // not yet moved. Then its rows' starts count from the packed position.
     std::size_t packed = 0;
-    for (int b = 0; b < blocks; ++b) {
+    for (int b = first_block; b < end_block; ++b) {
         const std::size_t from = block_offset_[b], count = block_count_[b];
         if (from != packed) {
             std::copy(system.col.begin() + from, system.col.begin() + from + count, system.col.begin() + packed);
@@ -184,10 +201,10 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
     }
     system.col.resize(packed);
     system.value.resize(packed);
-    for_each_block_index(blocks, [&](int b) {
+    for_each_block_index(w.grid, [&](int b) {
         const int base = static_cast<int>(block_offset_[b]);
         for (std::uint32_t i = w.grid.block_first_particle(b), e = w.grid.block_first_particle(b + 1); i < e; ++i)
-            if (row_of_[i] >= 0) system.row_start[row_of_[i] + 1] += base;
+            if (row_of_[i] >= 0) system.row_start[row_of_[i] - first_row + 1] += base;
     });
 }
 
@@ -204,15 +221,15 @@ void PressurePoisson::scatter(World& w, const LinearSystem& system, bool zero_ne
     ParticleStore& ps = w.ps;
     constexpr double none = -std::numeric_limits<double>::infinity();
     const double fluid_floor = zero_negative_fluid ? 0.0 : none, wall_floor = zero_negative_walls ? 0.0 : none;
+    const int first_row = system.first_row;
     for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
         for (std::uint32_t i = begin; i < end; ++i)
             if (row_of_[i] >= 0)
-                ps.p[i] = ps.surface[i] ? 0.0 : std::max(system.solution[row_of_[i]], ps.kind[i] == wall ? wall_floor : fluid_floor);
+                ps.p[i] = ps.surface[i] ? 0.0
+                                        : std::max(system.solution[row_of_[i] - first_row], ps.kind[i] == wall ? wall_floor : fluid_floor);
     });
-    for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
-        for (std::uint32_t i = begin; i < end; ++i)
-            if (ps.kind[i] == dummy) ps.p[i] = ps.p[ps.index_of_id[ps.anchor[i]]];
-    });
+    w.share(ps.p);   // several ranks: every rank's rows, for the dummies and the gradient
+    for_each_particle_of_all_ranks(w.grid, dummy, dummy, [&](std::uint32_t i) { ps.p[i] = ps.p[ps.index_of_id[ps.anchor[i]]]; });
 }
 
 }  // namespace wisp

@@ -1,9 +1,8 @@
 #pragma once
 // How many MPI ranks this process was started among, read from the launcher's environment
 // (Open MPI's mpirun sets OMPI_COMM_WORLD_SIZE, MPICH's and Slurm's PMI launchers PMI_SIZE)
-// without initialising MPI, which costs every plain run its start-up. wisp runs a case in
-// one process so far (docs/multinode.md is the design for ranks): started as several
-// ranks it refuses, rather than run the whole case once per rank into one file.
+// without initialising MPI, which costs every plain run its start-up: MPI is initialised
+// only where there are several (initialise_mpi), or where hypre first needs it.
 #include <cstdlib>
 #include <string>
 
@@ -15,6 +14,10 @@ inline int env_int(const char* name) {
     return v && *v ? std::atoi(v) : -1;
 }
 }  // namespace detail
+
+// MPI_Init_thread (FUNNELED: MPI is called outside the OpenMP regions) once, and
+// MPI_Finalize at exit.
+void initialise_mpi();
 
 // The launcher's rank count, 1 without a launcher.
 inline int launched_ranks() {
@@ -30,11 +33,10 @@ inline int launched_rank() {
     return 0;
 }
 
-// The one-line refusal for a run started as `ranks` ranks.
+// The one-line refusal for a command other than 'wisp run' started as `ranks` ranks.
 inline std::string ranks_refusal(int ranks) {
     return "started as " + std::to_string(ranks) + " MPI ranks (mpirun -np " + std::to_string(ranks) +
-           "): running one case across ranks is not built yet (docs/multinode.md is its design); run wisp "
-           "without mpirun, with --threads N for N cores";
+           "): only 'wisp run' runs across ranks; run 'wisp check' and 'wisp info' without mpirun";
 }
 
 }  // namespace wisp

@@ -55,7 +55,7 @@ private:
 // with L_i the kernel correction (Eq. 19) of the same fluid neighbours (the identity where
 // its determinant is below kernel_correction_min_det): exact on a linear field, also near
 // a wall or a free surface. Fills grad_x, grad_z for fluid particles (0 for the others).
-inline void renormalised_density_gradient(const World& w, const PairFactors& pair_F, std::vector<double>& grad_x,
+inline void renormalised_density_gradient(World& w, const PairFactors& pair_F, std::vector<double>& grad_x,
                                           std::vector<double>& grad_z) {
     const ParticleStore& ps = w.ps;
     grad_x.assign(ps.size(), 0.0);
@@ -85,6 +85,7 @@ inline void renormalised_density_gradient(const World& w, const PairFactors& pai
         a.zx = a.xz;
         std::tie(grad_x[i], grad_z[i]) = a.corrected(gx, gz);
     });
+    w.share(grad_x, grad_z);   // the force pass reads the neighbours'
 }
 
 }  // namespace wisp

@@ -45,7 +45,7 @@ public:
     // The source of every fluid and wall row at the current positions and summation
     // densities (ps.rho, ps.surface), before the step's share is known; 0 elsewhere.
     // W_self is W(0) as pair_W holds W (density_pass.hpp, self_W).
-    void compute(const World& w, const PairFactors& pair_W, float W_self) {
+    void compute(World& w, const PairFactors& pair_W, float W_self) {
         const ParticleStore& ps = w.ps;
         const std::uint32_t* nbr = w.neighbours.data();
         source_.assign(ps.size(), 0.0);
@@ -57,6 +57,7 @@ public:
             carries_[i] = !near_surface && ps.mass[i] > 0;   // the paper's repulsive walls are massless
             source_[i] = carries_[i] ? relaxation_ * (rho_rest_ - ps.rho[i]) / rho_rest_ : 0.0;
         });
+        w.share(carries_, source_);   // the smoothing reads the neighbours'
         for (int pass = 0; pass < passes_; ++pass) {
             unsmoothed_.assign(source_.begin(), source_.end());
             for_each_particle(w.grid, fluid, wall, [&](std::uint32_t i) {
@@ -71,6 +72,7 @@ public:
                 }
                 source_[i] = sum / weight;
             });
+            w.share(source_);
         }
     }
 

@@ -140,7 +140,7 @@ void density_and_surface(World& w, const Kernel& kernel, PairFactors& pair_F, Pa
 inline void copy_to_dummies(World& w) {
     ParticleStore& ps = w.ps;
     const double gravity_scale = w.gravity_scale();
-    for_each_particle(w.grid, dummy, dummy, [&](std::uint32_t i) {
+    for_each_particle_of_all_ranks(w.grid, dummy, dummy, [&](std::uint32_t i) {   // the walls' shared
         const std::uint32_t a = ps.index_of_id[ps.anchor[i]];
         ps.rho[i] = ps.rho[a];
         ps.p[i] = ps.p[a] + w.dummy_offset(i, a, gravity_scale);

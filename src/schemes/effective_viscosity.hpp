@@ -56,13 +56,14 @@ void compute_extra_viscosity(World& w, const PairFactors& pair_F) {
         ps.nu_extra[i] = nu;
     });
     for_each_particle(w.grid, dummy, dummy, [&](std::uint32_t i) { ps.nu_extra[i] = 0.0; });
+    w.share(ps.nu_extra);   // the force pass reads the neighbours'
 }
 
 // The largest turbulent + surface viscosity of the step (ps.nu_extra filled), for the
 // viscous limit of Eq. 23. An exact reduction: the same for any thread count.
 inline double max_extra_viscosity(const World& w) {
-    return reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); },
-                            [&](std::uint32_t i) { return w.ps.nu_extra[i]; });
+    return w.team.max(reduce_particles(w.grid, 0.0, [](double a, double b) { return std::max(a, b); },
+                                       [&](std::uint32_t i) { return w.ps.nu_extra[i]; }));
 }
 
 }  // namespace wisp

@@ -87,6 +87,8 @@ public:
         density_pass(w);
         if constexpr (repulsive_walls)
             for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) { ps.p[i] = 0.0, ps.surface[i] = 1; });
+        w.share(ps.rho, ps.surface);   // several ranks: what the next passes read of the neighbours
+        if constexpr (repulsive_walls) w.share(ps.p);
         copy_to_dummies(w);
         if constexpr (kernel_corrected) correction_matrices(w);
         if (density_invariant_) density_error_.compute(w, pair_W_, self_W(kernel_));
@@ -112,6 +114,7 @@ public:
                 ps.uz[i] += dt * ps.az[i];
             }
         });
+        w.share(ps.ux, ps.uz);   // the divergence reads the neighbours' u*
         w.refresh_images();   // mirror walls: the images carry u* into the divergence
         w.times.integration += omp_get_wtime() - t0;
 
@@ -291,6 +294,7 @@ private:
                 ps.z[i] += 0.5 * dt * (ps.uz_n[i] + ps.uz[i]);
             }
         });
+        w.share(ps.x, ps.z, ps.ux, ps.uz);
         w.last_max_accel = w.max_fluid_norm(ps.ax, ps.az);
     }
 

@@ -86,6 +86,7 @@ public:
             ps.x[i] += shift_x_[i], ps.z[i] += shift_z_[i];
             ps.ux[i] = new_ux_[i], ps.uz[i] = new_uz_[i];
         });
+        w.share(ps.x, ps.z, ps.ux, ps.uz);
     }
 
 private:

@@ -50,7 +50,18 @@ private:
 
 }  // namespace
 
-Simulation::Simulation(const Settings& s) : world_(s), scheme_(make_scheme(s)) {}
+namespace {
+// What only a run across ranks refuses, before anything is built.
+const Settings& runnable_on(const Settings& s, const RankTeam& ranks) {
+    if (ranks.many() && s.method.scheme == SchemeKind::isph && s.isph.solver == PpeBackendKind::eigen_bicgstab)
+        throw InputError("isph.solver = \"eigen-bicgstab\" solves on one process: on " + std::to_string(ranks.size()) +
+                         " MPI ranks use isph.solver = \"hypre\" (the default)");
+    return s;
+}
+}  // namespace
+
+Simulation::Simulation(const Settings& s, RankTeam ranks)
+    : world_(runnable_on(s, ranks), std::move(ranks)), scheme_(make_scheme(s)) {}
 
 void Simulation::resume_from(const std::string& path, int frame) {
     restore_frame(path, frame, world_);
@@ -106,6 +117,7 @@ RunSummary Simulation::summary(const std::string& status, double wall_s) const {
     s.mirror_bounces = world_.mirror_bounces;
     s.spilled = world_.spilled_count;
     s.threads = omp_get_max_threads();
+    s.ranks = world_.team.size();
     const Settings& settings = world_.settings;
     if (settings.method.scheme == SchemeKind::isph)
         s.preconditioner = settings.isph.solver == PpeBackendKind::eigen_bicgstab ? "eigen-jacobi"
@@ -168,7 +180,8 @@ RunSummary Simulation::run(ResultFile* out, bool progress) {
             line.update(w.t, w.step);
         }
     } catch (const RunFailure& e) {
-        if (out) out->write_summary(summary(std::string("failed: ") + e.what(), omp_get_wtime() - start));
+        const RunSummary failed = summary(std::string("failed: ") + e.what(), omp_get_wtime() - start);   // on every rank: it sums over them
+        if (out) out->write_summary(failed);
         throw;
     }
     RunSummary result = summary(status, omp_get_wtime() - start);

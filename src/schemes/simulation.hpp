@@ -11,7 +11,7 @@ namespace wisp {
 
 class Simulation {
 public:
-    explicit Simulation(const Settings& s);
+    explicit Simulation(const Settings& s, RankTeam ranks = RankTeam::single());
 
     World& world() { return world_; }
     Scheme& scheme() { return *scheme_; }

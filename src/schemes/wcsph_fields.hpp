@@ -54,7 +54,14 @@ struct WcsphFields {
         }, keep_W ? &pair_W : nullptr, repulsive_walls ? fluid : wall, surface_test.divergence_output(ps));
         if (repulsive_walls)
             for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) { ps.p[i] = 0.0, ps.p_rho2[i] = 0.0; });
-        if (extrapolated_walls) extrapolate_wall_pressure(w, kernel, tait);
+        // Several ranks: what the next passes read of the neighbours (a continuity density,
+        // state, is shared where it is integrated).
+        if (summation) w.share(ps.rho);
+        w.share(ps.surface, ps.p, ps.p_rho2);
+        if (extrapolated_walls) {
+            extrapolate_wall_pressure(w, kernel, tait);
+            w.share(ps.rho, ps.p, ps.p_rho2);
+        }
         copy_to_dummies(w);
     }
 };

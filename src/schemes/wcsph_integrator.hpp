@@ -18,6 +18,13 @@ bool integrates_density(const ParticleStore& ps, std::uint32_t i, bool extrapola
     return false;
 }
 
+// Several ranks: what a stage moved, for the passes and the sort that follow.
+template <DensityMode density_mode>
+void share_state(World& w) {
+    w.share(w.ps.x, w.ps.z, w.ps.ux, w.ps.uz);
+    if constexpr (density_mode == DensityMode::continuity) w.share(w.ps.rho);
+}
+
 // Predictor: phi^(n+1/2) = phi^n + dt/2 (D phi/Dt)^n, keeping u^n (and rho^n) for the corrector.
 template <DensityMode density_mode>
 void predict(World& w, double dt, bool extrapolated_walls) {
@@ -35,6 +42,7 @@ void predict(World& w, double dt, bool extrapolated_walls) {
                 ps.rho_n[i] = ps.rho[i], ps.rho[i] += 0.5 * dt * ps.drho[i];
         }
     });
+    share_state<density_mode>(w);
 }
 
 // Corrector: phi^(n+1) = 2 phi^(n+1/2) - phi^n = phi^n + dt (D phi/Dt)^(n+1/2); positions
@@ -54,6 +62,7 @@ void correct(World& w, double dt, bool extrapolated_walls) {
             if (integrates_density<density_mode>(ps, i, extrapolated_walls)) ps.rho[i] = ps.rho_n[i] + dt * ps.drho[i];
         }
     });
+    share_state<density_mode>(w);
 }
 
 }  // namespace wisp::wcsph_integrator

@@ -98,7 +98,7 @@ void refresh_mirror_images(World& w) {
     ParticleStore& ps = w.ps;
     const double length = w.extent.tank_length;
     const bool no_slip = w.settings.boundary.no_slip;
-    for_each_particle(w.grid, dummy, dummy, [&](std::uint32_t i) {
+    for_each_particle_of_all_ranks(w.grid, dummy, dummy, [&](std::uint32_t i) {   // the fluid shared
         const std::uint32_t a = ps.index_of_id[ps.anchor[i]];
         place_image(ps, i, a, across_of(ps.x[i], ps.z[i], length), length, no_slip);
     });
