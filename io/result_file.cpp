@@ -289,6 +289,8 @@ void ResultFile::write_summary(const RunSummary& s) {
     h5::attr(g, "output", s.times.output);
     h5::attr(g, "ppe_assemble", s.times.ppe_assemble);
     h5::attr(g, "ppe_solve", s.times.ppe_solve);
+    h5::attr(g, "exchange", s.times.exchange);
+    h5::attr(g, "exchange_bytes", s.exchange_bytes);
     H5Gclose(g);
     flush();
 }

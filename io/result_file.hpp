@@ -39,7 +39,8 @@ struct RunSummary {
     long spilled = 0;                // fluid particles that went over a side wall's top
     double ppe_iters_mean = 0;
     long ppe_unconverged = 0;        // ISPH solves that hit isph.max_iter (on_no_converge = "warn")
-    int ranks = 1, threads = 1;      // the MPI ranks (one so far) and each one's OpenMP threads
+    int ranks = 1, threads = 1;      // the MPI ranks and each one's OpenMP threads
+    double exchange_bytes = 0;       // several ranks: bytes the first rank received in shares
     std::string preconditioner;      // ISPH: the PPE's, as resolved ("jacobi", "boomeramg"); WCSPH: ""
     PhaseTimes times;
 };

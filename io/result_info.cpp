@@ -98,7 +98,10 @@ void print_result_info(const std::string& path, std::ostream& os) {
            << "phases (s):  neighbours " << number_attr(g, "neighbours") << ", density " << number_attr(g, "density")
            << ", forces " << number_attr(g, "forces") << ", integration " << number_attr(g, "integration")
            << ", output " << number_attr(g, "output") << ", ppe_assemble " << number_attr(g, "ppe_assemble")
-           << ", ppe_solve " << number_attr(g, "ppe_solve") << "\n"
+           << ", ppe_solve " << number_attr(g, "ppe_solve");
+        if (H5Aexists(g, "exchange") > 0)   // files before 2026-12-22 do not say
+            os << ", exchange " << number_attr(g, "exchange") << " (" << number_attr(g, "exchange_bytes") << " B)";
+        os << "\n"
            << "walls:       fluid_outside " << number_attr(g, "fluid_outside") << ", fluid_in_walls "
            << number_attr(g, "fluid_in_walls") << ", mirror_bounces "
            << number_attr(g, "mirror_bounces") << ", spilled " << number_attr(g, "spilled") << "\n";

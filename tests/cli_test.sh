@@ -45,6 +45,26 @@ for f in a["frames"]:
     for k in ("x", "z", "ux", "uz", "rho", "p", "id", "kind", "surface"):
         assert np.array_equal(a["frames"][f][k][...], b["frames"][f][k][...]), (f, k)
 PY
+    # Restart across rank counts: started on 2 ranks, continued on 3 and on 1, each the particles
+    # of one uninterrupted run on one process, bit for bit.
+    short=(--set time.t_end=0.01 --set output.every=0.005 --set domain.dr0=0.01)
+    "$wisp" run "$src/cases/dambreak_wet.toml" "${short[@]}" --set time.t_end=0.02 --out whole.h5 --quiet >/dev/null 2>err.txt ||
+        fail "the uninterrupted run failed: $(cat err.txt)"
+    mpi -np 2 "$wisp" run "$src/cases/dambreak_wet.toml" "${short[@]}" --out part.h5 --threads 1 --quiet >/dev/null 2>err.txt ||
+        fail "the first half on 2 ranks failed: $(cat err.txt)"
+    for ranks in 3 1; do
+        if [ "$ranks" -eq 1 ]; then launch=("$wisp"); else launch=(mpi -np "$ranks" "$wisp"); fi
+        "${launch[@]}" run --restart part.h5 --set time.t_end=0.02 --out "cont$ranks.h5" --threads 1 --quiet >/dev/null 2>err.txt ||
+            fail "the restart on $ranks ranks failed: $(cat err.txt)"
+        /usr/bin/python3 - whole.h5 "cont$ranks.h5" <<'PY' || fail "a run started on 2 ranks and continued on $ranks is not the uninterrupted run"
+import sys, h5py, numpy as np
+a, b = h5py.File(sys.argv[1]), h5py.File(sys.argv[2])
+last = sorted(a["frames"])[-1]
+assert sorted(a["frames"]) == sorted(b["frames"]), (sorted(a["frames"]), sorted(b["frames"]))
+for k in ("x", "z", "ux", "uz", "rho", "p"):
+    assert np.array_equal(a["frames"][last][k][...], b["frames"][last][k][...]), k
+PY
+    done
     mpi -np 2 "$wisp" check "$src/cases/dambreak_wet.toml" >out.txt 2>err.txt && fail "mpirun -np 2 wisp check exited 0"
     [ "$(grep -c "^wisp: error: started as 2 MPI ranks (mpirun -np 2): only 'wisp run'" err.txt)" -eq 1 ] ||
         fail "mpirun -np 2 wisp check: not one refusal: $(cat err.txt)"

@@ -118,6 +118,7 @@ RunSummary Simulation::summary(const std::string& status, double wall_s) const {
     s.spilled = world_.spilled_count;
     s.threads = omp_get_max_threads();
     s.ranks = world_.team.size();
+    s.exchange_bytes = world_.team.bytes_received;
     const Settings& settings = world_.settings;
     if (settings.method.scheme == SchemeKind::isph)
         s.preconditioner = settings.isph.solver == PpeBackendKind::eigen_bicgstab ? "eigen-jacobi"
