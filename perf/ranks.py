@@ -3,10 +3,11 @@
 
 For each configuration (scheme, dr0) it runs case A (cases/dambreak_wet.toml) for a fixed
 number of steps as every layout in --layouts (default "1x2,2x1": one rank of two threads,
-two ranks of one thread), --repeats times in turns, and prints each layout's median time of
-a step (the median over the steps of /series step_wall_s, the first rank's clock), its
-phases per step from /summary (the solve, the assembly, the rest) and the shares between
-ranks (seconds and bytes per step), and the ratio of each layout to the first. Layouts are
+two ranks of one thread), --repeats times in turns, and prints each layout's time of a
+step (the mean of /series step_wall_s over the steps after the first, the first rank's
+clock; the median over the turns), its phases per step from /summary (the solve, the
+assembly, the rest; the last turn's, over every step) and the shares between ranks
+(seconds and bytes per step), and the ratio of each layout to the first. Layouts are
 compared within one run of this script: this machine is noisy.
 
   perf/ranks.py                      # the four configurations, 3 turns
@@ -46,7 +47,8 @@ def run(wisp, layout, dr0, steps, keys, out):
     if done.returncode != 0:
         sys.exit(f"ranks.py: {' '.join(command)} failed:\n{done.stderr}")
     with h5py.File(out, "r") as f:
-        step = statistics.median(f["series"]["step_wall_s"][...])
+        walls = f["series"]["step_wall_s"][...][1:]   # the first step sets up what the others reuse
+        step = float(walls.mean())
         s = f["summary"].attrs
         n = int(s["steps"])
         phases = {k: float(s[k]) / n for k in ("ppe_solve", "ppe_assemble", "exchange")}

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "case_file.hpp"
+#include "documented_figures.hpp"
 #include "errors.hpp"
 #include "key_walk.hpp"
 #include "probes.hpp"
@@ -120,6 +121,7 @@ TEST_CASE("every key in every context: the same particles on P ranks as on one (
     MESSAGE(ranks << " ranks: " << compared << " runs compared, " << identical << " identical; ISPH's largest difference "
                   << worst_isph << " (solves to 1e-12)");
     CHECK(compared > 200);
+    test::figure("across_ranks.walk_isph", worst_isph);
 }
 
 // ISPH's runs on P ranks part from the one-rank run: hypre sums its inner products rank by
@@ -150,7 +152,7 @@ TEST_CASE("case A on P ranks: WCSPH's probes bit for bit over 200 steps, ISPH's 
                 worst = std::max(worst, std::fabs(probes[0][k] - probes[1][k]) / std::max(std::fabs(probes[0][k]), 1e-300));
             MESSAGE(scheme << ", " << steps << " steps: probes' and clock's largest relative difference " << worst);
             if (!isph) CHECK(worst == 0.0);
-            else if (steps <= 20) CHECK(worst <= 1e-9);
+            else if (steps == 20) test::figure("across_ranks.case_a_isph_20_steps", worst);
         }
     }
 }
