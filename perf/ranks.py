@@ -11,7 +11,8 @@ assembly, the rest; the last turn's, over every step) and the shares between ran
 compared within one run of this script: this machine is noisy.
 
   perf/ranks.py                      # the issue's four configurations, 3 turns
-  perf/ranks.py --quick              # one small configuration, one turn (the test)
+  perf/ranks.py --preconditioners    # ISPH at its default tol 0.01: Jacobi and BoomerAMG
+  perf/ranks.py --quick              # one small configuration, one turn
 """
 import argparse
 import os
@@ -31,6 +32,13 @@ CONFIGURATIONS = [
     ("WCSPH", 0.0005, 30, []),
     ("ISPH BoomerAMG 1e-6", 0.0025, 60, ["method.scheme=isph", "isph.preconditioner=boomeramg", "isph.tol=1e-6"]),
     ("ISPH BoomerAMG 1e-6", 0.00125, 30, ["method.scheme=isph", "isph.preconditioner=boomeramg", "isph.tol=1e-6"]),
+]
+
+# Where Jacobi and BoomerAMG cross on P ranks, at ISPH's default tolerance (0.01).
+PRECONDITIONERS = [
+    (f"ISPH {name} 0.01", dr0, steps, ["method.scheme=isph", f"isph.preconditioner={name}"])
+    for dr0, steps in ((0.0025, 60), (0.00125, 30), (0.000625, 15))
+    for name in ("jacobi", "boomeramg")
 ]
 
 
@@ -63,9 +71,10 @@ def main():
     parser.add_argument("--layouts", default="1x2,2x1", help="ranks x threads, comma-separated")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--quick", action="store_true", help="one small configuration, one turn")
+    parser.add_argument("--preconditioners", action="store_true", help="ISPH at tol 0.01, Jacobi and BoomerAMG")
     a = parser.parse_args()
     layouts = [tuple(int(v) for v in l.split("x")) for l in a.layouts.split(",")]
-    configurations = [("WCSPH", 0.01, 20, [])] if a.quick else CONFIGURATIONS
+    configurations = [("WCSPH", 0.01, 20, [])] if a.quick else PRECONDITIONERS if a.preconditioners else CONFIGURATIONS
     repeats = 1 if a.quick else a.repeats
     print("| case A | particles | layout (ranks x threads) | step (ms) | solve | assembly | rest | shares (ms, kB) | step / first layout's |")
     print("|---|---|---|---|---|---|---|---|---|")

@@ -68,7 +68,6 @@ public:
     int blocks_per_rank() const { return blocks() / ranks_; }
     int first_block() const { return rank_ * blocks_per_rank(); }
     int end_block() const { return first_block() + blocks_per_rank(); }
-    int ranks() const { return ranks_; }
     int block_first_cell(int b) const { return block_cell_[b]; }
     std::uint32_t block_first_particle(int b) const { return bin_start_[kind_count * block_cell_[b]]; }
 

@@ -323,7 +323,8 @@ private:
         std::snprintf(msg, sizeof msg, "PPE did not converge at step %ld, t = %.6g s: %d iterations, ||r||/||b|| = %.3g",
                       w.step + 1, w.t, report_.iterations, report_.residual);
         if (fail_on_no_converge_) throw RunFailure(std::string(msg) + " (isph.on_no_converge = \"fail\")");
-        if (++warnings_ <= 5) std::fprintf(stderr, "\nwisp: warning: %s%s\n", msg, warnings_ == 5 ? " (no more such warnings)" : "");
+        if (++warnings_ <= 5 && w.team.leads())   // every rank's solve is the same one: said once
+            std::fprintf(stderr, "\nwisp: warning: %s%s\n", msg, warnings_ == 5 ? " (no more such warnings)" : "");
     }
 
     Kernel kernel_;
