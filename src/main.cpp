@@ -30,6 +30,7 @@ usage:
   wisp run CASE.toml [--set KEY=VALUE]... [--out FILE.h5] [--threads N] [--quiet]
   wisp run --restart FILE.h5 [--from-frame N] [CASE.toml] [--set KEY=VALUE]... [--out NEW.h5]
            [--force] [--threads N] [--quiet]
+  mpirun -np P wisp run ...    the same run across P MPI ranks, each with --threads N
   wisp check CASE.toml [--set KEY=VALUE]... [--ranks P]
   wisp info FILE.h5
   wisp --help | --version
