@@ -65,11 +65,20 @@ for k in ("x", "z", "ux", "uz", "rho", "p"):
     assert np.array_equal(a["frames"][last][k][...], b["frames"][last][k][...]), k
 PY
     done
-    mpi -np 2 "$wisp" check "$src/cases/dambreak_wet.toml" >out.txt 2>err.txt && fail "mpirun -np 2 wisp check exited 0"
+    # A divergence on 2 ranks: exit 1, the one-rank message once, the frame before it kept.
+    mpi -np 2 "$wisp" run "$src/cases/dambreak_wet.toml" --set domain.dr0=0.02 \
+        --set "domain.initial_velocity_gradient=[[0.0, 0.0], [0.0, -400.0]]" --out div.h5 --threads 1 >out.txt 2>err.txt
+    rc=$?; [ "$rc" -eq 1 ] || fail "a divergence on 2 ranks exited $rc, not 1: $(cat err.txt)"
+    [ "$(grep -c '^wisp: error: run diverged at step 1, ' err.txt)" -eq 1 ] || fail "a divergence on 2 ranks: not one message: $(cat err.txt)"
+    grep -q '^wisp: 1 frames written before it are kept in div.h5' err.txt || fail "a divergence on 2 ranks: the kept frame not said"
+    "$wisp" info div.h5 >/dev/null 2>&1 || fail "the file of a divergence on 2 ranks is not readable"
+    mpi -np 2 "$wisp" check "$src/cases/dambreak_wet.toml" >out.txt 2>err.txt
+    rc=$?; [ "$rc" -eq 2 ] || fail "mpirun -np 2 wisp check exited $rc, not 2"
     [ "$(grep -c "^wisp: error: started as 2 MPI ranks (mpirun -np 2): only 'wisp run'" err.txt)" -eq 1 ] ||
         fail "mpirun -np 2 wisp check: not one refusal: $(cat err.txt)"
     mpi -np 2 "$wisp" run "$src/cases/dambreak_wet.toml" --set method.scheme=isph --set isph.solver=eigen-bicgstab \
-        --set time.t_end=0.01 --out eigen.h5 >out.txt 2>err.txt && fail "mpirun -np 2 with the Eigen solver exited 0"
+        --set time.t_end=0.01 --out eigen.h5 >out.txt 2>err.txt
+    rc=$?; [ "$rc" -eq 2 ] || fail "mpirun -np 2 with the Eigen solver exited $rc, not 2"
     [ "$(grep -c '^wisp: error: isph.solver = "eigen-bicgstab" solves on one process' err.txt)" -eq 1 ] ||
         fail "mpirun -np 2 with the Eigen solver: not one refusal: $(cat err.txt)"
     [ -e eigen.h5 ] && fail "a refused run across ranks wrote a result file"
