@@ -11,15 +11,30 @@ t = 1 s, over a grid of
                diffusion; ISPH: no shifting, or Lind's shifting
 
 (480 runs; --quick: 8 runs, 0.3 s each, at h = 1.2 and 2.4 dr0, Courant 0.1 and 0.4,
-artificial viscosity 0.1, tensile off, the paper's stabiliser). Each run is classified, in
-this order, by stated criteria over its frames (every 0.1 s):
+artificial viscosity 0.1, tensile off, the paper's stabiliser).
+
+--grid defaults maps today's defaults instead: every key at its default but
+
+  scheme       wcsph, isph
+  kernel       cubic, wendland
+  h / dr0      1.2, 1.5, 2.0
+  Courant      0.1, 0.2, 0.4 (time.courant; the force and viscous bounds follow it)
+  ISPH option  the defaults; isph.pressure_gradient = "difference"; isph.negative_pressure
+               = "walls" (the walls' tension clamped only); both
+
+(90 runs). Each run is classified, in this order, by stated criteria over its frames (every
+0.1 s), twice: strictly (one pair, one particle) and tolerantly (at most 0.1 % of the
+fluid particles at any frame, --tolerated 0.001; at dr0 = 0.01 case A has 820 fluid
+particles, so 0.1 % tolerates none: one pair is 0.24 %):
 
   diverged     the run stopped: a non-finite value or a particle through a wall (and when)
-  clumped      the smallest distance between two fluid particles fell below 0.3 dr0
-  compressed   the largest |rho / rho0 - 1| of a fluid particle off the free surface passed 10 %
+  clumped      strict: the smallest distance between two fluid particles fell below 0.3 dr0;
+               tolerant: more than 0.1 % of the fluid particles have a neighbour that close
+  compressed   strict: the largest |rho / rho0 - 1| of a fluid particle off the free surface
+               passed 10 %; tolerant: more than 0.1 % of those particles passed it
   stable       none of these
 
-    perf/stability.py --out DIR [--quick] [--wisp build/wisp] [--threads 2]
+    perf/stability.py --out DIR [--grid paper|defaults] [--quick] [--wisp build/wisp] [--threads 2]
 
 Writes DIR/runs/*.h5, DIR/results.csv, DIR/stability_wcsph.png and stability_isph.png (one
 map per scheme) and DIR/report.md. Resumes: complete result files are read, not rerun.
@@ -44,6 +59,19 @@ STABILISER = {"wcsph": {"summation": ["method.density=summation"],
               "isph": {"no-shift": ["isph.shifting=none"], "lind": ["isph.shifting=lind"]}}
 
 
+# --grid defaults: ISPH's options of issue 35 beside its defaults (WCSPH: its defaults alone).
+ISPH_OPTION = {"defaults": [], "difference": ["isph.pressure_gradient=difference"],
+               "walls-clamp": ["isph.negative_pressure=walls"],
+               "difference+walls-clamp": ["isph.pressure_gradient=difference", "isph.negative_pressure=walls"]}
+TOLERATED = 0.001   # the tolerant criterion's share of the fluid particles (--tolerated)
+
+
+def defaults_grid():
+    """(scheme, kernel, h, Courant, option) of --grid defaults."""
+    return [(s, k, h, c, o) for s in ("wcsph", "isph") for k in ("cubic", "wendland") for h in (1.2, 1.5, 2.0)
+            for c in (0.1, 0.2, 0.4) for o in (ISPH_OPTION if s == "isph" else ["defaults"])]
+
+
 def grid(quick):
     if quick:
         return [(s, "art0.1", h, c, False, list(STABILISER[s])[0])
@@ -52,130 +80,173 @@ def grid(quick):
             for c in (0.05, 0.1, 0.2, 0.4) for t in (False, True) for st in STABILISER[s]]
 
 
-def smallest_pair_distance(x, z):
-    """The smallest distance between two of the points (a k-d tree, scipy)."""
+def nearest_distances(x, z):
+    """Each point's distance to its nearest other point (a k-d tree, scipy)."""
     if len(x) < 2:
-        return np.inf
+        return np.full(len(x), np.inf)
     from scipy.spatial import cKDTree
     d, _ = cKDTree(np.column_stack([x, z])).query(np.column_stack([x, z]), k=2)
-    return float(d[:, 1].min())
+    return d[:, 1]
 
 
-def classify(result):
-    """(class, when, smallest pair distance / dr0, largest density deviation)."""
+def classify(result, tolerated=TOLERATED):
+    """(class, when, class by the tolerant criterion, its when, smallest pair distance / dr0,
+    largest density deviation)."""
     closest, deviation = np.inf, 0.0
-    first_bad = {}
+    first_bad, first_bad_tolerant = {}, {}
     for k in range(len(result.times)):
         f = result.frame(k)
         fluid = f["kind"] == FLUID
         inner = fluid & (f["surface"] == 0)
-        d = smallest_pair_distance(f["x"][fluid], f["z"][fluid]) / DR0
-        dev = float(np.abs(f["rho"][inner] / RHO0 - 1).max()) if inner.any() else 0.0
-        closest, deviation = min(closest, d), max(deviation, dev)
-        if d < 0.3:
+        near = nearest_distances(f["x"][fluid], f["z"][fluid]) / DR0
+        dev = np.abs(f["rho"][inner] / RHO0 - 1) if inner.any() else np.zeros(1)
+        closest, deviation = min(closest, float(near.min(initial=np.inf))), max(deviation, float(dev.max()))
+        if near.size and near.min() < 0.3:
             first_bad.setdefault("clumped", f["t"])
-        if dev > 0.10:
+        if dev.max() > 0.10:
             first_bad.setdefault("compressed", f["t"])
-    if result.summary["status"] != "completed":
-        return "diverged", result.summary["t"], closest, deviation
-    for c in ("clumped", "compressed"):
-        if c in first_bad:
-            return c, first_bad[c], closest, deviation
-    return "stable", None, closest, deviation
+        if near.size and np.mean(near < 0.3) > tolerated:
+            first_bad_tolerant.setdefault("clumped", f["t"])
+        if np.mean(dev > 0.10) > tolerated:
+            first_bad_tolerant.setdefault("compressed", f["t"])
+
+    def verdict(bad):
+        if result.summary["status"] != "completed":
+            return "diverged", result.summary["t"]
+        for c in ("clumped", "compressed"):
+            if c in bad:
+                return c, bad[c]
+        return "stable", None
+
+    return (*verdict(first_bad), *verdict(first_bad_tolerant), closest, deviation)
 
 
-def draw_map(rows, scheme, out):
+def draw_map(rows, scheme, out, key="class"):
     plt = pyplot()
     from matplotlib.colors import ListedColormap
     mine = [r for r in rows if r["scheme"] == scheme]
-    ys = sorted({(r["viscosity"], r["tensile"], r["stabiliser"]) for r in mine})
+    ys = sorted({r["setting"] for r in mine})
     xs = sorted({(r["h_factor"], r["courant"]) for r in mine})
     cell = np.full((len(ys), len(xs)), np.nan)
     for r in mine:
-        cell[ys.index((r["viscosity"], r["tensile"], r["stabiliser"])), xs.index((r["h_factor"], r["courant"]))] = \
-            CLASSES.index(r["class"])
+        cell[ys.index(r["setting"]), xs.index((r["h_factor"], r["courant"]))] = CLASSES.index(r[key])
     colours = ListedColormap(["#4caf50", "#ffc107", "#ff7043", "#b71c1c"])
     fig, ax = plt.subplots(figsize=(1.2 + 0.45 * len(xs), 1.2 + 0.35 * len(ys)))
     ax.imshow(cell, cmap=colours, vmin=-0.5, vmax=3.5, aspect="auto")
     ax.set_xticks(range(len(xs)), [f"h {h:g}\nC {c:g}" for h, c in xs], fontsize=6)
-    ax.set_yticks(range(len(ys)), [f"{v}, tensile {'on' if t else 'off'}, {s}" for v, t, s in ys], fontsize=6)
+    ax.set_yticks(range(len(ys)), ys, fontsize=6)
     handles = [plt.Rectangle((0, 0), 1, 1, color=colours(k)) for k in range(4)]
     ax.legend(handles, CLASSES, loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=7)
-    ax.set_title(f"{scheme}: case A, dr0 = {DR0} m, t = 1 s", fontsize=9)
-    return save_figure(fig, out, f"stability_{scheme}")
+    criterion = "" if key == "class" else ", tolerant criterion"
+    ax.set_title(f"{scheme}: case A, dr0 = {DR0} m, t = 1 s{criterion}", fontsize=9)
+    return save_figure(fig, out, f"stability_{scheme}" + ("" if key == "class" else "_tolerant"))
 
 
-def where_it_stops(rows, scheme):
-    """For each h / dr0 and viscosity: how the scheme's runs were classified, and the largest
-    Courant number at which some setting did not diverge."""
+def where_it_stops(rows, scheme, key="class"):
+    """For each h / dr0 and group (the viscosity, or --grid defaults' kernel): how the
+    scheme's runs were classified, and the largest Courant number at which some setting did
+    not diverge."""
     lines = []
     for h in sorted({r["h_factor"] for r in rows if r["scheme"] == scheme}):
-        for v in VISCOSITY:
-            mine = [r for r in rows if r["scheme"] == scheme and r["h_factor"] == h and r["viscosity"] == v]
+        for g in sorted({r["group"] for r in rows if r["scheme"] == scheme}):
+            mine = [r for r in rows if r["scheme"] == scheme and r["h_factor"] == h and r["group"] == g]
             if not mine:
                 continue
-            running = [r["courant"] for r in mine if r["class"] != "diverged"]
-            lines.append([h, v] + [sum(r["class"] == c for r in mine) for c in CLASSES] +
+            running = [r["courant"] for r in mine if r[key] != "diverged"]
+            lines.append([h, g] + [sum(r[key] == c for r in mine) for c in CLASSES] +
                          [max(running) if running else None])
-    return table(["h / dr0", "viscosity"] + CLASSES + ["largest Courant not diverged"], lines)
+    return table(["h / dr0", "group"] + CLASSES + ["largest Courant not diverged"], lines)
 
 
-def report(rows, out, quick, plots):
+def counts(rows, key):
+    return ", ".join(f"{c} {sum(r[key] == c for r in rows)}" for c in CLASSES)
+
+
+def report(rows, out, quick, plots, grid_name, tolerated):
     lines = ["# Stability stress map" + (" (--quick: a corner of the grid, 0.3 s)" if quick else ""), "",
-             "Case A at dr0 = 0.01 m. Every number comes from the runs in `runs/`, made or read by this "
-             "invocation of `perf/stability.py`; `results.csv` has one row per run. Criteria, in order: "
-             "diverged (the run stopped: non-finite value or a particle through a wall), clumped (two fluid "
+             f"Case A at dr0 = 0.01 m, grid `{grid_name}`. Every number comes from the runs in `runs/`, made or "
+             "read by this invocation of `perf/stability.py`; `results.csv` has one row per run. Criteria, in "
+             "order: diverged (the run stopped: non-finite value or a particle through a wall), clumped (two fluid "
              "particles closer than 0.3 dr0 in a frame), compressed (a fluid particle off the surface more "
-             "than 10 % from rho0), else stable.", ""]
+             "than 10 % from rho0), else stable; the tolerant criterion counts a run clumped or compressed only "
+             f"where more than {100 * tolerated:g} % of the fluid particles are so at a frame.", ""]
     for scheme in ("wcsph", "isph"):
         mine = [r for r in rows if r["scheme"] == scheme]
         if not mine:
             continue
-        counts = ", ".join(f"{c} {sum(r['class'] == c for r in mine)}" for c in CLASSES)
-        lines += [f"## {scheme}", "", f"![{scheme}](stability_{scheme}.png)", "", f"{len(mine)} runs: {counts}.", "",
-                  where_it_stops(rows, scheme), ""]
+        lines += [f"## {scheme}", "", f"![{scheme}](stability_{scheme}.png) ![{scheme}, tolerant](stability_{scheme}_tolerant.png)",
+                  "", f"{len(mine)} runs: {counts(mine, 'class')}; by the tolerant criterion {counts(mine, 'class_tolerant')}.",
+                  "", where_it_stops(rows, scheme), "", "By the tolerant criterion:", "",
+                  where_it_stops(rows, scheme, "class_tolerant"), ""]
+
+    def stable(key):
+        return ", ".join(f"{s} {sum(r[key] == 'stable' for r in rows if r['scheme'] == s)} of "
+                         f"{sum(1 for r in rows if r['scheme'] == s)}" for s in ("wcsph", "isph"))
+
     lines += ["## Against the paper's conclusions", "",
               "d) *ISPH is generally more stable than WCSPH; artificial viscosity stabilises WCSPH at a cost in "
-              "accuracy.* Stable runs: " + ", ".join(
-                  f"{s} {sum(r['class'] == 'stable' for r in rows if r['scheme'] == s)} of "
-                  f"{sum(1 for r in rows if r['scheme'] == s)}" for s in ("wcsph", "isph")) +
-              "; the tables above give the counts per h and viscosity: how much artificial viscosity buys each scheme.", "",
+              f"accuracy.* Stable runs: {stable('class')} (tolerant criterion: {stable('class_tolerant')})"
+              "; the tables above give the counts per h and group.", "",
               "e) *Both are unstable with a small h (too few neighbours) and clump with a large one; h = 1.2 dr0 "
               "is proposed.* The tables above give, per h, how many runs diverged, clumped or compressed, and the "
               "largest Courant number at which some setting still ran.", "",
               "## Every run", "",
-              table(["scheme", "viscosity", "h/dr0", "Courant", "tensile", "stabiliser", "class", "when (s)",
+              table(["scheme", "setting", "h/dr0", "Courant", "class", "when (s)", "tolerant class", "when (s)",
                      "closest / dr0", "max |rho/rho0 - 1|", "wall s"],
-                    [[r["scheme"], r["viscosity"], r["h_factor"], r["courant"], "on" if r["tensile"] else "off",
-                      r["stabiliser"], r["class"], r["when"], r["closest_dr0"], r["max_density_deviation"], r["wall_s"]]
+                    [[r["scheme"], r["setting"], r["h_factor"], r["courant"], r["class"], r["when"], r["class_tolerant"],
+                      r["when_tolerant"], r["closest_dr0"], r["max_density_deviation"], r["wall_s"]]
                      for r in rows]), "", "Plots: " + ", ".join(os.path.basename(p) for p in plots) + "."]
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
 
 
+def planned_runs(grid_name, quick):
+    """(name, row fields, --set keys) of every run of the grid."""
+    t_end = 0.3 if quick else 1.0
+    common = [f"domain.dr0={DR0}", f"time.t_end={t_end}", "output.every=0.1"]
+    if grid_name == "defaults":
+        cells = defaults_grid()
+        if quick:
+            cells = [c for c in cells if c[2] == 1.2 and c[3] in (0.1, 0.4) and c[1] == "cubic" and c[4] in ("defaults", "difference")]
+        for scheme, kernel, h, courant, option in cells:
+            name = f"defaults_{scheme}_{kernel}_h{h:g}_C{courant:g}_{option}"
+            fields = {"scheme": scheme, "setting": f"{kernel}, {option}", "group": kernel, "h_factor": h, "courant": courant,
+                      "kernel": kernel, "option": option}
+            yield name, fields, [f"method.scheme={scheme}", f"method.kernel={kernel}", f"method.h_factor={h}",
+                                 f"time.courant={courant}"] + ISPH_OPTION[option] + common
+        return
+    for scheme, visc, h, courant, tensile, stabiliser in grid(quick):
+        name = f"{scheme}_{visc}_h{h:g}_C{courant:g}_tensile-{'on' if tensile else 'off'}_{stabiliser}"
+        fields = {"scheme": scheme, "setting": f"{visc}, tensile {'on' if tensile else 'off'}, {stabiliser}", "group": visc,
+                  "viscosity": visc, "h_factor": h, "courant": courant, "tensile": tensile, "stabiliser": stabiliser}
+        yield name, fields, [f"method.scheme={scheme}", f"method.h_factor={h}", f"time.courant={courant}",
+                             f"corrections.tensile={'true' if tensile else 'false'}"] + \
+            VISCOSITY[visc] + STABILISER[scheme][stabiliser] + common
+
+
 def main():
-    args = arguments(__doc__).parse_args()
-    runs = grid(args.quick)
+    parser = arguments(__doc__)
+    parser.add_argument("--tolerated", type=float, default=TOLERATED,
+                        help="the tolerant criterion's share of the fluid particles (default 0.001)")
+    parser.add_argument("--grid", choices=("paper", "defaults"), default="paper",
+                        help="the paper's options (480 runs) or today's defaults with issue 35's options and a kernel axis (90)")
+    args = parser.parse_args()
+    runs = list(planned_runs(args.grid, args.quick))
     runner = Runner(args, "stability", len(runs))
     rows = []
-    for scheme, visc, h, courant, tensile, stabiliser in runs:
-        name = f"{scheme}_{visc}_h{h:g}_C{courant:g}_tensile-{'on' if tensile else 'off'}_{stabiliser}"
-        sets = [f"method.scheme={scheme}", f"domain.dr0={DR0}", f"method.h_factor={h}", f"time.courant={courant}",
-                f"corrections.tensile={'true' if tensile else 'false'}", f"time.t_end={0.3 if args.quick else 1.0}",
-                "output.every=0.1"] + VISCOSITY[visc] + STABILISER[scheme][stabiliser]
+    for name, fields, sets in runs:
         result = runner.run(name, "dambreak_wet.toml", sets)
-        cls, when, closest, deviation = classify(result)
-        row = {"name": name, "scheme": scheme, "viscosity": visc, "h_factor": h, "courant": courant,
-               "tensile": tensile, "stabiliser": stabiliser, "class": cls, "when": when, "closest_dr0": closest,
-               "max_density_deviation": deviation}
+        cls, when, cls_tolerant, when_tolerant, closest, deviation = classify(result, args.tolerated)
+        row = {"name": name, **fields, "class": cls, "when": when, "class_tolerant": cls_tolerant,
+               "when_tolerant": when_tolerant, "closest_dr0": closest, "max_density_deviation": deviation}
         row.update(run_columns(result))
         row["threads"] = args.threads
         rows.append(row)
     write_csv(os.path.join(args.out, "results.csv"), rows)
-    plots = [draw_map(rows, s, args.out) for s in ("wcsph", "isph")]
-    report(rows, args.out, args.quick, plots)
-    print(f"stability: {len(rows)} runs; " + ", ".join(f"{c} {sum(r['class'] == c for r in rows)}" for c in CLASSES) +
-          f"; {os.path.join(args.out, 'report.md')}")
+    plots = [draw_map(rows, s, args.out, key) for s in ("wcsph", "isph") for key in ("class", "class_tolerant")]
+    report(rows, args.out, args.quick, plots, args.grid, args.tolerated)
+    print(f"stability: {len(rows)} runs; {counts(rows, 'class')}; tolerant: {counts(rows, 'class_tolerant')}; "
+          f"{os.path.join(args.out, 'report.md')}")
 
 
 if __name__ == "__main__":
