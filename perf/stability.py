@@ -13,7 +13,9 @@ t = 1 s, over a grid of
 (480 runs; --quick: 8 runs, 0.3 s each, at h = 1.2 and 2.4 dr0, Courant 0.1 and 0.4,
 artificial viscosity 0.1, tensile off, the paper's stabiliser).
 
---grid defaults maps today's defaults instead: every key at its default but
+--grid defaults maps today's defaults instead: every key at the engine's default (case A's
+file sets the paper's summation density, alpha_wall = 0.1 and density walls: those are set
+back to continuity with fourtakas' diffusion, 0 and extrapolated walls) but
 
   scheme       wcsph, isph
   kernel       cubic, wendland
@@ -59,7 +61,10 @@ STABILISER = {"wcsph": {"summation": ["method.density=summation"],
               "isph": {"no-shift": ["isph.shifting=none"], "lind": ["isph.shifting=lind"]}}
 
 
-# --grid defaults: ISPH's options of issue 35 beside its defaults (WCSPH: its defaults alone).
+# --grid defaults: the engine's defaults where case A's file sets the paper's (the rest of
+# its keys are the geometry, the probes and the paper's h = 1.2 dr0 and Courant 0.1, which
+# the grid sets), and ISPH's options of issue 35 beside them (WCSPH: its defaults alone).
+ENGINE_DEFAULTS = ["method.density=continuity", "viscosity.alpha_wall=0.0", "boundary.wall_pressure=extrapolated"]
 ISPH_OPTION = {"defaults": [], "difference": ["isph.pressure_gradient=difference"],
                "walls-clamp": ["isph.negative_pressure=walls"],
                "difference+walls-clamp": ["isph.pressure_gradient=difference", "isph.negative_pressure=walls"]}
@@ -209,11 +214,11 @@ def planned_runs(grid_name, quick):
         if quick:
             cells = [c for c in cells if c[2] == 1.2 and c[3] in (0.1, 0.4) and c[1] == "cubic" and c[4] in ("defaults", "difference")]
         for scheme, kernel, h, courant, option in cells:
-            name = f"defaults_{scheme}_{kernel}_h{h:g}_C{courant:g}_{option}"
+            name = f"engine-defaults_{scheme}_{kernel}_h{h:g}_C{courant:g}_{option}"
             fields = {"scheme": scheme, "setting": f"{kernel}, {option}", "group": kernel, "h_factor": h, "courant": courant,
                       "kernel": kernel, "option": option}
             yield name, fields, [f"method.scheme={scheme}", f"method.kernel={kernel}", f"method.h_factor={h}",
-                                 f"time.courant={courant}"] + ISPH_OPTION[option] + common
+                                 f"time.courant={courant}"] + ENGINE_DEFAULTS + ISPH_OPTION[option] + common
         return
     for scheme, visc, h, courant, tensile, stabiliser in grid(quick):
         name = f"{scheme}_{visc}_h{h:g}_C{courant:g}_tensile-{'on' if tensile else 'off'}_{stabiliser}"
