@@ -47,9 +47,11 @@ add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh $
 # The study commands (perf/run_vs_error.py, perf/stability.py) on their --quick corner.
 add_test(NAME study_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_quick_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR}
                                    ${WISP_TEST_SCRATCH})
-# The benchmark's tables (phases, and both schemes' option costs in turns) on a few steps.
+# The benchmark's tables (phases, and both schemes' option costs in turns) on a few steps, and
+# perf/ranks.py's (ranks against threads).
 add_test(NAME bench_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke_test.sh $<TARGET_FILE:wisp_bench> ${PROJECT_SOURCE_DIR}
                                    ${WISP_TEST_SCRATCH})
+set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "WISP_EXECUTABLE=$<TARGET_FILE:wisp>")
 # Restarts: N + N steps equal 2N bit for bit, both schemes, dummy and mirror walls; refusals.
 add_test(NAME restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
 # SIGKILL at three moments: every complete frame readable and equal to a clean run's; a restart finishes it.

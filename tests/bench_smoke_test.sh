@@ -26,4 +26,9 @@ for mode in options:14 isph-options:18; do
     [ -z "$left" ] || fail "wisp_bench --$flag left files behind: $left"
 done
 
+# perf/ranks.py --quick: one small case as 1 rank x 2 threads and 2 ranks x 1 thread, its table.
+[ -x "${WISP_EXECUTABLE:-}" ] || fail "WISP_EXECUTABLE (set by CTest) is not the wisp executable"
+out=$(/usr/bin/python3 "$src/perf/ranks.py" --quick --wisp "$WISP_EXECUTABLE" 2>&1) || fail "perf/ranks.py --quick exited $?: $out"
+[ "$(echo "$out" | grep -cE '^\| WCSPH, dr0 = 0.01 \| [0-9]+ \| (1 x 2|2 x 1) \|')" -eq 2 ] || fail "perf/ranks.py --quick: not two layout rows: $out"
+
 finish "bench smoke"
