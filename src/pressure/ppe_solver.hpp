@@ -1,6 +1,6 @@
 #pragma once
-// The PPE solvers behind one interface: hypre BiCGSTAB (ParCSR, one MPI rank, one
-// thread: Debian's hypre has no OpenMP) and Eigen's BiCGSTAB with a diagonal
+// The PPE solvers behind one interface: hypre BiCGSTAB (ParCSR, one thread a rank:
+// Debian's hypre has no OpenMP; across ranks in a run on several) and Eigen's BiCGSTAB with a diagonal
 // preconditioner (its sparse products run threaded), for cross-checks and speed.
 // Both stop at ||r|| / ||b|| <= tol.
 #include <memory>

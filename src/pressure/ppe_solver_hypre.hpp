@@ -1,6 +1,7 @@
 #pragma once
-// The PPE solver: BiCGSTAB of hypre (ParCSR), on one MPI rank, preconditioned by Jacobi
-// (diagonal scaling, the paper's) or BoomerAMG. Convergence is ||r|| / ||b|| <= tol.
+// The PPE solver: BiCGSTAB of hypre (ParCSR), on one process or across the run's MPI ranks
+// (solve_across_ranks), preconditioned by Jacobi (diagonal scaling, the paper's) or
+// BoomerAMG. Convergence is ||r|| / ||b|| <= tol. What follows is the one-process path.
 //
 // With Jacobi, hypre reads the assembly's arrays in place (solve_in_place). With
 // BoomerAMG the matrix goes in through hypre's IJ interface, as follows.
