@@ -68,6 +68,10 @@ public:
     int blocks_per_rank() const { return blocks() / ranks_; }
     int first_block() const { return rank_ * blocks_per_rank(); }
     int end_block() const { return first_block() + blocks_per_rank(); }
+    // The particles rank r computes: its blocks' index range.
+    IndexRange rank_particles(int r) const {
+        return {block_first_particle(r * blocks_per_rank()), block_first_particle((r + 1) * blocks_per_rank())};
+    }
     int block_first_cell(int b) const { return block_cell_[b]; }
     std::uint32_t block_first_particle(int b) const { return bin_start_[kind_count * block_cell_[b]]; }
 

@@ -50,9 +50,10 @@ void World::sort() {
     reorder(ps, order, reorder_bytes);
     if (team.many()) {   // each rank's share: the particles of its blocks
         std::vector<int> counts(team.size());
-        const int per_rank = grid.blocks_per_rank();
-        for (int r = 0; r < team.size(); ++r)
-            counts[r] = static_cast<int>(grid.block_first_particle((r + 1) * per_rank) - grid.block_first_particle(r * per_rank));
+        for (int r = 0; r < team.size(); ++r) {
+            const IndexRange share = grid.rank_particles(r);
+            counts[r] = static_cast<int>(share.end - share.begin);
+        }
         team.set_shares(std::move(counts));
     }
     const double m0 = ps.size() > 0 ? ps.mass[0] : 0.0;

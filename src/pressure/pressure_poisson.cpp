@@ -81,7 +81,7 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
     // of global_rows (rank_team.hpp; all of them on one rank). The CSR arrays hold this
     // rank's rows, their columns in the global numbering.
     const int first_block = w.grid.first_block(), end_block = w.grid.end_block();
-    const std::uint32_t own_begin = w.grid.block_first_particle(first_block), own_end = w.grid.block_first_particle(end_block);
+    const auto [own_begin, own_end] = w.grid.rank_particles(w.team.rank());
     int global_rows = 0, first_row = 0, end_row = 0;
     for (std::size_t i = 0; i < n; ++i) {
         if (i == own_begin) first_row = global_rows;

@@ -28,7 +28,7 @@ Decomposition decompose(const Settings& s, int ranks) {
         RankShare share;
         share.first_cell = w.grid.block_first_cell(r * per_rank);
         share.end_cell = w.grid.block_first_cell((r + 1) * per_rank);
-        const std::uint32_t begin = w.grid.block_first_particle(r * per_rank), end = w.grid.block_first_particle((r + 1) * per_rank);
+        const auto [begin, end] = w.grid.rank_particles(r);
         share.particles = end - begin;
         share.fluid = static_cast<std::size_t>(std::count(w.ps.kind.begin() + begin, w.ps.kind.begin() + end, fluid));
         d.shares.push_back(share);
