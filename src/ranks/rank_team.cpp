@@ -1,7 +1,5 @@
 #include "rank_team.hpp"
 
-#include <omp.h>
-
 #include <cstdlib>
 #include <numeric>
 
@@ -37,9 +35,7 @@ void RankTeam::set_shares(std::vector<int> counts) {
 
 void RankTeam::share_bytes(void* data, MPI_Datatype type, std::size_t size) {
     if (!many()) return;
-    const double t0 = omp_get_wtime();
     MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, data, counts_.data(), offsets_.data(), type, comm_);
-    exchange_seconds += omp_get_wtime() - t0;
     const long others = std::accumulate(counts_.begin(), counts_.end(), 0L) - counts_[rank_];
     bytes_received += static_cast<double>(others) * static_cast<double>(size);
 }

@@ -42,8 +42,7 @@ public:
     std::uint32_t min(std::uint32_t v) const;
     std::size_t sum(std::size_t v) const;
 
-    double exchange_seconds = 0.0;   // in share() and the reductions, summed over the run
-    double bytes_received = 0.0;     // by share(), summed over the run
+    double bytes_received = 0.0;     // by share(), summed over the run (World::share times it)
 
 private:
     RankTeam(MPI_Comm comm, int rank, int size) : comm_(comm), rank_(rank), size_(size), counts_(1, 0), offsets_(1, 0) {}
