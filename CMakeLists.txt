@@ -99,7 +99,10 @@ foreach(command wisp-read wisp-plot)
     set(WISP_MODULE wisp_reader.plot)
   endif()
   set(WISP_COMMAND ${command})
-  configure_file(io/python/bin/launcher.py.in ${CMAKE_CURRENT_BINARY_DIR}/${command} @ONLY)
+  set(WISP_SOURCE_PYTHON ${CMAKE_CURRENT_SOURCE_DIR}/io/python)
+  # Executable in the build folder too: build/wisp-plot runs from the source tree.
+  configure_file(io/python/bin/launcher.py.in ${CMAKE_CURRENT_BINARY_DIR}/${command} @ONLY
+                 FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
   install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/${command} DESTINATION bin)
 endforeach()
 

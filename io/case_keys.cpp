@@ -4,29 +4,112 @@
 
 namespace wisp {
 
+// The table `wisp check --keys` prints and docs/case-keys.md repeats (tests/case_keys_doc.py
+// checks that the two agree). A default written as a TOML value is the one the reader
+// gives where the key applies (tests/test_case_keys.cpp checks it against `wisp check`);
+// one that depends on other keys is said in words.
+const std::vector<CaseKey>& case_key_table() {
+    static const std::vector<CaseKey> table = {
+        {"case.name", "string", "file name without .toml", "any"},
+        {"case.description", "string", "\"\"", "any"},
+        {"domain.tank", "[length, height], m", "required with walls", "> 0"},
+        {"domain.fluid", "list of [x0, z0, width, height], m", "required without circles", "inside the tank"},
+        {"domain.circles", "list of [x, z, radius], m", "[]", "radius > 0, inside the tank"},
+        {"domain.initial_velocity_gradient", "[[dux/dx, dux/dz], [duz/dx, duz/dz]], 1/s", "[[0.0, 0.0], [0.0, 0.0]]", "any"},
+        {"domain.dr0", "number, m", "required", "> 0"},
+        {"domain.initial_pressure", "choice", "\"zero\"", "\"zero\", \"hydrostatic\""},
+        {"domain.max_particles", "number", "2e7", ">= 1"},
+        {"physics.rho0", "number, kg/m^3", "1000.0", "> 0"},
+        {"physics.nu", "number, m^2/s", "1e-6", ">= 0"},
+        {"physics.gravity", "[gx, gz], m/s^2", "[0.0, -9.81]", "any"},
+        {"physics.gravity_ramp", "number, s", "0.0", ">= 0"},
+        {"method.scheme", "choice", "\"wcsph\"", "\"wcsph\", \"isph\""},
+        {"method.kernel", "choice", "\"cubic\"", "\"cubic\", \"wendland\""},
+        {"method.h_factor", "number", "1.2", "1 to 4"},
+        {"method.density", "choice", "\"continuity\"", "\"summation\", \"continuity\""},
+        {"method.surface_detection", "choice", "\"density\"", "\"density\", \"divergence\""},
+        {"method.surface_beta", "number", "0.9", "(0, 1)"},
+        {"method.surface_div_threshold", "number", "1.5", "(0, 2)"},
+        {"viscosity.model", "choice", "\"artificial\"", "\"artificial\", \"laminar\""},
+        {"viscosity.alpha", "number", "0.1", ">= 0"},
+        {"viscosity.alpha_wall", "number", "0.0", ">= 0"},
+        {"viscosity.turbulence", "choice", "\"none\"", "\"none\", \"smagorinsky\""},
+        {"viscosity.cs", "number", "0.12", ">= 0"},
+        {"viscosity.surface", "boolean", "false", "true, false"},
+        {"viscosity.alpha_s", "number", "1.0", ">= 0"},
+        {"corrections.kernel_gradient", "boolean", "false", "true, false"},
+        {"corrections.tensile", "boolean", "false", "true, false"},
+        {"boundary.treatment", "choice", "\"dummy\"", "\"dummy\", \"mirror\", \"repulsive\", \"none\""},
+        {"boundary.slip", "choice", "\"free\"", "\"free\", \"no-slip\""},
+        {"boundary.wall_pressure", "choice", "\"extrapolated\" for WCSPH with dummy walls, else \"density\"",
+         "\"density\", \"extrapolated\""},
+        {"boundary.dummy_pressure", "choice", "\"copy\"", "\"copy\", \"hydrostatic\""},
+        {"boundary.layers", "integer", "0, enough lines to fill 2h", "0 to 20"},
+        {"boundary.r_b", "number, m", "1.2 dr0", "> 0"},
+        {"boundary.D", "number, m^2/s^2", "4e-4", ">= 0"},
+        {"wcsph.c_s", "number, m/s", "0, which is c_factor times u_ref", ">= 0"},
+        {"wcsph.c_factor", "number", "10.0", "> 0"},
+        {"wcsph.u_ref", "number, m/s", "0, which is sqrt(2 g H)", ">= 0"},
+        {"wcsph.gamma", "number", "7.0", ">= 1"},
+        {"wcsph.density_diffusion", "choice", "\"fourtakas\" with continuity, \"none\" with summation",
+         "\"none\", \"molteni\", \"antuono\", \"fourtakas\""},
+        {"wcsph.delta", "number", "0.1", "> 0"},
+        {"wcsph.surface_pressure", "choice", "\"tait\" with continuity, \"zero\" with summation",
+         "\"zero\", \"tait\", \"tait-nonnegative\""},
+        {"isph.variant", "choice", "\"di\"", "\"di\", \"dv\""},
+        {"isph.di_relaxation", "number", "0.1", "(0, 1]"},
+        {"isph.di_smoothing", "integer", "1", "0 to 4"},
+        {"isph.di_timescale", "choice", "\"gravity\"", "\"gravity\", \"step\""},
+        {"isph.surface_correction", "boolean", "true", "true, false"},
+        {"isph.pressure_gradient", "choice", "\"symmetric\"", "\"symmetric\", \"difference\""},
+        {"isph.surface_laplacian", "choice", "\"consistent\"", "\"consistent\", \"brookshaw\""},
+        {"isph.negative_pressure", "choice", "\"zero\"", "\"zero\", \"keep\", \"walls\""},
+        {"isph.solver", "choice", "\"hypre-bicgstab\"", "\"hypre-bicgstab\", \"eigen-bicgstab\""},
+        {"isph.preconditioner", "choice", "\"auto\", by the solve's size and tolerance", "\"auto\", \"jacobi\", \"boomeramg\""},
+        {"isph.tol", "number", "0.01", "> 0"},
+        {"isph.max_iter", "integer", "500", ">= 1"},
+        {"isph.amg_reuse_steps", "integer", "100", ">= 1"},
+        {"isph.on_no_converge", "choice", "\"warn\"", "\"warn\", \"fail\""},
+        {"isph.shifting", "choice", "\"lind\"", "\"lind\", \"none\""},
+        {"isph.shifting_a", "number", "2.0", "> 0"},
+        {"isph.shifting_cap", "number, dr0", "0.0", ">= 0, 0 for no cap"},
+        {"time.t_end", "number, s", "required", "> 0"},
+        {"time.courant", "number", "0.3 for WCSPH, 0.1 for ISPH", "(0, 1]"},
+        {"time.courant_force", "number", "time.courant", "(0, 1]"},
+        {"time.courant_viscous", "number", "time.courant", "(0, 1]"},
+        {"time.dt_max", "number, s", "0.0", ">= 0, 0 for no cap"},
+        {"time.max_steps", "integer", "0", ">= 0, 0 for no limit"},
+        {"output.file", "string", "NAME.h5 from case.name", "any path"},
+        {"output.every", "number, s", "0.0", ">= 0, 0 for the first and last frames"},
+        {"output.fields", "list of strings", "[\"x\", \"z\", \"ux\", \"uz\", \"rho\", \"p\", \"kind\", \"id\", \"surface\"]",
+         "those nine, with x, z and id"},
+        {"probes", "[[probes]] tables of name, kind, position, min_fill", "none",
+         "kind \"pressure\" [x, z], \"front\", \"height\" [x]; min_fill 0 to 1, default 0.5"}};
+    return table;
+}
+
 const std::vector<std::string>& case_keys() {
-    static const std::vector<std::string> keys = {
-        "case.name", "case.description",
-        "domain.tank", "domain.fluid", "domain.circles", "domain.initial_velocity_gradient", "domain.dr0",
-        "domain.initial_pressure", "domain.max_particles",
-        "physics.rho0", "physics.nu", "physics.gravity", "physics.gravity_ramp",
-        "method.scheme", "method.kernel", "method.h_factor", "method.density", "method.surface_detection",
-        "method.surface_beta", "method.surface_div_threshold",
-        "viscosity.model", "viscosity.alpha", "viscosity.alpha_wall", "viscosity.turbulence", "viscosity.cs",
-        "viscosity.surface", "viscosity.alpha_s",
-        "corrections.kernel_gradient", "corrections.tensile",
-        "boundary.treatment", "boundary.slip", "boundary.wall_pressure", "boundary.dummy_pressure", "boundary.layers",
-        "boundary.r_b", "boundary.D",
-        "wcsph.c_s", "wcsph.c_factor", "wcsph.u_ref", "wcsph.gamma", "wcsph.density_diffusion", "wcsph.delta",
-        "wcsph.surface_pressure",
-        "isph.variant", "isph.di_relaxation", "isph.di_smoothing", "isph.di_timescale", "isph.surface_correction",
-        "isph.pressure_gradient", "isph.surface_laplacian", "isph.negative_pressure", "isph.solver", "isph.preconditioner", "isph.tol",
-        "isph.max_iter", "isph.amg_reuse_steps", "isph.on_no_converge", "isph.shifting", "isph.shifting_a",
-        "isph.shifting_cap",
-        "time.t_end", "time.courant", "time.courant_force", "time.courant_viscous", "time.dt_max", "time.max_steps",
-        "output.file", "output.every", "output.fields",
-        "probes"};
+    static const std::vector<std::string> keys = [] {
+        std::vector<std::string> names;
+        for (const CaseKey& k : case_key_table()) names.push_back(k.key);
+        return names;
+    }();
     return keys;
+}
+
+std::string describe_case_keys() {
+    const auto& table = case_key_table();
+    std::size_t w[3] = {3, 4, 7};   // the header's widths: "key", "type", "default"
+    for (const CaseKey& k : table) w[0] = std::max(w[0], k.key.size()), w[1] = std::max(w[1], k.type.size()),
+                                   w[2] = std::max(w[2], k.default_value.size());
+    std::string out;
+    const auto row = [&](const std::string& a, const std::string& b, const std::string& c, const std::string& d) {
+        out += a + std::string(w[0] + 2 - a.size(), ' ') + b + std::string(w[1] + 2 - b.size(), ' ') + c +
+               std::string(w[2] + 2 - c.size(), ' ') + d + "\n";
+    };
+    row("key", "type", "default", "allowed");
+    for (const CaseKey& k : table) row(k.key, k.type, k.default_value, k.allowed);
+    return out;
 }
 
 bool is_case_key(const std::string& key) {

@@ -12,8 +12,22 @@
 
 namespace wisp {
 
-// Every key by its dotted path; a [[probes]] table is the one key "probes".
+// One key of a case file, as `wisp check --keys` prints it (docs/case-keys.md).
+struct CaseKey {
+    std::string key;             // dotted path; a [[probes]] table is the one key "probes"
+    std::string type;            // what its value is, with its unit
+    std::string default_value;   // a TOML value, or in words where it depends on other keys
+    std::string allowed;         // the values the reader accepts
+};
+
+// Every key the reader reads, in the order docs/case-keys.md lists them.
+const std::vector<CaseKey>& case_key_table();
+
+// Every key by its dotted path.
 const std::vector<std::string>& case_keys();
+
+// The table as aligned columns (two spaces or more between them), one key a line.
+std::string describe_case_keys();
 bool is_case_key(const std::string& key);
 
 struct InertKey {

@@ -32,13 +32,15 @@ usage:
            [--force] [--threads N] [--quiet]
   mpirun -np P wisp run ...    the same run across P MPI ranks, each with --threads N
   wisp check CASE.toml [--set KEY=VALUE]... [--ranks P]
+  wisp check --keys
   wisp info FILE.h5
   wisp --help | --version
 
 run     runs the case and writes FILE.h5 (HDF5) and FILE.xdmf (for ParaView);
         prints one summary line on stdout
 check   validates the case file and prints the resolved settings as TOML, then the
-        keys without effect in the case (and with --ranks P how P ranks share the cells)
+        keys without effect in the case (and with --ranks P how P ranks share the cells);
+        with --keys, every key a case file can hold, its type, default and allowed values
 info    prints what a result file holds
 
 options:
@@ -49,6 +51,7 @@ options:
   --threads N       OpenMP threads (default: OMP_NUM_THREADS, else every core)
   --quiet           no progress line
   --ranks P         (check) how P MPI ranks (mpirun -np P wisp run) would share the cells
+  --keys            (check) every key of a case file: type, default, allowed values
   --restart FILE.h5 continues the run of FILE.h5 from its last complete frame, with the
                     settings stored in it (or CASE.toml's, if given), appending to it
                     (or to a copy, with --out); only time.t_end and [output] may change
@@ -63,7 +66,7 @@ struct Args {
     std::string command, target, out, restart;
     std::vector<std::string> overrides;
     int threads = 0, from_frame = -1, ranks = 0;
-    bool quiet = false, force = false;
+    bool quiet = false, force = false, keys = false;
 };
 
 long whole_number(const std::string& option, const std::string& v, long lowest) {
@@ -96,9 +99,16 @@ Args parse_args(int argc, char** argv) {
         else if (arg == "--force") a.force = true;
         else if (arg == "--ranks") a.ranks = static_cast<int>(whole_number(arg, value(), 1));
         else if (arg == "--quiet") a.quiet = true;
+        else if (arg == "--keys") a.keys = true;
         else if (arg.rfind("--", 0) == 0) throw wisp::InputError("unknown option " + arg + "; try wisp --help");
         else if (a.target.empty()) a.target = arg;
         else throw wisp::InputError("unexpected argument '" + arg + "'");
+    }
+    if (a.keys) {
+        if (a.command != "check") throw wisp::InputError(a.command + ": --keys belongs to 'wisp check'");
+        if (!a.target.empty() || !a.overrides.empty() || a.ranks)
+            throw wisp::InputError("check --keys takes no case file, --set or --ranks: it prints every key of any case");
+        return a;
     }
     if (a.target.empty() && a.restart.empty()) throw wisp::InputError(a.command + ": needs a file; try wisp --help");
     if (a.command != "run" && (a.threads || a.quiet || !a.out.empty() || !a.restart.empty() || a.force))
@@ -237,6 +247,10 @@ int main(int argc, char** argv) {
         }
         const Args a = parse_args(argc, argv);
         if (a.command == "run") return a.restart.empty() ? run(a) : restart(a);
+        if (a.command == "check" && a.keys) {
+            std::fputs(wisp::describe_case_keys().c_str(), stdout);
+            return 0;
+        }
         if (a.command == "check") {
             const wisp::Settings s = wisp::load_case(a.target, a.overrides);
             wisp::make_scheme(s);   // the same refusals as 'run'

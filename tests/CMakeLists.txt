@@ -39,6 +39,8 @@ endforeach()
 
 # The command line as users meet it: exit codes, messages, files written or not.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
+# docs/case-keys.md against the engine's table of keys (wisp check --keys).
+add_test(NAME case_keys_doc COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/case_keys_doc.py $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR})
 # The Python reader and the plotting script on a short run (Debian's python3).
 add_test(NAME python_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
 # cmake --install into a fresh prefix, and the installed commands and package at work.

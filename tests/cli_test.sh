@@ -24,6 +24,12 @@ expect 0 "viscosity.cs has no effect here: viscosity.turbulence = \"none\"" -- c
 grep -q '^#   wcsph.gamma: ISPH has no equation of state' out.txt && fail "check lists an ISPH-only inert key for WCSPH"
 expect 0 "^#   wcsph.gamma: ISPH has no equation of state" -- check "$src/cases/hydrostatic.toml" --set method.scheme=isph
 
+# Every key of a case file (docs/case-keys.md is checked against it by case_keys_doc).
+expect 0 "^isph.preconditioner  *choice  *\"auto\", by the solve's size and tolerance" -- check --keys
+[ "$(wc -l <out.txt)" -gt 60 ] || fail "check --keys lists fewer than 60 keys"
+expect 2 "check --keys takes no case file" -- check --keys "$src/cases/dambreak_wet.toml"
+expect 2 "run: --keys belongs to 'wisp check'" -- run "$src/cases/dambreak_wet.toml" --keys --out bad.h5
+
 # How P ranks would share the cells; 0 ranks refused.
 expect 0 "^# Over 3 ranks: each computes a contiguous range of the" -- check "$src/cases/dambreak_wet.toml" --ranks 3
 [ "$(grep -c '^#   rank [0-2]: cells' out.txt)" -eq 3 ] || fail "check --ranks 3 does not list 3 shares: $(cat out.txt)"

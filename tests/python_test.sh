@@ -58,6 +58,30 @@ $py "$src/perf/plot_result.py" "$dir/short.h5" --times 0 0.04 --outdir "$dir/png
 for f in $(cat "$dir/list.txt"); do [ -s "$f" ] || { echo "empty $f"; exit 1; }; done
 if $py "$src/perf/plot_result.py" "$dir/short.h5" --outdir "$dir/nowhere" 2> "$dir/err.txt"; then exit 1; fi
 [ "$(wc -l < "$dir/err.txt")" -eq 1 ] || { cat "$dir/err.txt"; exit 1; }
+# One frame, and every frame as a movie: a GIF of the run's 3 frames (an MP4 where ffmpeg is
+# installed), each picture showing particles (not one colour), and the errors one line.
+$py "$src/perf/plot_result.py" "$dir/short.h5" --frame -1 "$dir/last.png" | grep -q "last.png" || { echo "no --frame PNG"; exit 1; }
+$py "$src/perf/plot_result.py" --movie "$dir/short.h5" "$dir/run.gif" --field speed 2> "$dir/progress.txt" > /dev/null
+grep -q "run.gif: frame 3 of 3" "$dir/progress.txt" || { echo "no progress line:"; cat "$dir/progress.txt"; exit 1; }
+if command -v ffmpeg > /dev/null; then
+    $py "$src/perf/plot_result.py" --movie "$dir/short.h5" "$dir/run.mp4" 2> /dev/null | grep -q run.mp4 || { echo "no MP4"; exit 1; }
+    [ -s "$dir/run.mp4" ] || { echo "empty MP4"; exit 1; }
+else
+    echo "python: ffmpeg is not installed: the MP4 movie is not tried (apt-get install ffmpeg)"
+fi
+$py - "$dir/last.png" "$dir/run.gif" <<'PY'
+import sys
+import numpy as np
+from PIL import Image
+png = np.asarray(Image.open(sys.argv[1]).convert("RGB")).reshape(-1, 3)
+gif = Image.open(sys.argv[2])
+assert gif.n_frames == 3, gif.n_frames
+colours = len(np.unique(png, axis=0))
+assert colours > 50, f"the frame has {colours} colours: no particles drawn"
+print(f"frame and movie ok: {colours} colours, {gif.n_frames} movie frames")
+PY
+if $py "$src/perf/plot_result.py" --movie "$dir/short.h5" "$dir/run.avi" 2> "$dir/err.txt"; then exit 1; fi
+[ "$(wc -l < "$dir/err.txt")" -eq 1 ] && grep -q "a movie is .gif or .mp4" "$dir/err.txt" || { cat "$dir/err.txt"; exit 1; }
 # Dry bed: the front against Ritter and the experiments.
 "$wisp" run "$src/cases/dambreak_box.toml" --set domain.dr0=0.01 --set time.t_end=0.02 --out "$dir/dry.h5" --quiet > /dev/null
 $py "$src/perf/plot_result.py" "$dir/dry.h5" --times 0.02 --outdir "$dir/png" | grep -q "dry_front_front.png" \

@@ -19,6 +19,7 @@
 #include "documented_figures.hpp"
 #include "key_walk.hpp"
 #include "errors.hpp"
+#include "toml_parser.hpp"
 #include "simulation.hpp"
 
 using namespace wisp;
@@ -65,6 +66,56 @@ TEST_CASE("every key of the engine is walked or said why not, and the reader rea
         const std::string key = section + "." + line.substr(0, line.find(" ="));
         CHECK_MESSAGE(is_case_key(key), key << " is printed by wisp check but is not in io/case_keys.cpp");
     }
+}
+
+// The key table's defaults (`wisp check --keys`, docs/case-keys.md) are the reader's: each
+// default written as a TOML value is what `wisp check` prints for the key in every context
+// that prints it and does not set it, and at least one context prints it.
+TEST_CASE("every default the key table gives as a value is the one the reader gives") {
+    const char* bare_case = R"(
+[domain]
+tank = [1.0, 0.5]
+fluid = [[0.0, 0.0, 0.3, 0.3]]
+dr0 = 0.02
+[time]
+t_end = 0.1
+)";
+    const std::vector<std::vector<std::string>> settings = {
+        {}, {"method.scheme=isph"}, {"method.scheme=isph", "isph.preconditioner=boomeramg"}, {"boundary.treatment=mirror"},
+        {"boundary.treatment=repulsive"}, {"method.surface_detection=divergence"}, {"method.density=summation"},
+        {"viscosity.model=laminar"}, {"method.scheme=isph", "boundary.treatment=mirror"}};
+    const auto value_of = [](const std::string& text) -> std::string {   // one spelling of a TOML value
+        toml::table t;
+        try {
+            t = toml::parse("v = " + text);
+        } catch (const toml::parse_error&) {
+            return "";   // a default in words
+        }
+        std::ostringstream os;
+        if (const auto d = t["v"].value<double>(); d && !t["v"].is_string()) os << *d;
+        else os << toml::toml_formatter(t);
+        return os.str();
+    };
+    int compared = 0;
+    for (const CaseKey& k : case_key_table()) {
+        const std::string expected = value_of(k.default_value);
+        if (expected.empty()) continue;
+        CAPTURE(k.key);
+        int printed = 0;
+        for (const auto& set : settings) {
+            if (std::any_of(set.begin(), set.end(), [&](const std::string& c) { return c.rfind(k.key + "=", 0) == 0; })) continue;
+            const Settings s = load_case_text(bare_case, "bare.toml", set);
+            const std::string resolved = resolved_value(s, k.key);
+            if (resolved.empty()) continue;
+            ++printed;
+            CHECK_MESSAGE(value_of(resolved) == expected, "the table gives " << k.default_value << ", wisp check prints "
+                                                                             << resolved << " with " << set.size() << " keys set");
+        }
+        CHECK_MESSAGE(printed > 0, "no context prints the key: its default cannot be checked");
+        ++compared;
+    }
+    MESSAGE(compared << " literal defaults checked of " << case_key_table().size() << " keys");
+    CHECK(compared >= 50);
 }
 
 TEST_CASE("every key in every context: refused by name, or noted and without effect, or in effect") {

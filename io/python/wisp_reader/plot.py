@@ -7,17 +7,22 @@ Koshizuka & Oka (1996), in Z = x_front / a against T = t sqrt(2 g / a); on a wet
 bore, read from the frames, against Stoker's solution.
 
     wisp-plot RESULT.h5 [--times 0.2 0.3 0.5] [--outdir DIR] [--column-width A]
+    wisp-plot RESULT.h5 --frame N OUT.png [--field p]      one frame (N from 0; -1 the last)
+    wisp-plot --movie RESULT.h5 OUT.gif|OUT.mp4 [--field p] [--fps 10]   every frame
     (or: python3 -m wisp_reader.plot ...)
 
-Prints the path of every PNG it writes. Needs python3-h5py, -numpy and -matplotlib.
+Prints the path of every picture it writes (a movie also a progress line on stderr).
+The field is p, rho, ux, uz or speed. A .gif needs Pillow (python3-pil), an .mp4 ffmpeg. Needs python3-h5py, -numpy and -matplotlib.
 """
 import argparse
 import os
+import subprocess
 import sys
 
 import numpy as np
 
 from . import FLUID, ReadError, Result
+from .movie import FIELDS, write_frame, write_movie
 from .shallow_water import G, DamBreak, bore_position, ritter_front, stoker
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -45,20 +50,12 @@ def save(fig, outdir, name):
 
 
 def plot_particles(r, t, outdir, stem):
+    index = int(np.argmin(np.abs(r.times - t)))
+    path = os.path.join(outdir, f"{stem}_p_t{r.times[index]:.3f}.png")
+    write_frame(r, index, path, "p", f"{stem}: {r.scheme}")
     import matplotlib.pyplot as plt
-    f = r.frame_at(t)
-    fig, ax = plt.subplots(figsize=(9, 4))
-    fluid = f["kind"] == FLUID
-    ax.scatter(f["x"][~fluid], f["z"][~fluid], s=1, c="0.6", marker="s", linewidths=0)
-    lo, hi = np.percentile(f["p"][fluid], [1, 99]) if fluid.any() else (0.0, 1.0)
-    sc = ax.scatter(f["x"][fluid], f["z"][fluid], s=2, c=f["p"][fluid], cmap="viridis", vmin=lo, vmax=hi,
-                    linewidths=0)
-    fig.colorbar(sc, ax=ax, label="p (Pa), scale: 1st to 99th percentile of the fluid", extend="both")
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("z (m)")
-    ax.set_title(f"{stem}: {r.scheme}, t = {f['t']:.3f} s")
-    return save(fig, outdir, f"{stem}_p_t{f['t']:.3f}.png")
+    plt.close("all")
+    return path
 
 
 def plot_pressure_probe(r, name, outdir, stem):
@@ -126,17 +123,33 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="wisp-plot", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("result")
+    ap.add_argument("out", nargs="?", help="the picture of --frame, or the movie of --movie")
+    ap.add_argument("--frame", type=int, default=None, help="draw frame N alone (0 the first, -1 the last) into OUT")
+    ap.add_argument("--movie", action="store_true", help="draw every frame into OUT (.gif or .mp4)")
+    ap.add_argument("--field", default="p", choices=sorted(FIELDS), help="colours the fluid (default p)")
+    ap.add_argument("--fps", type=float, default=10.0, help="frames a second of the movie (default 10)")
     ap.add_argument("--times", type=float, nargs="*", default=[0.2, 0.3, 0.5], help="frame times to draw, s")
     ap.add_argument("--outdir", default=".", help="folder for the PNGs (must exist)")
     ap.add_argument("--column-width", type=float, default=None, help="a, m, for the front plot (default: the case's)")
-    args = ap.parse_args(argv)
+    args = ap.parse_intermixed_args(argv)   # OUT may follow --frame N
     import matplotlib
     matplotlib.use("Agg")
     try:
         if not os.path.isdir(args.outdir):
             raise ReadError(f"{args.outdir}: no such folder (create it first)")
+        if (args.frame is not None or args.movie) != (args.out is not None):
+            raise ReadError("OUT goes with --frame N or --movie, and they need it")
+        if args.frame is not None and args.movie:
+            raise ReadError("--frame and --movie: one at a time")
         r = Result(args.result)
         stem = os.path.splitext(os.path.basename(args.result))[0]
+        if args.out is not None:
+            title = f"{stem}: {r.scheme}"
+            if args.movie:
+                print(write_movie(r, args.out, args.field, title, args.fps))
+            else:
+                print(write_frame(r, args.frame, args.out, args.field, title))
+            return 0
         written = [plot_particles(r, t, args.outdir, stem) for t in args.times] if len(r.times) else []
         dam = DamBreak.of(r.case_toml)
         for name, kind in r.probe_kinds.items():
@@ -146,7 +159,7 @@ def main(argv=None):
                 written.append(plot_dry_front(r, name, dam, args.column_width or dam.a, args.outdir, stem))
         if dam is not None and not dam.dry and len(r.times):
             written.append(plot_wet_bore(r, dam, args.outdir, stem))
-    except (ReadError, OSError, ValueError) as e:
+    except (ReadError, OSError, ValueError, subprocess.CalledProcessError) as e:   # ffmpeg that fails
         print(f"wisp-plot: {e}", file=sys.stderr)
         return 2
     for w in written:
