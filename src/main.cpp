@@ -1,6 +1,7 @@
 // wisp command line (docs/design.md "Command line"): run, check, info.
 // Exit status: 0 success, 1 the run failed, 2 bad input.
 #include <omp.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -151,6 +152,21 @@ std::unique_ptr<wisp::ResultFile> open_output(const std::string& path, Args&&...
     return out;
 }
 
+// The wisp-plot beside this executable (build/wisp-plot in the build folder, PREFIX/bin once
+// installed), as the user would type it.
+std::string plot_command = "wisp-plot";
+
+// After the summary, on a terminal: where the result is and the command that shows it.
+void say_where_the_result_is(const wisp::ResultFile& out) {
+    const std::filesystem::path h5(out.path());
+    std::filesystem::path png = h5;
+    png.replace_extension(".png");
+    std::filesystem::path xdmf = h5;
+    xdmf.replace_extension(".xdmf");
+    std::printf("wisp: the result is in %s (open %s in ParaView); its last frame as a picture: %s %s --frame -1 %s\n",
+                h5.c_str(), xdmf.c_str(), plot_command.c_str(), h5.c_str(), png.c_str());
+}
+
 // Runs to the end into `out` (null on every rank but the first); the first rank prints the
 // summary line, or the failure and what was kept.
 int run_into(wisp::Simulation& sim, wisp::ResultFile* out, const Args& a) {
@@ -162,6 +178,7 @@ int run_into(wisp::Simulation& sim, wisp::ResultFile* out, const Args& a) {
                     "boundary=%zu outside=%zu in_walls=%zu bounces=%ld spilled=%ld ranks=%d threads=%d frames=%d status=\"%s\" out=%s\n",
                     scheme, r.particles, r.steps, r.t, r.wall_s, r.mean_dt, r.ppe_iters_mean, r.boundary_particles, r.fluid_outside, r.fluid_in_walls,
                     r.mirror_bounces, r.spilled, r.ranks, r.threads, out->frames(), r.status.c_str(), out->path().c_str());
+        if (!a.quiet && isatty(STDOUT_FILENO)) say_where_the_result_is(*out);
         return 0;
     } catch (const wisp::RunFailure& e) {   // found alike on every rank (World::check_health)
         if (out)
@@ -226,6 +243,9 @@ int restart(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    if (const std::filesystem::path self(argv[0]); self.has_parent_path() &&
+                                                    std::filesystem::exists(self.parent_path() / "wisp-plot"))
+        plot_command = (self.parent_path() / "wisp-plot").string();
     // Started by mpirun as several ranks: 'wisp run' runs the case across them; the other
     // commands refuse, with one line from the first rank and exit 2 from every one.
     if (const int ranks = wisp::launched_ranks(); ranks > 1) {

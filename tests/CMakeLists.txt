@@ -41,6 +41,9 @@ endforeach()
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
 # docs/case-keys.md against the engine's table of keys (wisp check --keys).
 add_test(NAME case_keys_doc COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/case_keys_doc.py $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR})
+# ParaView renders a run's .xdmf (skipped where ParaView is not installed).
+add_test(NAME paraview COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
+set_tests_properties(paraview PROPERTIES SKIP_RETURN_CODE 77)
 # The Python reader and the plotting script on a short run (Debian's python3).
 add_test(NAME python_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
 # cmake --install into a fresh prefix, and the installed commands and package at work.

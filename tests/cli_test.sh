@@ -30,6 +30,19 @@ expect 0 "^isph.preconditioner  *choice  *\"auto\", by the solve's size and tole
 expect 2 "check --keys takes no case file" -- check --keys "$src/cases/dambreak_wet.toml"
 expect 2 "run: --keys belongs to 'wisp check'" -- run "$src/cases/dambreak_wet.toml" --keys --out bad.h5
 
+# On a terminal (util-linux's script gives the run one), the summary is followed by where the
+# result is and the command that shows it; not with --quiet, and not into a pipe or file.
+if command -v script >/dev/null; then
+    script -qec "'$wisp' run '$src/cases/dambreak.toml' --set time.t_end=0.002 --out tty.h5" /dev/null > tty.txt ||
+        fail "the run on a terminal failed: $(cat tty.txt)"
+    grep -q "the result is in tty.h5 (open tty.xdmf in ParaView); its last frame as a picture: .*wisp-plot tty.h5 --frame -1 tty.png" tty.txt ||
+        fail "no line saying where the result is: $(cat tty.txt)"
+    script -qec "'$wisp' run '$src/cases/dambreak.toml' --set time.t_end=0.002 --out tty.h5 --quiet" /dev/null > tty.txt
+    grep -q "the result is in" tty.txt && fail "--quiet still says where the result is"
+fi
+"$wisp" run "$src/cases/dambreak.toml" --set time.t_end=0.002 --out tty.h5 > out.txt 2>&1
+grep -q "the result is in" out.txt && fail "a run into a file says where the result is: that line is for a terminal"
+
 # How P ranks would share the cells; 0 ranks refused.
 expect 0 "^# Over 3 ranks: each computes a contiguous range of the" -- check "$src/cases/dambreak_wet.toml" --ranks 3
 [ "$(grep -c '^#   rank [0-2]: cells' out.txt)" -eq 3 ] || fail "check --ranks 3 does not list 3 shares: $(cat out.txt)"
