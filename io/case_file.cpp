@@ -129,7 +129,7 @@ public:
             const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
             if (used_.count(key)) continue;
             if (const toml::table* sub = v.as_table()) reject_unknown(*sub, key);
-            else fail(key, "unknown key (see README.md, \"Case files\", for the keys a case file can hold)");
+            else fail(key, "unknown key (see docs/case-keys.md, or wisp check --keys, for the keys a case file can hold)");
         }
     }
 
@@ -337,7 +337,7 @@ void read_domain(KeyReader& r, const toml::table& root, Settings& s) {
 // the setting is accepted (so that every case runs with either scheme) and noted as
 // without effect (io/case_keys.cpp).
 void read_density_diffusion(KeyReader& r, Settings& s) {
-    // The default: fourtakas with the continuity density (README, "Defaults"), none with summation.
+    // The default: fourtakas with the continuity density (docs/evidence.md), none with summation.
     const DensityDiffusionKind by_default =
         s.method.density == DensityMode::continuity ? DensityDiffusionKind::fourtakas : DensityDiffusionKind::none;
     s.wcsph.density_diffusion = r.choice("wcsph.density_diffusion", by_default,
@@ -362,8 +362,8 @@ void read_density_diffusion(KeyReader& r, Settings& s) {
 // the delta-SPH family and DualSPHysics do, or Tait's with the flagged particles' tension
 // set to 0 ("tait-nonnegative": a free surface carries no tension). Tait's needs the
 // continuity density: a summation density is low near the surface by the kernel's
-// truncation alone, and would read as tension there. The default follows (README,
-// "Defaults"): "tait" with continuity.
+// truncation alone, and would read as tension there. The default follows
+// (docs/evidence.md): "tait" with continuity.
 void read_surface_pressure(KeyReader& r, Settings& s) {
     const bool continuity = s.method.density == DensityMode::continuity;
     const std::string choice =
@@ -395,7 +395,7 @@ void check_probe_positions(const KeyReader& r, const Settings& s) {
 
 // About how many particles a case makes (its fluid lattice and wall particles), against
 // domain.max_particles: a dr0 typed a digit short must not start a run that fills the
-// memory. The sizes per particle are those measured at 350 k particles (perf/README.md, "Memory").
+// memory. The sizes per particle are those measured at 350 k particles (perf/history.md, "Memory").
 struct ParticleEstimate {
     double fluid = 0, walls = 0, wall_lines = 0;   // walls: the wall line and its dummies; wall_lines: the wall line alone
 };
@@ -412,7 +412,7 @@ ParticleEstimate estimate_particles(const Settings& s) {
 }
 
 // isph.preconditioner = "auto": BoomerAMG where it is the faster over a run, measured on case A
-// (perf/README.md, "Jacobi or BoomerAMG"): below tol 1e-3 at any size (at 1e-3 the two tie at
+// (perf/history.md, "Jacobi or BoomerAMG"): below tol 1e-3 at any size (at 1e-3 the two tie at
 // 17 k rows; at 1e-6 BoomerAMG is 1.8-2.7 times faster), and from 2e5 rows, where Jacobi's
 // iterations from a cold start grow as N^0.35 while BoomerAMG's stay near 2; else Jacobi
 // (at tol 0.01 1.3-1.6 times faster over 0.3 s of case A from 1.8 k to 60 k rows). Eigen has
@@ -541,7 +541,7 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     s.viscosity.alpha = r.number_at_least("viscosity.alpha", s.viscosity.alpha, 0.0, false);
     // Without artificial viscosity (laminar, or alpha = 0) noted rather than refused, so that
     // a paper case (which sets it) runs with --set viscosity.model=laminar.
-    s.viscosity.alpha_wall = r.number_at_least("viscosity.alpha_wall", 0.0, 0.0, false);   // README, "Defaults"
+    s.viscosity.alpha_wall = r.number_at_least("viscosity.alpha_wall", 0.0, 0.0, false);   // docs/evidence.md
 
     const bool repulsive = s.boundary.treatment == BoundaryTreatment::repulsive;
     const bool mirror = s.boundary.treatment == BoundaryTreatment::mirror;
@@ -551,7 +551,7 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     if (repulsive && r.has("boundary.dummy_pressure"))
         r.fail("boundary.dummy_pressure", "repulsive walls have no dummy particles or images");
     s.boundary.hydrostatic_dummies = r.choice("boundary.dummy_pressure", false, {{"copy", false}, {"hydrostatic", true}});
-    // Extrapolated is WCSPH's default with dummy walls (README, "Defaults"); the paper's case
+    // Extrapolated is WCSPH's default with dummy walls (docs/evidence.md); the paper's case
     // files ask for "density". Another wall treatment has no wall particles with a pressure
     // of their own: "extrapolated" is refused there, "density" (a paper file run with
     // --set boundary.treatment=...) is noted as without effect.

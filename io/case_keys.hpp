@@ -1,7 +1,7 @@
 #pragma once
 // Every key a case file can hold, and which of them have no effect in a resolved case.
-// The reader (io/case_file.cpp) notes each key a case sets that has none (README, "Case
-// files": keys that belong to another choice are refused or noted, never silently
+// The reader (io/case_file.cpp) notes each key a case sets that has none (docs/guide.md,
+// "Case files": keys that belong to another choice are refused or noted, never silently
 // ignored); `wisp check` lists them all; tests/test_case_keys.cpp runs every key in every
 // context that can make it irrelevant, and checks that a key is noted exactly when the run
 // does not depend on it.

@@ -1,7 +1,7 @@
 #pragma once
 // The timed loop the benchmarks share: steps of a case after one warm-up step, with output
 // as a run does it (probes every step, one frame at the end). A TimedRun can be advanced in
-// several stretches, so that variants compared with each other can take turns (perf/README.md:
+// several stretches, so that variants compared with each other can take turns (perf/history.md:
 // this machine's speed drifts by tens of per cent within a minute; variants run in turns see
 // the same drift, and their ratios keep only what differs between them).
 #include <omp.h>

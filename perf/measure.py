@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""The measures behind the accuracy figures of README ("Defaults, and why") and
-perf/README.md, read from wisp result files:
+"""The measures behind the accuracy figures of docs/evidence.md and
+perf/history.md, read from wisp result files:
 
     perf/measure.py still RESULT.h5 ...   still water 0.3 m deep (cases/hydrostatic.toml):
                                           RMS of P - rho0 g (H - z) more than 3 dr0 below the

@@ -41,6 +41,8 @@ endforeach()
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
 # docs/case-keys.md against the engine's table of keys (wisp check --keys).
 add_test(NAME case_keys_doc COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/case_keys_doc.py $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR})
+# Every relative link of README.md, docs/ and perf/ names a file and heading that exist.
+add_test(NAME docs_links COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_links.py ${PROJECT_SOURCE_DIR})
 # ParaView renders a run's .xdmf (skipped where ParaView is not installed).
 add_test(NAME paraview COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview_test.sh $<TARGET_FILE:wisp> ${PROJECT_SOURCE_DIR} ${WISP_TEST_SCRATCH})
 set_tests_properties(paraview PROPERTIES SKIP_RETURN_CODE 77)

@@ -1,10 +1,10 @@
 #pragma once
-// The figures README.md quotes from the tests, read from its one table ("What the tests
+// The figures docs/tests.md quotes from the tests, read from its one table ("What the tests
 // guarantee"), so that the documents and the tests cannot drift apart: a test reports each
-// figure it measures by the row's id, and fails if the value is not the one README gives
+// figure it measures by the row's id, and fails if the value is not the one docs/tests.md gives
 // (to the rounding of its last digit, a stated "± tol", or within a range "a to b") or if
 // it breaks the row's bound ("< x", "<= x", "> x", ">= x"). A change of a default that
-// moves a figure therefore fails its test until README follows.
+// moves a figure therefore fails its test until docs/tests.md follows.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -61,9 +61,9 @@ inline DocumentedFigure parse_row(const std::string& figure, const std::string& 
     return f;
 }
 
-// Rows of README's table: | `id` guarantee | figure | bound | settings | test |
+// Rows of docs/tests.md's table: | `id` guarantee | figure | bound | settings | test |
 inline std::map<std::string, DocumentedFigure> read_table() {
-    const std::string path = std::string(WISP_SOURCE_DIR) + "/README.md";
+    const std::string path = std::string(WISP_SOURCE_DIR) + "/docs/tests.md";
     std::ifstream in(path);
     if (!in) throw std::runtime_error(path + ": cannot be read");
     std::map<std::string, DocumentedFigure> rows;
@@ -85,7 +85,7 @@ inline std::map<std::string, DocumentedFigure> read_table() {
 }
 }  // namespace detail
 
-// README's table, read once, by id.
+// docs/tests.md's table, read once, by id.
 inline const std::map<std::string, DocumentedFigure>& documented_figures() {
     static const std::map<std::string, DocumentedFigure> table = detail::read_table();
     return table;
@@ -94,17 +94,17 @@ inline const std::map<std::string, DocumentedFigure>& documented_figures() {
 inline const DocumentedFigure& documented_figure(const std::string& id) {
     const auto& table = documented_figures();
     const auto it = table.find(id);
-    if (it == table.end()) throw std::runtime_error("README.md, \"What the tests guarantee\": no row '" + id + "'");
+    if (it == table.end()) throw std::runtime_error("docs/tests.md, \"What the tests guarantee\": no row '" + id + "'");
     return it->second;
 }
 
-// Reports `value` as the figure of row `id` and checks it against README: the figure as
+// Reports `value` as the figure of row `id` and checks it against docs/tests.md: the figure as
 // written, and the bound.
 inline void figure(const std::string& id, double value) {
     const DocumentedFigure& f = documented_figure(id);
-    std::printf("figure %s = %.6g (README: %s, bound %s)\n", id.c_str(), value, f.text.c_str(), f.bound_text.c_str());
+    std::printf("figure %s = %.6g (docs/tests.md: %s, bound %s)\n", id.c_str(), value, f.text.c_str(), f.bound_text.c_str());
     std::fflush(stdout);
-    INFO("figure '" << id << "' = " << value << "; README gives " << f.text << ", bound " << f.bound_text);
+    INFO("figure '" << id << "' = " << value << "; docs/tests.md gives " << f.text << ", bound " << f.bound_text);
     CHECK(value >= f.lo);
     CHECK(value <= f.hi);
     if (f.bound_op == "<") CHECK(value < f.bound);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # cmake --install into a fresh prefix: wisp, wisp-read and wisp-plot run from there, and the
-# package imports with the one variable the README names. Writes only under SCRATCH.
+# package imports with the one variable docs/guide.md names. Writes only under SCRATCH.
 set -eu
 build=$1
 src=$2

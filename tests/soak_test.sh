@@ -9,7 +9,7 @@
 #    over a wall's top, and nothing on stderr but the notes this script expects. Whether a
 #    splash throws one droplet over the 0.8 m walls is the flow's chaos, not its health: by
 #    ISPH, 3 of 13 runs whose rho0 differed by 1e-9 to 1.2e-8 spilled one particle
-#    (perf/README.md, "Memory"); a spilled particle leaves the run by design.
+#    (perf/history.md, "Memory"); a spilled particle leaves the run by design.
 source "$(dirname "$0")/shell_test_lib.sh" "$@"
 
 # check FILE MAX_SPEED_AFTER_3S(or -) MAX_SPILLED: the summary's counts, mass, and the settled speed.

@@ -127,7 +127,7 @@ TEST_CASE("every key in every context: the same particles on P ranks as on one (
 // ISPH's runs on P ranks part from the one-rank run: hypre sums its inner products rank by
 // rank, which moves each solve by round-off (about 1e-13 of the pressure), and the flow
 // grows such a difference step by step (measured at dr0 = 0.01: 1e-13 after 20 steps,
-// 4e-9 to 6e-8 after 50, 1e-7 to 2e-6 after 100, README "Runs across ranks").
+// 4e-9 to 6e-8 after 50, 1e-7 to 2e-6 after 100, docs/guide.md, "Runs across ranks").
 TEST_CASE("case A on P ranks: WCSPH's probes bit for bit over 200 steps, ISPH's (BoomerAMG, Jacobi to 1e-12) within 1e-9 over 20") {
     for (const std::string scheme : {"wcsph", "isph-boomeramg", "isph-jacobi"}) {
         CAPTURE(scheme);

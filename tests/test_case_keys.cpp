@@ -1,7 +1,7 @@
 // Every key of the engine (io/case_keys.cpp), set to a value other than its default in
 // every context that can make it irrelevant: the reader either refuses it (naming it), or
 // notes that it has no effect, and then the run is bit for bit the run without it; a key
-// accepted without a note must change the run (README, "Case files": never silently
+// accepted without a note must change the run (docs/guide.md, "Case files": never silently
 // ignored). A run is 12 steps of a small dam break; what it leaves (every particle's
 // position, velocity, density, pressure and surface flag, or its failure) is compared.
 #include <doctest/doctest.h>
@@ -168,8 +168,8 @@ TEST_CASE("every key in every context: refused by name, or noted and without eff
     CHECK(noted_count > 30);
 }
 
-// README's table of figures ("What the tests guarantee"): every row is read by a test.
-TEST_CASE("every row of README's table of figures is reported by a test") {
+// docs/tests.md's table of figures ("What the tests guarantee"): every row is read by a test.
+TEST_CASE("every row of docs/tests.md's table of figures is reported by a test") {
     std::string sources;
     for (const char* name : {"test_hydrostatic", "test_dambreak_dry", "test_isph_ppe", "test_tensile", "test_repulsive",
                              "test_elliptical_drop", "test_kernel_correction", "test_across_ranks"}) {

@@ -1,7 +1,7 @@
 // Dry-bed dam break with WCSPH and with ISPH against Martin & Moyce (1952) Table 2: the
 // surge front Z = x_front / a for 0.8 <= T <= 2.5, T = t sqrt(2 g / a), in the Koshizuka &
 // Oka geometry (a = 0.146 m, n^2 = 2) at a / 24 resolution. The figure is the largest
-// relative difference at Table 2's 8 times, and it and its bound are README's ("What the
+// relative difference at Table 2's 8 times, and it and its bound are docs/tests.md's ("What the
 // tests guarantee"): with the defaults, and with the walls' artificial viscosity.
 #include <doctest/doctest.h>
 
@@ -45,7 +45,7 @@ double interpolate(const Curve& c, double T) {
 
 
 // Runs the case at a / 24 and compares the front with Table 2 at its 8 times in [0.8, 2.5].
-// The engine's default (alpha_wall = 0, which converges sooner with resolution: README)
+// The engine's default (alpha_wall = 0, which converges sooner with resolution: docs/evidence.md)
 // runs ahead of the experiment, most at T = 1.2; with the walls' artificial viscosity
 // (alpha_wall = alpha = 0.1) the front is slowed as the experiment's is by its gate and the
 // floor's friction, which that viscosity stands in for.

@@ -4,7 +4,7 @@
 // fluid's second moments (for an affine map sqrt(<x^2> / <x0^2>) is X exactly, whatever
 // the lattice), and the RMS distance of the particles from their exact positions, over R.
 // The position error must fall at each refinement; the observed orders and the semi-axes
-// errors at the finest resolution, and their bounds, are README's ("What the tests guarantee").
+// errors at the finest resolution, and their bounds, are docs/tests.md's ("What the tests guarantee").
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -70,7 +70,7 @@ DropError run_drop(const std::vector<std::string>& overrides) {
     return {std::sqrt(x2 / x0_2) / e.X - 1.0, std::sqrt(z2 / z0_2) / e.Z - 1.0, std::sqrt(d2 / ps.size()), r.wall_s};
 }
 
-// The README rows it reports: the observed order at each refinement, then the semi-axes.
+// The docs/tests.md rows it reports: the observed order at each refinement, then the semi-axes.
 struct DropFigures {
     std::vector<std::string> orders;
     std::string minor_axis, major_axis;

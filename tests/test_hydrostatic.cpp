@@ -2,7 +2,7 @@
 // than 3 dr0 below the surface, as a share of rho0 g H, with the engine's defaults; ISPH at
 // dr0 = 0.005 m (the P = 0 surface row sits dr0 / 2 below the water line, which alone is
 // 1.7 % at the case's 0.01 m); no particle leaves the tank; the fluid mass stays constant.
-// Dummy walls, and mirror walls. Each figure and its bound are README's ("What the tests
+// Dummy walls, and mirror walls. Each figure and its bound are docs/tests.md's ("What the tests
 // guarantee", tests/documented_figures.hpp).
 #include <doctest/doctest.h>
 
@@ -201,9 +201,9 @@ double median(std::vector<double> values) {
 
 // Still water started from P = 0 (not from the hydrostatic answer), after 2 s: the RMS
 // error and the largest speed as medians over 1.75-2 s, since single instants meet the
-// one-step kicks of surface flags that flip (README, "Long runs"). ISPH with its defaults
+// one-step kicks of surface flags that flip (docs/evidence.md, "Long runs"). ISPH with its defaults
 // (hypre Jacobi to 0.01, Courant 0.1) misses the 0.5 % the issue asked for; with a converged
-// solve (BoomerAMG to 1e-6) at Courant 0.05 it meets it. README says both in one row each.
+// solve (BoomerAMG to 1e-6) at Courant 0.05 it meets it. docs/tests.md says both, a row each.
 // WCSPH (dr0 = 0.01): with gravity switched on at once the start launches the column's
 // acoustic mode, which density diffusion damps (second part below), slowly. With gravity
 // raised over 0.5 s (physics.gravity_ramp, ten acoustic periods) the mode is hardly

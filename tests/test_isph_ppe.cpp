@@ -6,7 +6,7 @@
 // - on still water from rest the projection gives the hydrostatic pressure, since
 //   div(u*) / dt with u* = g dt is what the walls hold back. The first projection is
 //   4.4 % low (the velocity field it starts from is not yet discretely consistent);
-//   after the third the pressure is within README's figure (row `ppe.projection`).
+//   after the third the pressure is within docs/tests.md's figure (row `ppe.projection`).
 //   (The whole ISPH run over 1 s is in test_hydrostatic.cpp.)
 // - hypre and Eigen agree; a solve that cannot converge is reported or fails the run.
 #include <doctest/doctest.h>

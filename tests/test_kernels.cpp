@@ -1,4 +1,4 @@
-// Kernel properties over a lattice (STYLE.md, after SPlisHSPlasH's KernelTests) and
+// Kernel properties over a lattice (after SPlisHSPlasH's KernelTests) and
 // exact values: docs/method.md sections 2 and 12.
 #include <doctest/doctest.h>
 

@@ -1,4 +1,4 @@
-// The production neighbour machinery against brute force (STYLE.md, after SWIFT's
+// The production neighbour machinery against brute force (after SWIFT's
 // test27cells), and the reorder's promise that every state field follows its particle.
 #include <doctest/doctest.h>
 

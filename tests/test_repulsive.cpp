@@ -9,7 +9,7 @@
 // stops at step 2262; 798-800 when it runs to 0.3 s, 378 when it stops at step 1632, as the
 // build and tiny changes of the input vary), 584-648 at D = 4e-6 (643 today). The
 // paper reports none for the first; if its D was a force on particles of mass rho0 dr0^2
-// the acceleration would be 40 times larger. The counts and their bounds are README's
+// the acceleration would be 40 times larger. The counts and their bounds are docs/tests.md's
 // ("What the tests guarantee"; a weak-wall run that stops early counts what had gone
 // through by then).
 #include <doctest/doctest.h>

@@ -2,9 +2,9 @@
 // gravity, in a closed-bottom tank. Without the correction the particles pair up and
 // clump (the smallest pair distance collapses); with it the lattice stays regular.
 // Run for 0.12 s from a 0.02 dr0 jitter at WCSPH's default Courant number (0.3); the
-// figures are README's ("What the tests guarantee"). The correction delays the clumping, it
+// figures are docs/tests.md's ("What the tests guarantee"). The correction delays the clumping, it
 // does not stop it: over three times as long (0.35 s) the corrected run clumps too (0.073
-// dr0 at Courant 0.3; at Courant 0.1 it goes through the floor), which README says. Over
+// dr0 at Courant 0.3; at Courant 0.1 it goes through the floor), which docs/evidence.md says. Over
 // the same 0.12 s the Courant number hardly matters (0.536 dr0 at 0.3, 0.539 at 0.1 and 0.2).
 #include <doctest/doctest.h>
 

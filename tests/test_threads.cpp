@@ -1,4 +1,4 @@
-// Thread-count invariance (STYLE.md, after Cabana): the same 200-step dam break with
+// Thread-count invariance (after Cabana): the same 200-step dam break with
 // 1 and with 2 threads ends with identical particles, bit for bit. The gather form
 // makes this hold: every particle sums its neighbours in the same order whatever
 // the thread count, and the only reductions that feed back (max speed, max

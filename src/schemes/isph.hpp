@@ -6,7 +6,7 @@
 // equations is rho0; the summation density (Eq. 13) finds the free surface (Eq. 24), feeds
 // the DI source term, and is what the result files hold as rho.
 //
-// Two measured departures from the bare scheme, both case-file options (README):
+// Two measured departures from the bare scheme, both case-file options (docs/case-keys.md):
 // - isph.surface_correction = true (default) applies the kernel gradient correction (Eq. 19)
 //   to the pressure gradient of free-surface particles (P_i = 0 there, so it is exact for a
 //   linear pressure). Without it their one-sided support holds them up with too little of

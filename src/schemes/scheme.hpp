@@ -24,7 +24,7 @@ public:
     virtual SolveReport last_solve() const { return {}; }
 };
 
-// The one dispatch point (STYLE.md): case-file names become template parameters here.
+// The one dispatch point: case-file names become template parameters here.
 std::unique_ptr<Scheme> make_scheme(const Settings& s);
 // Its WCSPH half per kernel (wcsph_dispatch.hpp, instantiated in dispatch_wcsph_*.cpp).
 template <class Kernel>

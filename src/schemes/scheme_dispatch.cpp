@@ -1,4 +1,4 @@
-// The one dispatch point (STYLE.md): the kernel, viscosity model (and whether a turbulent or
+// The one dispatch point: the kernel, viscosity model (and whether a turbulent or
 // surface viscosity adds to it), kernel correction, tensile correction and wall treatment
 // named in the case file become template parameters of the scheme here, once per run.
 // WCSPH's axes, which add the density mode and density diffusion, are in

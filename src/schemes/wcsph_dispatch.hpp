@@ -1,5 +1,5 @@
 #pragma once
-// WCSPH's half of the one dispatch point (STYLE.md): the density mode (and with continuity
+// WCSPH's half of the one dispatch point: the density mode (and with continuity
 // the density diffusion), viscosity model (and whether a turbulent or surface viscosity adds
 // to it), kernel correction, tensile correction and wall treatment named in the case file
 // become template parameters of Wcsph here, once per run. Instantiated once per kernel, each
