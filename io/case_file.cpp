@@ -651,6 +651,17 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     }
     s.time.dt_max = r.number_at_least("time.dt_max", s.time.dt_max, 0.0, false);
     s.time.max_steps = r.integer("time.max_steps", 0, 0);
+    s.time.verlet = r.choice("time.integrator", false, {{"predictor_corrector", false}, {"verlet", true}});
+    // Verlet's continuity pass runs at the step's start, half a step from the density pass
+    // that makes the correction matrices and antuono's density gradients.
+    if (s.time.verlet && s.method.scheme == SchemeKind::wcsph && s.method.density == DensityMode::continuity) {
+        if (s.corrections.kernel_gradient)
+            r.fail("corrections.kernel_gradient", "not with time.integrator = \"verlet\": its continuity pass runs half a step "
+                                                  "from the positions the correction is made at");
+        if (s.wcsph.density_diffusion == DensityDiffusionKind::antuono)
+            r.fail("wcsph.density_diffusion", "\"antuono\" not with time.integrator = \"verlet\": its continuity pass runs half "
+                                              "a step from the positions its density gradients are made at");
+    }
 
     s.output.file = r.string("output.file", s.case_info.name + ".h5");
     s.output.every = r.number_at_least("output.every", 0.0, 0.0, false);
@@ -820,7 +831,8 @@ std::string settings_to_toml(const Settings& s) {
        << "\n";
     os << "[time]\nt_end = " << num(s.time.t_end) << "\ncourant = " << num(s.time.courant) << "\ncourant_force = "
        << num(s.time.courant_force) << "\ncourant_viscous = " << num(s.time.courant_viscous) << "\ndt_max = "
-       << num(s.time.dt_max) << "\nmax_steps = " << s.time.max_steps << "\n\n";
+       << num(s.time.dt_max) << "\nmax_steps = " << s.time.max_steps << "\nintegrator = \""
+       << (s.time.verlet ? "verlet" : "predictor_corrector") << "\"\n\n";
     os << "[output]\nfile = " << str(s.output.file) << "\nevery = " << num(s.output.every) << "\nfields = [";
     for (std::size_t k = 0; k < s.output.fields.size(); ++k) os << (k ? ", " : "") << str(s.output.fields[k]);
     os << "]\n";

@@ -79,6 +79,7 @@ const std::vector<CaseKey>& case_key_table() {
         {"time.courant_viscous", "number", "time.courant", "(0, 1]"},
         {"time.dt_max", "number, s", "0.0", ">= 0, 0 for no cap"},
         {"time.max_steps", "integer", "0", ">= 0, 0 for no limit"},
+        {"time.integrator", "choice", "\"predictor_corrector\"", "\"predictor_corrector\", \"verlet\""},
         {"output.file", "string", "NAME.h5 from case.name", "any path"},
         {"output.every", "number, s", "0.0", ">= 0, 0 for the first and last frames"},
         {"output.fields", "list of strings", "[\"x\", \"z\", \"ux\", \"uz\", \"rho\", \"p\", \"kind\", \"id\", \"surface\"]",
@@ -178,6 +179,7 @@ std::vector<InertKey> inert_keys(const Settings& s) {
         add("wcsph.density_diffusion", "a term of WCSPH's continuity equation; ISPH has no density equation");
         add("wcsph.delta", "a term of WCSPH's continuity equation; ISPH has no density equation");
         add("wcsph.surface_pressure", "ISPH's free surface is the P = 0 condition of its pressure equation");
+        add("time.integrator", "a WCSPH integrator; ISPH's step is its projection (Eqs. 6-11)");
         if (!artificial_on) {
             const std::string why = "ISPH uses the sound speed only in artificial viscosity, which this case does not have";
             add("wcsph.c_s", why);

@@ -229,6 +229,17 @@ void restore_frame(const std::string& path, int frame, World& w) {
         ps.kind[i] = kind[id];
         if (kind[id] == spilled) ps.mass[i] = 0.0;
     }
+    if (ps.carries_rates) {   // WCSPH's Verlet step
+        for (auto [name, field] : {std::pair{"ax", &ps.ax}, std::pair{"az", &ps.az}, std::pair{"drho", &ps.drho}}) {
+            if (H5Lexists(g.id(), name, H5P_DEFAULT) <= 0)
+                throw InputError(where + ": holds no " + name + ", which time.integrator = \"verlet\" carries from step to "
+                                         "step (the run was made with the predictor-corrector: continue it with that)");
+            const auto values = h5::read<double>(g.id(), name, where);
+            if (values.size() != n) throw InputError(where + ": " + name + " holds " + std::to_string(values.size()) + " particles");
+            for (std::size_t i = 0; i < n; ++i) (*field)[i] = values[ps.id[i]];
+        }
+    }
+    w.rates_carried = true;   // WCSPH's Verlet step: the acceleration's largest, read below
     w.t = h5::number_attr(g.id(), "t");
     w.step = h5::integer_attr(g.id(), "step");
     w.last_dt = h5::number_attr(g.id(), "last_dt");

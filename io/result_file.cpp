@@ -199,7 +199,12 @@ void ResultFile::write_frame(const World& w) {
     }
     h5::joined_columns(g, "xz", name + "/x", name + "/z", particles_);
     // What a restart needs beyond the fields (io/restart.hpp): the arrays' order, on which
-    // the order of every sum depends, and the counters.
+    // the order of every sum depends, the rates WCSPH's Verlet step carries, and the counters.
+    if (ps.carries_rates) {
+        write_by_id(g, "ax", ps.ax, ps, particles_);
+        write_by_id(g, "az", ps.az, ps, particles_);
+        write_by_id(g, "drho", ps.drho, ps, particles_);
+    }
     std::size_t next = 0;   // the array index the next piece starts from
     h5::dataset<std::uint32_t>(g, "sort_order", particles_, [&](hsize_t, hsize_t n, std::uint32_t* out) {
         for (hsize_t k = 0; k < n; ++next)

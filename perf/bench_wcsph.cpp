@@ -157,6 +157,12 @@ void option_costs(const std::string& case_file, double dr0, int threads, long st
             {"continuity + fourtakas", {"method.density=continuity", "wcsph.density_diffusion=fourtakas"}},
             {"fourtakas + extrapolated walls",
              {"method.density=continuity", "wcsph.density_diffusion=fourtakas", "boundary.wall_pressure=extrapolated"}},
+            // Position Verlet against the predictor-corrector: the row above (the engine's
+            // defaults) and the case's summation density, each by the other integrator.
+            {"the row above + verlet",
+             {"method.density=continuity", "wcsph.density_diffusion=fourtakas", "boundary.wall_pressure=extrapolated",
+              "time.integrator=verlet"}},
+            {"time.integrator=verlet", {"time.integrator=verlet"}},
         };
         variants.insert(variants.begin() + 3, continuity.begin(), continuity.end());
     }

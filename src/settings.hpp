@@ -142,6 +142,10 @@ struct Settings {
         double courant_viscous = 0.1;   // its viscous bound's coefficient (a case file's default: courant)
         double dt_max = 0.0;     // s; 0 = no cap
         long max_steps = 0;      // 0 = no cap (the run stops at t_end)
+        // WCSPH's step: Monaghan's (1989) predictor-corrector (two density and two force
+        // passes a step), or position Verlet (Zhang, Rezavand & Hu 2020: one density pass,
+        // one momentum pass and one continuity pass; src/schemes/wcsph_verlet.hpp).
+        bool verlet = false;     // integrator = "verlet" | "predictor_corrector"
     } time;
 
     struct {

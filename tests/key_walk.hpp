@@ -115,6 +115,7 @@ inline const std::vector<KeyValue>& walked_keys() {
         {"time.courant_force", "1e-4", {}},     // small enough to set the step from rest
         {"time.courant_viscous", "1e-7", {}},   // and laminar viscosity's bound (h^2 / nu: minutes)
         {"time.dt_max", "1e-5", {}},
+        {"time.integrator", "verlet", {}},
     };
     return keys;
 }

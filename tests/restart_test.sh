@@ -25,6 +25,20 @@ for scheme in wcsph isph; do
     done
 done
 
+# WCSPH's Verlet step carries the last step's dt and largest acceleration into the next (its
+# density lives at half steps): with the continuity density and with summation, with dummy
+# and mirror walls, bit for bit too.
+for density in continuity summation; do
+    for walls in dummy mirror; do
+        v=(--set time.integrator=verlet --set method.density=$density --set boundary.treatment=$walls --set domain.dr0=0.01
+           --set output.every=0.05 --quiet)
+        "$wisp" run "$case" "${v[@]}" --set time.t_end=0.2 --out full_v.h5 >/dev/null || fail "full Verlet run $density $walls"
+        "$wisp" run "$case" "${v[@]}" --set time.t_end=0.1 --out half_v.h5 >/dev/null || fail "half Verlet run $density $walls"
+        "$wisp" run --restart half_v.h5 --set time.t_end=0.2 --quiet >/dev/null || fail "Verlet restart $density $walls"
+        same_results full_v.h5 half_v.h5
+    done
+done
+
 # BoomerAMG set up every solve restarts bit for bit as well (with reuse, to the solver's
 # tolerance only: the restart sets the hierarchy up afresh; docs/design.md).
 amg=(--set method.scheme=isph --set isph.preconditioner=boomeramg --set isph.amg_reuse_steps=1 --set domain.dr0=0.01

@@ -172,7 +172,7 @@ TEST_CASE("every key in every context: refused by name, or noted and without eff
 TEST_CASE("every row of docs/tests.md's table of figures is reported by a test") {
     std::string sources;
     for (const char* name : {"test_hydrostatic", "test_dambreak_dry", "test_isph_ppe", "test_tensile", "test_repulsive",
-                             "test_elliptical_drop", "test_kernel_correction", "test_across_ranks"}) {
+                             "test_elliptical_drop", "test_kernel_correction", "test_across_ranks", "test_verlet"}) {
         std::ifstream in(std::string(WISP_SOURCE_DIR) + "/tests/" + name + ".cpp");
         sources += std::string(std::istreambuf_iterator<char>(in), {});
     }

@@ -104,7 +104,7 @@ void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order, std
 void reorder(ParticleStore& ps, const std::vector<std::uint32_t>& order, std::vector<std::uint8_t>& bytes) {
     ps.for_each_state_field([&](auto& field) {
         using T = typename std::decay_t<decltype(field)>::value_type;
-        if constexpr (std::is_same_v<T, double>) permute(field, order, ps.ax);
+        if constexpr (std::is_same_v<T, double>) permute(field, order, ps.ux_n);   // scratch (ax may be state)
         else if constexpr (std::is_same_v<T, std::uint8_t>) permute(field, order, bytes);
         else permute(field, order, ps.index_of_id);
     });

@@ -41,9 +41,16 @@ struct ParticleStore {
     std::vector<double> noslip_ux, noslip_uz;   // no-slip mirror images: what the viscous terms add to u (else 0)
     std::vector<std::uint32_t> index_of_id;  // inverse of id, rebuilt after each reorder (the sort's scratch until then)
 
+    // WCSPH's Verlet step carries its rates from one step to the next: the acceleration
+    // (its viscous terms see u^n + dt/2 a, the velocity at the step's middle) and D rho/Dt
+    // (its diffusion term sees rho^(n-1/2) + dt/2 D rho/Dt, the density at the step's
+    // start; wcsph_integrator.hpp). Then they are state, reordered and kept in the frames.
+    bool carries_rates = false;
+
     template <class F>
     void for_each_state_field(F&& f) {
         f(x); f(z); f(ux); f(uz); f(rho); f(p); f(mass); f(kind); f(surface); f(id); f(anchor);
+        if (carries_rates) f(ax), f(az), f(drho);
     }
 
     std::size_t size() const { return x.size(); }

@@ -16,6 +16,7 @@ namespace wisp {
 World::World(const Settings& s, RankTeam ranks) : settings(s), team(std::move(ranks)) {
     grid.set_ranks(team.size(), team.rank());
     extent = build_scene(settings, ps);
+    if (s.method.scheme == SchemeKind::wcsph && s.time.verlet) ps.carries_rates = true, ps.use(ps.drho);
     fluid_count = static_cast<std::size_t>(std::count(ps.kind.begin(), ps.kind.end(), fluid));
     persistent_count = ps.size();
     mirror_walls = s.boundary.treatment == BoundaryTreatment::mirror;

@@ -44,9 +44,13 @@ struct World {
     long step = 0;
     double last_dt = 0.0;
     TimeStep last_step;   // the step's bounds and what set it, for /series (src/time_step.hpp)
-    // ISPH: the largest fluid acceleration of the last step, which bounds the next step
-    // (Eq. 23's f_a); kept in the frames, so that a restart's first step is the same.
+    // ISPH and WCSPH's Verlet step: the largest fluid acceleration of the last step, which
+    // bounds the next step (Eq. 23's f_a); kept in the frames, so that a restart's first
+    // step is the same.
     double last_max_accel = 0.0;
+    // WCSPH's Verlet step: whether last_max_accel, which its dt needs before the step's
+    // one force pass, is there: not before a fresh run's first step; a restart reads it.
+    bool rates_carried = false;
     std::size_t fluid_count = 0;
     // Particles that live through the run (fluid, wall, dummy walls); mirror walls' images
     // come and go above it.

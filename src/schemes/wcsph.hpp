@@ -1,6 +1,7 @@
 #pragma once
 // Weakly compressible SPH (docs/method.md section 4): Tait equation of state (Eq. 4),
-// predictor-corrector in time (Monaghan 1989), density by summation (Eq. 13) or
+// predictor-corrector in time (Monaghan 1989) or position Verlet (Zhang, Rezavand & Hu
+// 2020; time.integrator, chosen once a run, outside the pair loops), density by summation (Eq. 13) or
 // continuity (Eq. 14), laminar (Eq. 17) or artificial (Eq. 21) viscosity, P = 0 on
 // the free surface (Eq. 24) or Tait's pressure there too, with or without its tension
 // (wcsph.surface_pressure),
@@ -48,7 +49,7 @@ public:
           no_slip_images_(s.boundary.treatment == BoundaryTreatment::mirror && s.boundary.no_slip),
           gx_(s.physics.gx), gz_(s.physics.gz),
           courant_(s.time.courant), courant_force_(s.time.courant_force), courant_viscous_(s.time.courant_viscous),
-          dt_max_(s.time.dt_max), diffusion_(s) {
+          dt_max_(s.time.dt_max), verlet_(s.time.verlet), diffusion_(s) {
         inv_W_dr0_ = 1.0 / fields_.kernel.W(s.domain.dr0);
         repulsive_D_ = s.boundary.D;
         repulsive_rb2_ = s.boundary.r_b * s.boundary.r_b;
@@ -65,15 +66,35 @@ public:
         const double u_max = w.max_fluid_norm(w.ps.ux, w.ps.uz);
         const double skin = std::min(1.05 * dt_bound * u_max + 1e-9 * fields_.kernel.h, w.max_skin());
         dt_skin_ = u_max > 0 ? skin / (1.05 * u_max) : std::numeric_limits<double>::infinity();
+        if (verlet_) {
+            // Verlet's passes all come after the step's first drift: none follows the list
+            // at these positions, but a fresh run's first one, which finds the rates it
+            // then carries (the density pass makes its own distances).
+            w.find_neighbours(skin, nullptr);
+            if (!w.rates_carried) {
+                update_fields(w);
+                compute_forces(w);
+                w.last_max_accel = w.max_fluid_norm(w.ps.ax, w.ps.az);
+                w.rates_carried = true;
+            }
+            return;
+        }
         // The distances for the density pass below (which gathers positions with div r).
         w.find_neighbours(skin, fields_.surface_test.by_divergence ? nullptr : &fields_.pair_F);
         update_fields(w);
     }
 
-    double advance(World& w, double dt_cap) override {
+    double advance(World& w, double dt_cap) override { return verlet_ ? advance_verlet(w, dt_cap) : advance_pc(w, dt_cap); }
+
+    void compute_rates(World& w) override { compute_forces(w); }
+
+private:
+    // Monaghan's predictor-corrector: forces at r^n, a half step, fields and forces at
+    // r^(n+1/2), the whole step (wcsph_integrator.hpp).
+    double advance_pc(World& w, double dt_cap) {
         compute_forces(w);
         const double t0 = omp_get_wtime();
-        const TimeStep step = time_step(w, dt_cap);
+        const TimeStep step = time_step(w, dt_cap, w.max_fluid_norm(w.ps.ax, w.ps.az));
         const double dt = step.dt;
         w.last_step = step;
         wcsph_integrator::predict<density_mode>(w, dt, fields_.extrapolated_walls);
@@ -90,9 +111,38 @@ public:
         return dt;
     }
 
-    void compute_rates(World& w) override { compute_forces(w); }
+    // Position Verlet in its leapfrog form (wcsph_integrator.hpp): dt from the last step's
+    // acceleration, the continuity pass at r^n (the density to its next half step), a half
+    // drift and a half kick by the carried acceleration, the fields and the one momentum
+    // pass at r^(n+1/2), the kick from u^n, the second half drift. A frame's density, pressure and surface flags are then those of half a step
+    // before its time.
+    double advance_verlet(World& w, double dt_cap) {
+        double t0 = omp_get_wtime();
+        const TimeStep step = time_step(w, dt_cap, w.last_max_accel);
+        const double dt = step.dt;
+        w.last_step = step;
+        if constexpr (density_mode == DensityMode::continuity) {
+            if (!repulsive_walls && w.common_mass() > 0) continuity_pass<true>(w);
+            else continuity_pass<false>(w);
+            wcsph_integrator::leap_density<density_mode>(w, 0.5 * (w.last_dt + dt), fields_.extrapolated_walls);
+        }
+        wcsph_integrator::drift(w, 0.5 * dt);
+        wcsph_integrator::half_kick(w, dt);
+        w.refresh_images();
+        w.times.integration += omp_get_wtime() - t0;
 
-private:
+        update_fields(w);
+        compute_forces(w);
+
+        t0 = omp_get_wtime();
+        wcsph_integrator::kick(w, dt);
+        w.last_max_accel = w.max_fluid_norm(w.ps.ax, w.ps.az);
+        wcsph_integrator::drift(w, 0.5 * dt);
+        w.end_step(dt, repulsive_walls);
+        w.times.integration += omp_get_wtime() - t0;
+        return dt;
+    }
+
     // The fields at these positions (wcsph_fields.hpp), then what the force pass's options
     // need from them: the kernel correction, the turbulent / surface viscosity, antuono's
     // density gradient.
@@ -210,12 +260,10 @@ private:
                         fz += rep * dz[c];
                     }
                     tx[c] = fx, tz[c] = fz;
-                    if constexpr (density_mode == DensityMode::continuity) tr[c] = pair::continuity(m_j, F[c], u_dot_c);
-                    if constexpr (diffusive) {
-                        const bool antuono = diffusion == DensityDiffusionKind::antuono;
-                        tr[c] += diffusion_i * is_fluid[c] *
-                                 diffusion_term(dx[c], dz[c], rhoi, rhoj[c], m_j, F[c], antuono ? grad_rho_xi + gjx[c] : 0.0,
-                                                antuono ? grad_rho_zi + gjz[c] : 0.0);
+                    if constexpr (density_mode == DensityMode::continuity) {
+                        constexpr bool antuono = diffusion == DensityDiffusionKind::antuono;
+                        tr[c] = density_rate(m_j, F[c], u_dot_c, diffusive ? diffusion_i * is_fluid[c] : 0.0, dx[c], dz[c], rhoi,
+                                             rhoj[c], antuono ? grad_rho_xi + gjx[c] : 0.0, antuono ? grad_rho_zi + gjz[c] : 0.0);
                     }
                 }
                 for (std::uint32_t c = 0; c < count; ++c) {
@@ -231,6 +279,68 @@ private:
         });
     }
 
+    // Verlet's continuity pass: D rho/Dt (Eq. 14 with its density diffusion) of fluid and
+    // wall particles at the step's start, as the force pass makes it, its kernel factors
+    // made here from the positions (the list's last density pass was half a step away). Its
+    // diffusion term reads the density at the step's start, rho^(n-1/2) + dt_(n-1)/2 times
+    // the rate carried from the last step (with rho^(n-1/2), measured first order in time).
+    template <bool uniform_mass>
+    void continuity_pass(World& w) {
+        const double t0 = omp_get_wtime();
+        ParticleStore& ps = w.ps;
+        const double common_mass = w.common_mass();
+        const std::uint32_t* nbr = w.neighbours.data();
+        if constexpr (diffusion == DensityDiffusionKind::fourtakas) diffusion_.set_gravity_scale(w.gravity_scale());
+        const Kind last = !repulsive_walls && !fields_.extrapolated_walls ? wall : fluid;
+        const double half_last_dt = 0.5 * w.last_dt;
+        // With diffusion, written into scratch first: ps.drho is the carried rate, which the
+        // diffusion term reads at every neighbour.
+        if constexpr (diffusive) rate_.resize(ps.size());
+        double* rate = diffusive ? rate_.data() : ps.drho.data();
+        for_each_particle(w.grid, fluid, last, [&](std::uint32_t i) {
+            const double xi = ps.x[i], zi = ps.z[i], uxi = ps.ux[i], uzi = ps.uz[i];
+            const double rhoi = diffusive ? ps.rho[i] + half_last_dt * ps.drho[i] : ps.rho[i];
+            const double diffusion_i = diffusive && ps.kind[i] == fluid ? diffusion_.coefficient : 0.0;
+            double drho = 0.0;
+            constexpr std::uint32_t chunk = neighbour_chunk;
+            double dx[chunk], dz[chunk], dux[chunk], duz[chunk], rhoj[chunk], mj[chunk], is_fluid[chunk], tr[chunk];
+            for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += chunk) {
+                const std::uint32_t count = std::min<std::uint32_t>(chunk, e - k0);
+                for (std::uint32_t c = 0; c < count; ++c) {
+                    const std::uint32_t j = nbr[k0 + c];
+                    dx[c] = xi - ps.x[j], dz[c] = zi - ps.z[j];
+                    dux[c] = uxi - ps.ux[j], duz[c] = uzi - ps.uz[j];
+                    rhoj[c] = diffusive ? ps.rho[j] + half_last_dt * ps.drho[j] : ps.rho[j];
+                    if constexpr (!uniform_mass) mj[c] = ps.mass[j];
+                    if constexpr (diffusive) is_fluid[c] = ps.kind[j] == fluid ? 1.0 : 0.0;
+                }
+                for (std::uint32_t c = 0; c < count; ++c) {
+                    // Beyond 2h (the list's skin) the kernel's factor is 0.
+                    const float r = std::sqrt(static_cast<float>(dx[c] * dx[c] + dz[c] * dz[c]));
+                    const double F = fields_.kernel.W_and_F(r).F;
+                    tr[c] = density_rate(uniform_mass ? common_mass : mj[c], F, dux[c] * dx[c] + duz[c] * dz[c],
+                                         diffusive ? diffusion_i * is_fluid[c] : 0.0, dx[c], dz[c], rhoi, rhoj[c], 0.0, 0.0);
+                }
+                for (std::uint32_t c = 0; c < count; ++c) drho += tr[c];
+            }
+            rate[i] = drho;
+        });
+        if constexpr (diffusive) {
+            for_each_particle(w.grid, fluid, last, [&](std::uint32_t i) { ps.drho[i] = rate_[i]; });
+            w.share(ps.drho);   // several ranks: the next step's neighbours read it, and the next sort re-cuts the shares
+        }
+        w.times.forces += omp_get_wtime() - t0;
+    }
+
+    // One pair's term of D rho_i/Dt: continuity (Eq. 14), u_dot_c = u_ij . grad W / F, and the
+    // density diffusion with its coefficient for the pair (0 where it has none).
+    double density_rate(double m_j, double F, double u_dot_c, double diffusion_ij, double dx, double dz, double rhoi,
+                        double rhoj, double gx, double gz) const {
+        double rate = pair::continuity(m_j, F, u_dot_c);
+        if constexpr (diffusive) rate += diffusion_ij * diffusion_term(dx, dz, rhoi, rhoj, m_j, F, gx, gz);
+        return rate;
+    }
+
     // V_j psi_ij . grad_i W_ij of density diffusion (docs/accuracy.md); (dx, dz) = r_ij,
     // (gx, gz) = <grad rho>_i + <grad rho>_j (antuono only).
     double diffusion_term(double dx, double dz, double rhoi, double rhoj, double mj, double F, double gx, double gz) const {
@@ -244,10 +354,8 @@ private:
     }
 
     // Eq. 23: dt = min(C_t h / c_s, C_f sqrt(h / f_a), C_nu h^2 / nu_max), capped by dt_max,
-    // the skin and dt_cap.
-    TimeStep time_step(const World& w, double dt_cap) const {
-        const ParticleStore& ps = w.ps;
-        const double a_max = w.max_fluid_norm(ps.ax, ps.az);
+    // the skin and dt_cap; a_max is f_a.
+    TimeStep time_step(const World& w, double dt_cap, double a_max) const {
         const double h = fields_.kernel.h;
         // Artificial viscosity acts like nu = alpha c_s h / 8 in 2D (Monaghan 1992).
         double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
@@ -269,8 +377,10 @@ private:
     double wall_av_ratio_;         // viscosity.alpha_wall / alpha: artificial viscosity against wall, dummy and image particles
     bool no_slip_images_;          // mirror walls with no slip: the viscous terms add ps.noslip_u* (mirror_walls.cpp)
     double gx_, gz_, courant_, courant_force_, courant_viscous_, dt_max_;
+    bool verlet_;                  // time.integrator = "verlet"
     DensityDiffusionConstants diffusion_;
     std::vector<double> grad_rho_x_, grad_rho_z_;   // antuono's renormalised density gradient
+    std::vector<double> rate_;                      // Verlet's continuity pass, before it becomes ps.drho
 };
 
 }  // namespace wisp

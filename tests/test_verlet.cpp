@@ -1,0 +1,89 @@
+// WCSPH's position Verlet step (time.integrator = "verlet", src/schemes/wcsph_integrator.hpp)
+// on the elliptical drop (cases/elliptical_drop.toml: no walls, no gravity, the continuity
+// density), beside the predictor-corrector:
+//  - second order in time: at a fixed dr0, runs at dt, dt/2, dt/4 and dt/8 (time.dt_max
+//    below every bound of Eq. 23) end with positions whose differences between successive
+//    halvings fall by the observed orders docs/tests.md gives (2 for a second-order step);
+//  - momentum conserved to round-off: from a velocity field given a net drift, sum m u
+//    keeps its value (the pressure and viscous terms are antisymmetric pair by pair).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "documented_figures.hpp"
+#include "simulation.hpp"
+#include "test_support.hpp"
+
+using namespace wisp;
+
+namespace {
+
+// Every particle's position at the end, by id.
+struct Positions {
+    std::vector<double> x, z;
+};
+
+Positions run_at(const std::string& integrator, double dt) {
+    Simulation sim(test::load("elliptical_drop.toml", {"domain.dr0=0.1", "time.integrator=" + integrator,
+                                                       "time.dt_max=" + std::to_string(dt), "output.every=0"}));
+    const RunSummary r = sim.run(nullptr, false);
+    REQUIRE(r.status == "completed");
+    CHECK(r.mean_dt == doctest::Approx(dt).epsilon(1e-6));   // dt_max set every step
+    const ParticleStore& ps = sim.world().ps;
+    Positions p{std::vector<double>(ps.size()), std::vector<double>(ps.size())};
+    for (std::size_t i = 0; i < ps.size(); ++i) p.x[ps.id[i]] = ps.x[i], p.z[ps.id[i]] = ps.z[i];
+    return p;
+}
+
+double rms_difference(const Positions& a, const Positions& b) {
+    double d2 = 0.0;
+    for (std::size_t k = 0; k < a.x.size(); ++k) d2 += (a.x[k] - b.x[k]) * (a.x[k] - b.x[k]) + (a.z[k] - b.z[k]) * (a.z[k] - b.z[k]);
+    return std::sqrt(d2 / a.x.size());
+}
+
+// Observed orders in time between successive halvings of dt from 2e-5 s (the drop's
+// velocity bound at dr0 = 0.1 is 4.3e-5 s): log2(d1 / d2), log2(d2 / d3), d_k the RMS
+// difference of the runs at dt / 2^(k-1) and dt / 2^k.
+std::vector<double> time_orders(const std::string& integrator) {
+    std::vector<Positions> runs;
+    for (const double dt : {2e-5, 1e-5, 5e-6, 2.5e-6}) runs.push_back(run_at(integrator, dt));
+    std::vector<double> d, orders;
+    for (std::size_t k = 0; k + 1 < runs.size(); ++k) d.push_back(rms_difference(runs[k], runs[k + 1]));
+    for (std::size_t k = 0; k + 1 < d.size(); ++k) orders.push_back(std::log2(d[k] / d[k + 1]));
+    MESSAGE(integrator << ": RMS position differences " << d[0] << ", " << d[1] << ", " << d[2] << " m; orders " << orders[0]
+                       << ", " << orders[1]);
+    return orders;
+}
+
+}  // namespace
+
+TEST_CASE("position Verlet is second order in time on the elliptical drop, as the predictor-corrector is") {
+    const std::vector<double> verlet = time_orders("verlet"), pc = time_orders("predictor_corrector");
+    test::figure("verlet.time_order_1", verlet[0]);
+    test::figure("verlet.time_order_2", verlet[1]);
+    test::figure("verlet.pc_time_order_2", pc[1]);
+}
+
+TEST_CASE("position Verlet conserves momentum to round-off without walls") {
+    Simulation sim(test::load("elliptical_drop.toml", {"domain.dr0=0.1", "time.integrator=verlet", "time.t_end=0.002"}));
+    ParticleStore& ps = sim.world().ps;
+    // A net drift and a shear on top of the drop's field, so that sum m u is not 0 by symmetry.
+    for (std::size_t i = 0; i < ps.size(); ++i) ps.ux[i] += 3.0 + 20.0 * ps.z[i], ps.uz[i] += -1.0;
+    const auto momentum = [&](double& px, double& pz, double& scale) {
+        px = pz = scale = 0.0;
+        for (std::size_t i = 0; i < ps.size(); ++i)
+            px += ps.mass[i] * ps.ux[i], pz += ps.mass[i] * ps.uz[i], scale += ps.mass[i] * std::hypot(ps.ux[i], ps.uz[i]);
+    };
+    double px0, pz0, scale0;
+    momentum(px0, pz0, scale0);
+    const RunSummary r = sim.run(nullptr, false);
+    REQUIRE(r.status == "completed");
+    double px, pz, scale;
+    momentum(px, pz, scale);
+    const double drift = std::hypot(px - px0, pz - pz0) / scale0;
+    MESSAGE(r.steps << " steps: sum m u moved by " << drift << " of sum m |u| (" << px0 << ", " << pz0 << ") -> (" << px << ", "
+                    << pz << ")");
+    test::figure("verlet.momentum", drift);
+}
