@@ -31,7 +31,7 @@ done
 for density in continuity summation; do
     for walls in dummy mirror; do
         v=(--set time.integrator=verlet --set method.density=$density --set boundary.treatment=$walls --set domain.dr0=0.01
-           --set output.every=0.05 --quiet)
+           --set domain.initial_pressure=zero --set output.every=0.05 --quiet)
         "$wisp" run "$case" "${v[@]}" --set time.t_end=0.2 --out full_v.h5 >/dev/null || fail "full Verlet run $density $walls"
         "$wisp" run "$case" "${v[@]}" --set time.t_end=0.1 --out half_v.h5 >/dev/null || fail "half Verlet run $density $walls"
         "$wisp" run --restart half_v.h5 --set time.t_end=0.2 --quiet >/dev/null || fail "Verlet restart $density $walls"

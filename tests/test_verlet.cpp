@@ -3,12 +3,15 @@
 // density), beside the predictor-corrector:
 //  - second order in time: at a fixed dr0, runs at dt, dt/2, dt/4 and dt/8 (time.dt_max
 //    below every bound of Eq. 23) end with positions whose differences between successive
-//    halvings fall by the observed orders docs/tests.md gives (2 for a second-order step);
+//    halvings fall by the observed orders docs/tests.md gives (2 for a second-order step),
+//    with the case's laminar viscosity and density diffusion and with artificial viscosity;
 //  - momentum conserved to round-off: from a velocity field given a net drift, sum m u
 //    keeps its value (the pressure and viscous terms are antisymmetric pair by pair).
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,12 +28,15 @@ struct Positions {
     std::vector<double> x, z;
 };
 
-Positions run_at(const std::string& integrator, double dt) {
-    Simulation sim(test::load("elliptical_drop.toml", {"domain.dr0=0.1", "time.integrator=" + integrator,
-                                                       "time.dt_max=" + std::to_string(dt), "output.every=0"}));
+Positions run_at(const std::string& integrator, double dt, const std::vector<std::string>& more) {
+    std::ostringstream dt_max;
+    dt_max << "time.dt_max=" << std::setprecision(17) << dt;
+    std::vector<std::string> overrides = {"domain.dr0=0.1", "time.integrator=" + integrator, dt_max.str(), "output.every=0"};
+    overrides.insert(overrides.end(), more.begin(), more.end());
+    Simulation sim(test::load("elliptical_drop.toml", overrides));
     const RunSummary r = sim.run(nullptr, false);
     REQUIRE(r.status == "completed");
-    CHECK(r.mean_dt == doctest::Approx(dt).epsilon(1e-6));   // dt_max set every step
+    CHECK(std::fabs(r.mean_dt / dt - 1.0) < 0.01);   // dt_max sets the step (the last two share what is left)
     const ParticleStore& ps = sim.world().ps;
     Positions p{std::vector<double>(ps.size()), std::vector<double>(ps.size())};
     for (std::size_t i = 0; i < ps.size(); ++i) p.x[ps.id[i]] = ps.x[i], p.z[ps.id[i]] = ps.z[i];
@@ -46,9 +52,9 @@ double rms_difference(const Positions& a, const Positions& b) {
 // Observed orders in time between successive halvings of dt from 2e-5 s (the drop's
 // velocity bound at dr0 = 0.1 is 4.3e-5 s): log2(d1 / d2), log2(d2 / d3), d_k the RMS
 // difference of the runs at dt / 2^(k-1) and dt / 2^k.
-std::vector<double> time_orders(const std::string& integrator) {
+std::vector<double> time_orders(const std::string& integrator, const std::vector<std::string>& more = {}) {
     std::vector<Positions> runs;
-    for (const double dt : {2e-5, 1e-5, 5e-6, 2.5e-6}) runs.push_back(run_at(integrator, dt));
+    for (const double dt : {2e-5, 1e-5, 5e-6, 2.5e-6}) runs.push_back(run_at(integrator, dt, more));
     std::vector<double> d, orders;
     for (std::size_t k = 0; k + 1 < runs.size(); ++k) d.push_back(rms_difference(runs[k], runs[k + 1]));
     for (std::size_t k = 0; k + 1 < d.size(); ++k) orders.push_back(std::log2(d[k] / d[k + 1]));
@@ -64,6 +70,9 @@ TEST_CASE("position Verlet is second order in time on the elliptical drop, as th
     test::figure("verlet.time_order_1", verlet[0]);
     test::figure("verlet.time_order_2", verlet[1]);
     test::figure("verlet.pc_time_order_2", pc[1]);
+    // Artificial viscosity (the dam breaks' default), whose term reads the velocity.
+    const std::vector<double> artificial = time_orders("verlet", {"viscosity.model=artificial", "viscosity.alpha=0.1"});
+    test::figure("verlet.artificial_time_order_2", artificial[1]);
 }
 
 TEST_CASE("position Verlet conserves momentum to round-off without walls") {

@@ -74,6 +74,8 @@ public:
             if (!w.rates_carried) {
                 update_fields(w);
                 compute_forces(w);
+                w.share(w.ps.ax, w.ps.az);
+                if constexpr (density_mode == DensityMode::continuity) w.share(w.ps.drho);
                 w.last_max_accel = w.max_fluid_norm(w.ps.ax, w.ps.az);
                 w.rates_carried = true;
             }
@@ -124,7 +126,7 @@ private:
         if constexpr (density_mode == DensityMode::continuity) {
             if (!repulsive_walls && w.common_mass() > 0) continuity_pass<true>(w);
             else continuity_pass<false>(w);
-            wcsph_integrator::leap_density<density_mode>(w, 0.5 * (w.last_dt + dt), fields_.extrapolated_walls);
+            wcsph_integrator::leap_density<density_mode>(w, rate_, 0.5 * (w.last_dt + dt), fields_.extrapolated_walls);
         }
         wcsph_integrator::drift(w, 0.5 * dt);
         wcsph_integrator::half_kick(w, dt);
@@ -135,6 +137,9 @@ private:
         compute_forces(w);
 
         t0 = omp_get_wtime();
+        // Several ranks: carried into the next step, whose sort may give a particle to another rank.
+        w.share(w.ps.ax, w.ps.az);
+        if constexpr (density_mode == DensityMode::continuity) w.share(w.ps.drho);
         wcsph_integrator::kick(w, dt);
         w.last_max_accel = w.max_fluid_norm(w.ps.ax, w.ps.az);
         wcsph_integrator::drift(w, 0.5 * dt);
@@ -281,9 +286,10 @@ private:
 
     // Verlet's continuity pass: D rho/Dt (Eq. 14 with its density diffusion) of fluid and
     // wall particles at the step's start, as the force pass makes it, its kernel factors
-    // made here from the positions (the list's last density pass was half a step away). Its
-    // diffusion term reads the density at the step's start, rho^(n-1/2) + dt_(n-1)/2 times
-    // the rate carried from the last step (with rho^(n-1/2), measured first order in time).
+    // made here from the positions (the list's last density pass was half a step away), into
+    // rate_. Its diffusion term reads the density at the step's start, rho^(n-1/2) +
+    // dt_(n-1)/2 times the rate carried from the last step's momentum pass, at its middle
+    // (with rho^(n-1/2) alone, measured first order in time).
     template <bool uniform_mass>
     void continuity_pass(World& w) {
         const double t0 = omp_get_wtime();
@@ -293,10 +299,7 @@ private:
         if constexpr (diffusion == DensityDiffusionKind::fourtakas) diffusion_.set_gravity_scale(w.gravity_scale());
         const Kind last = !repulsive_walls && !fields_.extrapolated_walls ? wall : fluid;
         const double half_last_dt = 0.5 * w.last_dt;
-        // With diffusion, written into scratch first: ps.drho is the carried rate, which the
-        // diffusion term reads at every neighbour.
-        if constexpr (diffusive) rate_.resize(ps.size());
-        double* rate = diffusive ? rate_.data() : ps.drho.data();
+        rate_.resize(ps.size());   // not ps.drho: the carried rate, which the diffusion term reads at every neighbour
         for_each_particle(w.grid, fluid, last, [&](std::uint32_t i) {
             const double xi = ps.x[i], zi = ps.z[i], uxi = ps.ux[i], uzi = ps.uz[i];
             const double rhoi = diffusive ? ps.rho[i] + half_last_dt * ps.drho[i] : ps.rho[i];
@@ -323,12 +326,8 @@ private:
                 }
                 for (std::uint32_t c = 0; c < count; ++c) drho += tr[c];
             }
-            rate[i] = drho;
+            rate_[i] = drho;
         });
-        if constexpr (diffusive) {
-            for_each_particle(w.grid, fluid, last, [&](std::uint32_t i) { ps.drho[i] = rate_[i]; });
-            w.share(ps.drho);   // several ranks: the next step's neighbours read it, and the next sort re-cuts the shares
-        }
         w.times.forces += omp_get_wtime() - t0;
     }
 

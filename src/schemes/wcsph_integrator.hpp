@@ -5,6 +5,7 @@
 // Fluid particles move; with continuity, fluid and wall particles integrate their density
 // too (fluid alone where the walls' pressure is extrapolated: their density follows from it).
 #include <cstdint>
+#include <vector>
 
 #include "cell_grid.hpp"
 #include "world.hpp"
@@ -74,17 +75,19 @@ void correct(World& w, double dt, bool extrapolated_walls) {
 //                 (half_kick: the velocity the viscous terms see, at the step's middle to
 //                 O(dt^2) from the acceleration carried from the last step);
 //   drift:        r^(n+1) = r^(n+1/2) + dt/2 u^(n+1).
+// The rates carried into the next step: the momentum pass's acceleration and its D rho/Dt
+// (with u*, at the step's middle), for the half kick and the continuity pass's density.
 // Second order in time, and symplectic for the pressure terms. Measured on the elliptical
 // drop (tests/test_verlet.cpp): the viscous terms with u^n, as in Zhang et al., and the
 // diffusion term with rho^(n-1/2) were each first order; D rho/Dt at r^(n+1/2) with
 // u^(n+1), on the momentum pass's kernel factors, first order too; its mean with u^n's,
 // unstable.
 template <DensityMode density_mode>
-void leap_density(World& w, double dt_span, bool extrapolated_walls) {
+void leap_density(World& w, const std::vector<double>& rate, double dt_span, bool extrapolated_walls) {
     ParticleStore& ps = w.ps;
     for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
         for (std::uint32_t i = begin; i < end; ++i)
-            if (integrates_density<density_mode>(ps, i, extrapolated_walls)) ps.rho[i] += dt_span * ps.drho[i];
+            if (integrates_density<density_mode>(ps, i, extrapolated_walls)) ps.rho[i] += dt_span * rate[i];
     });
     w.share(w.ps.rho);
 }
