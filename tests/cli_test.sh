@@ -43,6 +43,12 @@ fi
 "$wisp" run "$src/cases/dambreak.toml" --set time.t_end=0.002 --out tty.h5 > out.txt 2>&1
 grep -q "the result is in" out.txt && fail "a run into a file says where the result is: that line is for a terminal"
 
+# Verlet's continuity pass runs half a step from the correction's matrices and antuono's gradients.
+expect 2 "key 'corrections.kernel_gradient': not with time.integrator = \"verlet\"" -- \
+    check "$src/cases/dambreak.toml" --set time.integrator=verlet --set corrections.kernel_gradient=true
+expect 2 "key 'wcsph.density_diffusion': \"antuono\" not with time.integrator = \"verlet\"" -- \
+    check "$src/cases/dambreak.toml" --set time.integrator=verlet --set wcsph.density_diffusion=antuono
+
 # How P ranks would share the cells; 0 ranks refused.
 expect 0 "^# Over 3 ranks: each computes a contiguous range of the" -- check "$src/cases/dambreak_wet.toml" --ranks 3
 [ "$(grep -c '^#   rank [0-2]: cells' out.txt)" -eq 3 ] || fail "check --ranks 3 does not list 3 shares: $(cat out.txt)"
