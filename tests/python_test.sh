@@ -82,6 +82,9 @@ print(f"frame and movie ok: {colours} colours, {gif.n_frames} movie frames")
 PY
 if $py "$src/perf/plot_result.py" --movie "$dir/short.h5" "$dir/run.avi" 2> "$dir/err.txt"; then exit 1; fi
 [ "$(wc -l < "$dir/err.txt")" -eq 1 ] && grep -q "a movie is .gif or .mp4" "$dir/err.txt" || { cat "$dir/err.txt"; exit 1; }
+# The slabs of the halo design on the run's frames (perf/imbalance.py): one row a rank count.
+$py "$src/perf/imbalance.py" "$dir/short.h5" --ranks 2,4 > "$dir/slabs.txt"
+[ "$(grep -cE '^ +[24] +[0-9.]+ +[0-9.]+ ' "$dir/slabs.txt")" -eq 2 ] || { echo "imbalance rows missing:"; cat "$dir/slabs.txt"; exit 1; }
 # Dry bed: the front against Ritter and the experiments.
 "$wisp" run "$src/cases/dambreak_box.toml" --set domain.dr0=0.01 --set time.t_end=0.02 --out "$dir/dry.h5" --quiet > /dev/null
 $py "$src/perf/plot_result.py" "$dir/dry.h5" --times 0.02 --outdir "$dir/png" | grep -q "dry_front_front.png" \
