@@ -5,7 +5,8 @@ first frame (equal particles a slab, whole cell columns of 2h) and then either k
 again at every frame. Per P it prints the imbalance (the fullest slab over the mean) at its
 worst over the frames for both, how many frames moved the re-made cut, the narrowest slab
 in cell columns (a slab narrower than its halo, one column, could not be cut), and the halo:
-the particles within one cell column beyond a slab's edges, at the fullest rank, and its bytes
+the particles within one cell column beyond a slab's edges, the largest of any rank over the
+frames, and its bytes
 a WCSPH step (114 B a halo particle: x, z, ux, uz, rho after each of the two stages and p,
 P/rho^2 and the surface flag after each of the two density passes).
 

@@ -67,9 +67,9 @@ public:
         const double skin = std::min(1.05 * dt_bound * u_max + 1e-9 * fields_.kernel.h, w.max_skin());
         dt_skin_ = u_max > 0 ? skin / (1.05 * u_max) : std::numeric_limits<double>::infinity();
         if (verlet_) {
-            // Verlet's passes all come after the step's first drift: none follows the list
-            // at these positions, but a fresh run's first one, which finds the rates it
-            // then carries (the density pass makes its own distances).
+            // Verlet's continuity pass makes its own kernel factors here and its density and
+            // force passes come after the first drift, so the list keeps no distances; a
+            // fresh run's first step finds here the rates it then carries.
             w.find_neighbours(skin, nullptr);
             if (!w.rates_carried) {
                 update_fields(w);
