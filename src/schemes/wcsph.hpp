@@ -1,8 +1,8 @@
 #pragma once
 // Weakly compressible SPH (docs/method.md section 4): Tait equation of state (Eq. 4),
 // predictor-corrector in time (Monaghan 1989) or position Verlet (Zhang, Rezavand & Hu
-// 2020; time.integrator, chosen once a run, outside the pair loops), density by summation (Eq. 13) or
-// continuity (Eq. 14), laminar (Eq. 17) or artificial (Eq. 21) viscosity, P = 0 on
+// 2020; time.integrator, chosen once a run, outside the pair loops), density by summation
+// (Eq. 13) or continuity (Eq. 14), laminar (Eq. 17) or artificial (Eq. 21) viscosity, P = 0 on
 // the free surface (Eq. 24) or Tait's pressure there too, with or without its tension
 // (wcsph.surface_pressure),
 // fixed dummy-particle walls (section 9).
@@ -74,9 +74,7 @@ public:
             if (!w.rates_carried) {
                 update_fields(w);
                 compute_forces(w);
-                w.share(w.ps.ax, w.ps.az);
-                if constexpr (density_mode == DensityMode::continuity) w.share(w.ps.drho);
-                w.last_max_accel = w.max_fluid_norm(w.ps.ax, w.ps.az);
+                carry_rates(w);
                 w.rates_carried = true;
             }
             return;
@@ -116,8 +114,8 @@ private:
     // Position Verlet in its leapfrog form (wcsph_integrator.hpp): dt from the last step's
     // acceleration, the continuity pass at r^n (the density to its next half step), a half
     // drift and a half kick by the carried acceleration, the fields and the one momentum
-    // pass at r^(n+1/2), the kick from u^n, the second half drift. A frame's density, pressure and surface flags are then those of half a step
-    // before its time.
+    // pass at r^(n+1/2), the kick from u^n, the second half drift. A frame's density,
+    // pressure and surface flags are then those of half a step before its time.
     double advance_verlet(World& w, double dt_cap) {
         double t0 = omp_get_wtime();
         const TimeStep step = time_step(w, dt_cap, w.last_max_accel);
@@ -137,11 +135,8 @@ private:
         compute_forces(w);
 
         t0 = omp_get_wtime();
-        // Several ranks: carried into the next step, whose sort may give a particle to another rank.
-        w.share(w.ps.ax, w.ps.az);
-        if constexpr (density_mode == DensityMode::continuity) w.share(w.ps.drho);
+        carry_rates(w);
         wcsph_integrator::kick(w, dt);
-        w.last_max_accel = w.max_fluid_norm(w.ps.ax, w.ps.az);
         wcsph_integrator::drift(w, 0.5 * dt);
         w.end_step(dt, repulsive_walls);
         w.times.integration += omp_get_wtime() - t0;
@@ -284,6 +279,15 @@ private:
         });
     }
 
+    // Verlet: the momentum pass's rates, carried into the next step (its half kick, its
+    // continuity pass's density, its dt). Several ranks: shared, since the next sort may give
+    // a particle to another rank.
+    void carry_rates(World& w) const {
+        w.share(w.ps.ax, w.ps.az);
+        if constexpr (density_mode == DensityMode::continuity) w.share(w.ps.drho);
+        w.last_max_accel = w.max_fluid_norm(w.ps.ax, w.ps.az);
+    }
+
     // Verlet's continuity pass: D rho/Dt (Eq. 14 with its density diffusion) of fluid and
     // wall particles at the step's start, as the force pass makes it, its kernel factors
     // made here from the positions (the list's last density pass was half a step away), into
@@ -379,7 +383,7 @@ private:
     bool verlet_;                  // time.integrator = "verlet"
     DensityDiffusionConstants diffusion_;
     std::vector<double> grad_rho_x_, grad_rho_z_;   // antuono's renormalised density gradient
-    std::vector<double> rate_;                      // Verlet's continuity pass, before it becomes ps.drho
+    std::vector<double> rate_;                      // Verlet's continuity pass: D rho/Dt at the step's start
 };
 
 }  // namespace wisp

@@ -22,12 +22,12 @@ def field_values(f, field):
     return f[field]
 
 
-def colour_scale(r, field, frames):
-    """The 1st and 99th percentiles of the fluid's values, pooled over `frames` (at most 2e5 values)."""
-    values = []
-    for k in frames:
-        f = r.frame(k)
-        values.append(field_values(f, field)[f["kind"] == FLUID])
+def fluid_values(f, field):
+    return field_values(f, field)[f["kind"] == FLUID]
+
+
+def colour_scale(values):
+    """The 1st and 99th percentiles of the fluid's values, pooled over a list of arrays (at most 2e5 values)."""
     pooled = np.concatenate(values) if values else np.zeros(1)
     if pooled.size > 200000:
         pooled = pooled[:: pooled.size // 200000 + 1]
@@ -38,9 +38,9 @@ def colour_scale(r, field, frames):
 class ParticleView:
     """A figure of the tank whose fluid is redrawn frame by frame."""
 
-    def __init__(self, r, first, field, lo, hi, title):
+    def __init__(self, first, field, lo, hi, title):
         import matplotlib.pyplot as plt
-        self.r, self.field, self.title = r, field, title
+        self.field, self.title = field, title
         walls = first["kind"] != FLUID
         x, z = first["x"], first["z"]
         self.fig, self.ax = plt.subplots(figsize=(9, 4.6))
@@ -63,10 +63,8 @@ class ParticleView:
 
 def write_frame(r, index, out, field, title):
     f = r.frame(index)
-    fluid = f["kind"] == FLUID
-    values = field_values(f, field)[fluid]
-    lo, hi = np.percentile(values, [1, 99]) if values.size else (0.0, 1.0)
-    view = ParticleView(r, f, field, lo, hi if hi > lo else lo + 1.0, title)
+    lo, hi = colour_scale([fluid_values(f, field)])
+    view = ParticleView(f, field, lo, hi, title)
     view.show(f)
     view.fig.savefig(out, dpi=120, bbox_inches="tight")
     return out
@@ -88,8 +86,9 @@ def write_movie(r, out, field, title, fps):
     count = len(r.times)
     if count == 0:
         raise ReadError(f"{r.path}: no complete frame")
-    lo, hi = colour_scale(r, field, range(count))
-    view = ParticleView(r, r.frame(0), field, lo, hi, title)
+    # Every frame read twice, for the scale and to draw it: only the one field of each is kept.
+    lo, hi = colour_scale([fluid_values(r.frame(k), field) for k in range(count)])
+    view = ParticleView(r.frame(0), field, lo, hi, title)
     tty = sys.stderr.isatty()
     with writer.saving(view.fig, out, dpi=100):
         for k in range(count):
