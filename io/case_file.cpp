@@ -662,6 +662,22 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
             r.fail("wcsph.density_diffusion", "\"antuono\" not with time.integrator = \"verlet\": its continuity pass runs half "
                                               "a step from the positions its density gradients are made at");
     }
+    // The dual criteria (Zhang, Rezavand & Hu 2020): the list once an advection step, the
+    // acoustic steps inside it by Verlet, which needs no second list stage.
+    s.time.dual = r.choice("time.stepping", false, {{"single", false}, {"dual", true}});
+    if (s.time.dual && s.method.scheme == SchemeKind::wcsph && !s.time.verlet)
+        r.fail("time.stepping", "\"dual\" needs time.integrator = \"verlet\" (the predictor-corrector's second stage reads "
+                                "distances its list stored)");
+    if (!s.time.dual)
+        for (const char* key : {"time.courant_advection", "time.skin", "time.density_reinit"})
+            if (r.has(key)) r.fail(key, "applies to time.stepping = \"dual\" only");
+    s.time.courant_advection = r.number_at_least("time.courant_advection", s.time.courant_advection, 0.0, true);
+    if (s.time.courant_advection > 1.0) r.fail("time.courant_advection", "expected a number in (0, 1]");
+    s.time.skin = r.number_at_least("time.skin", s.time.skin, 0.0, true);
+    if (s.time.skin > 1.0) r.fail("time.skin", "expected a number in (0, 1] (in h)");
+    s.time.density_reinit = r.choice("time.density_reinit", true, {{"free-surface", true}, {"none", false}});
+    if (s.method.density == DensityMode::summation) s.time.density_reinit = false;   // noted by note_inert_keys
+    if (s.method.scheme == SchemeKind::isph) s.time.dual = false;   // noted by note_inert_keys
 
     s.output.file = r.string("output.file", s.case_info.name + ".h5");
     s.output.every = r.number_at_least("output.every", 0.0, 0.0, false);
@@ -832,7 +848,11 @@ std::string settings_to_toml(const Settings& s) {
     os << "[time]\nt_end = " << num(s.time.t_end) << "\ncourant = " << num(s.time.courant) << "\ncourant_force = "
        << num(s.time.courant_force) << "\ncourant_viscous = " << num(s.time.courant_viscous) << "\ndt_max = "
        << num(s.time.dt_max) << "\nmax_steps = " << s.time.max_steps << "\nintegrator = \""
-       << (s.time.verlet ? "verlet" : "predictor_corrector") << "\"\n\n";
+       << (s.time.verlet ? "verlet" : "predictor_corrector") << "\"\nstepping = \"" << (s.time.dual ? "dual" : "single") << "\"\n"
+       << (s.time.dual ? "courant_advection = " + num(s.time.courant_advection) + "\nskin = " + num(s.time.skin) +
+                             "\ndensity_reinit = \"" + (s.time.density_reinit ? "free-surface" : "none") + "\"\n"
+                       : std::string())
+       << "\n";
     os << "[output]\nfile = " << str(s.output.file) << "\nevery = " << num(s.output.every) << "\nfields = [";
     for (std::size_t k = 0; k < s.output.fields.size(); ++k) os << (k ? ", " : "") << str(s.output.fields[k]);
     os << "]\n";

@@ -80,6 +80,10 @@ const std::vector<CaseKey>& case_key_table() {
         {"time.dt_max", "number, s", "0.0", ">= 0, 0 for no cap"},
         {"time.max_steps", "integer", "0", ">= 0, 0 for no limit"},
         {"time.integrator", "choice", "\"predictor_corrector\"", "\"predictor_corrector\", \"verlet\""},
+        {"time.stepping", "choice", "\"single\"", "\"single\", \"dual\""},
+        {"time.courant_advection", "number", "0.25", "(0, 1]"},
+        {"time.skin", "number, h", "0.25", "(0, 1]"},
+        {"time.density_reinit", "choice", "\"free-surface\"", "\"free-surface\", \"none\""},
         {"output.file", "string", "NAME.h5 from case.name", "any path"},
         {"output.every", "number, s", "0.0", ">= 0, 0 for the first and last frames"},
         {"output.fields", "list of strings", "[\"x\", \"z\", \"ux\", \"uz\", \"rho\", \"p\", \"kind\", \"id\", \"surface\"]",
@@ -151,6 +155,8 @@ std::vector<InertKey> inert_keys(const Settings& s) {
         add("viscosity.alpha_wall", "repulsive wall particles are massless, so no viscous force acts between them and the fluid");
     }
     if (!s.viscosity.smagorinsky) add("viscosity.cs", "viscosity.turbulence = \"none\"");
+    if (!isph && s.method.density == DensityMode::summation)
+        add("time.density_reinit", "method.density = \"summation\": the density is the sum at every step");
     // Eq. 23's viscous bound h^2 / nu_max needs a viscosity.
     const bool viscous_bound = s.viscosity.variable() || (artificial ? artificial_on : s.physics.nu > 0);
     if (!viscous_bound)
@@ -180,6 +186,10 @@ std::vector<InertKey> inert_keys(const Settings& s) {
         add("wcsph.delta", "a term of WCSPH's continuity equation; ISPH has no density equation");
         add("wcsph.surface_pressure", "ISPH's free surface is the P = 0 condition of its pressure equation");
         add("time.integrator", "a WCSPH integrator; ISPH's step is its projection (Eqs. 6-11)");
+        add("time.stepping", "WCSPH's; ISPH's list serves its one step");
+        add("time.courant_advection", "a setting of WCSPH's time.stepping = \"dual\"");
+        add("time.skin", "a setting of WCSPH's time.stepping = \"dual\"");
+        add("time.density_reinit", "a setting of WCSPH's time.stepping = \"dual\"");
         if (!artificial_on) {
             const std::string why = "ISPH uses the sound speed only in artificial viscosity, which this case does not have";
             add("wcsph.c_s", why);

@@ -248,6 +248,8 @@ void restore_frame(const std::string& path, int frame, World& w) {
     if (H5Aexists(g.id(), "last_max_accel") > 0) w.last_max_accel = h5::number_attr(g.id(), "last_max_accel");
     w.spilled_count = h5::integer_attr(g.id(), "spilled");
     w.mirror_bounces = h5::integer_attr(g.id(), "mirror_bounces");
+    // Files before 2026-12-22 lack it, and never ran time.stepping = "dual".
+    if (H5Aexists(g.id(), "advection_steps") > 0) w.advection_steps = h5::integer_attr(g.id(), "advection_steps");
     w.ppe_iterations = h5::integer_attr(g.id(), "ppe_iterations");
     w.ppe_unconverged = h5::integer_attr(g.id(), "ppe_unconverged");
 }

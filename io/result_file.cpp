@@ -214,6 +214,7 @@ void ResultFile::write_frame(const World& w) {
     h5::attr(g, "last_max_accel", w.last_max_accel);
     h5::attr(g, "spilled", static_cast<std::int64_t>(w.spilled_count));
     h5::attr(g, "mirror_bounces", static_cast<std::int64_t>(w.mirror_bounces));
+    h5::attr(g, "advection_steps", static_cast<std::int64_t>(w.advection_steps));
     h5::attr(g, "ppe_iterations", static_cast<std::int64_t>(w.ppe_iterations));
     h5::attr(g, "ppe_unconverged", static_cast<std::int64_t>(w.ppe_unconverged));
     // Written last: a frame with its time and step is complete.
@@ -275,6 +276,7 @@ void ResultFile::write_summary(const RunSummary& s) {
     h5::attr(g, "wall_s", s.wall_s);
     h5::attr(g, "t", s.t);
     h5::attr(g, "steps", static_cast<std::int64_t>(s.steps));
+    h5::attr(g, "advection_steps", static_cast<std::int64_t>(s.advection_steps));
     h5::attr(g, "particles", static_cast<std::int64_t>(s.particles));
     h5::attr(g, "boundary_particles", static_cast<std::int64_t>(s.boundary_particles));
     h5::attr(g, "fluid_outside", static_cast<std::int64_t>(s.fluid_outside));

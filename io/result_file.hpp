@@ -32,6 +32,7 @@ struct RunSummary {
     std::string status;   // "completed", "stopped at max_steps" or "failed: ..."
     double wall_s = 0, t = 0, mean_dt = 0;
     long steps = 0;
+    long advection_steps = 0;        // steps that began with a fresh neighbour list (time.stepping = "dual"; else every step)
     std::size_t particles = 0, boundary_particles = 0;
     std::size_t fluid_outside = 0;   // fluid particles through the walls at the end (repulsive walls can leak)
     std::size_t fluid_in_walls = 0;  // fluid particles in a wall at the end, being pushed back (World::wall_side)

@@ -89,7 +89,9 @@ void print_result_info(const std::string& path, std::ostream& os) {
     if (H5Lexists(f, "summary", H5P_DEFAULT) > 0) {
         const hid_t g = H5Gopen2(f, "summary", H5P_DEFAULT);
         os << "summary:     " << string_attr(g, "status") << "; t = " << number_attr(g, "t") << " s, steps = "
-           << number_attr(g, "steps") << ", particles = " << number_attr(g, "particles") << " fluid + "
+           << number_attr(g, "steps");
+        if (H5Aexists(g, "advection_steps") > 0) os << " (" << number_attr(g, "advection_steps") << " advection steps)";
+        os << ", particles = " << number_attr(g, "particles") << " fluid + "
            << number_attr(g, "boundary_particles") << " boundary, wall_s = " << number_attr(g, "wall_s")
            << ", mean_dt = " << number_attr(g, "mean_dt");
         if (H5Aexists(g, "ranks") > 0)   // files before 2026-12-22 do not say

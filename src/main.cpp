@@ -174,9 +174,9 @@ int run_into(wisp::Simulation& sim, wisp::ResultFile* out, const Args& a) {
     try {
         const wisp::RunSummary r = sim.run(out, !a.quiet && leads());
         if (!out) return 0;
-        std::printf("wisp: scheme=%s particles=%zu steps=%ld t=%.6g wall_s=%.3f mean_dt=%.4g ppe_iters_mean=%.3g "
+        std::printf("wisp: scheme=%s particles=%zu steps=%ld advection_steps=%ld acoustic_per_advection=%.3g t=%.6g wall_s=%.3f mean_dt=%.4g ppe_iters_mean=%.3g "
                     "boundary=%zu outside=%zu in_walls=%zu bounces=%ld spilled=%ld ranks=%d threads=%d frames=%d status=\"%s\" out=%s\n",
-                    scheme, r.particles, r.steps, r.t, r.wall_s, r.mean_dt, r.ppe_iters_mean, r.boundary_particles, r.fluid_outside, r.fluid_in_walls,
+                    scheme, r.particles, r.steps, r.advection_steps, r.advection_steps ? double(r.steps) / r.advection_steps : 0.0, r.t, r.wall_s, r.mean_dt, r.ppe_iters_mean, r.boundary_particles, r.fluid_outside, r.fluid_in_walls,
                     r.mirror_bounces, r.spilled, r.ranks, r.threads, out->frames(), r.status.c_str(), out->path().c_str());
         if (!a.quiet && isatty(STDOUT_FILENO)) say_where_the_result_is(*out);
         return 0;

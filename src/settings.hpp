@@ -144,8 +144,17 @@ struct Settings {
         long max_steps = 0;      // 0 = no cap (the run stops at t_end)
         // WCSPH's step: Monaghan's (1989) predictor-corrector (two density and two force
         // passes a step), or position Verlet (Zhang, Rezavand & Hu 2020: one density pass,
-        // one momentum pass and one continuity pass; src/schemes/wcsph_verlet.hpp).
+        // one momentum pass and one continuity pass; src/schemes/wcsph_integrator.hpp).
         bool verlet = false;     // integrator = "verlet" | "predictor_corrector"
+        // WCSPH with Verlet: the dual criteria (Zhang, Rezavand & Hu 2020). The cell sort and
+        // the neighbour list once an advection step (at most courant_advection h / max(|u|,
+        // u_ref) long, or as long as the list's skin holds every pair that can come within
+        // 2h), the acoustic steps inside it reusing the list, the density re-initialised at
+        // the first of them (src/schemes/wcsph.hpp).
+        bool dual = false;                // stepping = "dual" | "single"
+        double courant_advection = 0.25;  // the advection step's coefficient
+        double skin = 0.25;               // the list's skin beyond 2h, in h (single: 0.05 h at most)
+        bool density_reinit = true;       // density_reinit = "free-surface" | "none" (the continuity density)
     } time;
 
     struct {

@@ -116,6 +116,12 @@ inline const std::vector<KeyValue>& walked_keys() {
         {"time.courant_viscous", "1e-7", {}},   // and laminar viscosity's bound (h^2 / nu: minutes)
         {"time.dt_max", "1e-5", {}},
         {"time.integrator", "verlet", {}},
+        {"time.stepping", "\"dual\"", {"time.integrator=verlet"}},
+        // Within 12 steps it bites through the density's re-initialisation (with the
+        // summation density, only where a new list's sort reorders a cell).
+        {"time.courant_advection", "0.05", {"time.integrator=verlet", "time.stepping=dual", "method.density=continuity"}},
+        {"time.skin", "0.6", {"time.integrator=verlet", "time.stepping=dual"}},
+        {"time.density_reinit", "\"none\"", {"time.integrator=verlet", "time.stepping=dual"}},
     };
     return keys;
 }

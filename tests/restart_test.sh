@@ -39,6 +39,20 @@ for density in continuity summation; do
     done
 done
 
+# Dual stepping's advection steps end at every output time, so that a restart from a frame
+# starts its list where the uninterrupted run did: bit for bit too, re-initialised density and
+# mirror walls' images included, and the count of advection steps carried.
+for walls in dummy mirror; do
+    d=(--set time.integrator=verlet --set time.stepping=dual --set time.courant=0.6 --set boundary.treatment=$walls
+       --set domain.dr0=0.01 --set output.every=0.05 --quiet)
+    "$wisp" run "$case" "${d[@]}" --set time.t_end=0.2 --out full_d.h5 >/dev/null || fail "full dual run $walls"
+    "$wisp" run "$case" "${d[@]}" --set time.t_end=0.1 --out half_d.h5 >/dev/null || fail "half dual run $walls"
+    "$wisp" run --restart half_d.h5 --set time.t_end=0.2 --quiet >/dev/null || fail "dual restart $walls"
+    same_results full_d.h5 half_d.h5
+    $py -c "import h5py,sys; a,b=(h5py.File(p)['summary'].attrs['advection_steps'] for p in sys.argv[1:]); assert a==b and a>0, (a,b)" \
+        full_d.h5 half_d.h5 || fail "a dual restart's count of advection steps differs ($walls)"
+done
+
 # BoomerAMG set up every solve restarts bit for bit as well (with reuse, to the solver's
 # tolerance only: the restart sets the hierarchy up afresh; docs/design.md).
 amg=(--set method.scheme=isph --set isph.preconditioner=boomeramg --set isph.amg_reuse_steps=1 --set domain.dr0=0.01

@@ -83,7 +83,8 @@ t_end = 0.1
     const std::vector<std::vector<std::string>> settings = {
         {}, {"method.scheme=isph"}, {"method.scheme=isph", "isph.preconditioner=boomeramg"}, {"boundary.treatment=mirror"},
         {"boundary.treatment=repulsive"}, {"method.surface_detection=divergence"}, {"method.density=summation"},
-        {"viscosity.model=laminar"}, {"method.scheme=isph", "boundary.treatment=mirror"}};
+        {"viscosity.model=laminar"}, {"method.scheme=isph", "boundary.treatment=mirror"},
+        {"time.integrator=verlet", "time.stepping=dual"}};
     const auto value_of = [](const std::string& text) -> std::string {   // one spelling of a TOML value
         toml::table t;
         try {
@@ -172,7 +173,8 @@ TEST_CASE("every key in every context: refused by name, or noted and without eff
 TEST_CASE("every row of docs/tests.md's table of figures is reported by a test") {
     std::string sources;
     for (const char* name : {"test_hydrostatic", "test_dambreak_dry", "test_isph_ppe", "test_tensile", "test_repulsive",
-                             "test_elliptical_drop", "test_kernel_correction", "test_across_ranks", "test_verlet"}) {
+                             "test_elliptical_drop", "test_kernel_correction", "test_across_ranks", "test_verlet",
+                             "test_dual_stepping"}) {
         std::ifstream in(std::string(WISP_SOURCE_DIR) + "/tests/" + name + ".cpp");
         sources += std::string(std::istreambuf_iterator<char>(in), {});
     }

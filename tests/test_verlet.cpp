@@ -73,6 +73,13 @@ TEST_CASE("position Verlet is second order in time on the elliptical drop, as th
     // Artificial viscosity (the dam breaks' default), whose term reads the velocity.
     const std::vector<double> artificial = time_orders("verlet", {"viscosity.model=artificial", "viscosity.alpha=0.1"});
     test::figure("verlet.artificial_time_order_2", artificial[1]);
+    // Dual stepping (time.stepping = "dual"): the list kept over several steps changes
+    // nothing but round-off; the density re-initialised at each advection step's first,
+    // at times that move with dt by up to a step, costs the second order.
+    const std::vector<double> dual = time_orders("verlet", {"time.stepping=dual", "time.density_reinit=none"});
+    test::figure("verlet.dual_time_order_2", dual[1]);
+    const std::vector<double> reinit = time_orders("verlet", {"time.stepping=dual"});
+    test::figure("verlet.dual_reinit_time_order_2", reinit[1]);
 }
 
 TEST_CASE("position Verlet conserves momentum to round-off without walls") {

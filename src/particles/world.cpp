@@ -85,6 +85,7 @@ void World::spill_over_walls() {
         ps.mass[i] = 0.0;
         ps.ux[i] = ps.uz[i] = ps.p[i] = 0.0;
         ++spilled_count;
+        common_mass_ = 0.0;   // till the next sort, which may come steps later (time.stepping = "dual")
     }
 }
 

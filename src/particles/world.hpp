@@ -58,6 +58,9 @@ struct World {
     bool mirror_walls = false;
     long mirror_bounces = 0;   // fluid particles reflected back across a mirror wall
     long spilled_count = 0;    // fluid particles that went over a side wall's top
+    // WCSPH with time.stepping = "dual": the steps that began with a fresh neighbour list
+    // (the advection steps; with "single" every step does).
+    long advection_steps = 0;
     long ppe_iterations = 0;   // ISPH: solver iterations summed over the steps
     long ppe_unconverged = 0;  // ISPH: solves that stopped at isph.max_iter
     // No particle of a gravity-driven flow in this tank can be this fast: ten times the
@@ -96,8 +99,9 @@ struct World {
     }
 
     // The largest skin the cell grid supports; a scheme that needs more shortens dt.
-    // WCSPH needs about C_t h u_max / c_s, 0.01 h in a dam break.
-    double max_skin() const { return 0.05 * settings.h(); }
+    // WCSPH needs about C_t h u_max / c_s, 0.01 h in a dam break, when it sorts every step;
+    // with time.stepping = "dual" its list serves a whole advection step: time.skin h.
+    double max_skin() const { return settings.time.dual ? settings.time.skin * settings.h() : 0.05 * settings.h(); }
 
     // The mass every particle has, or 0 where they differ (the paper's massless repulsive
     // walls, spilled fluid): the pair passes then take it as a constant rather than gather

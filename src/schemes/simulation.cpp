@@ -109,6 +109,7 @@ RunSummary Simulation::summary(const std::string& status, double wall_s) const {
     s.wall_s = wall_s;
     s.t = world_.t;
     s.steps = world_.step;
+    s.advection_steps = world_.settings.time.dual ? world_.advection_steps : world_.step;
     s.mean_dt = world_.step ? world_.t / world_.step : 0.0;
     s.particles = world_.fluid_count;
     s.boundary_particles = world_.ps.size() - world_.fluid_count;

@@ -1,7 +1,8 @@
 #pragma once
 // Weakly compressible SPH (docs/method.md section 4): Tait equation of state (Eq. 4),
 // predictor-corrector in time (Monaghan 1989) or position Verlet (Zhang, Rezavand & Hu
-// 2020; time.integrator, chosen once a run, outside the pair loops), density by summation
+// 2020; time.integrator, chosen once a run, outside the pair loops) with a neighbour list
+// every step or, by their dual criteria, one an advection step (time.stepping), density by summation
 // (Eq. 13) or continuity (Eq. 14), laminar (Eq. 17) or artificial (Eq. 21) viscosity, P = 0 on
 // the free surface (Eq. 24) or Tait's pressure there too, with or without its tension
 // (wcsph.surface_pressure),
@@ -49,34 +50,31 @@ public:
           no_slip_images_(s.boundary.treatment == BoundaryTreatment::mirror && s.boundary.no_slip),
           gx_(s.physics.gx), gz_(s.physics.gz),
           courant_(s.time.courant), courant_force_(s.time.courant_force), courant_viscous_(s.time.courant_viscous),
-          dt_max_(s.time.dt_max), verlet_(s.time.verlet), diffusion_(s) {
+          dt_max_(s.time.dt_max), verlet_(s.time.verlet), dual_(s.time.dual),
+          density_reinit_(density_mode == DensityMode::continuity && s.time.density_reinit),
+          courant_advection_(s.time.courant_advection), u_ref_(s.wcsph.u_ref), diffusion_(s) {
         inv_W_dr0_ = 1.0 / fields_.kernel.W(s.domain.dr0);
         repulsive_D_ = s.boundary.D;
         repulsive_rb2_ = s.boundary.r_b * s.boundary.r_b;
     }
 
     void prepare(World& w) override {
+        if (dual_) return prepare_advection(w);
         // The list must hold every pair that can come within 2h by the corrector stage:
         // in half a step no particle moves more than dt/2 u_max, and dt <= C_t h / c_s.
         // A particle faster than about c_s / 2 (a run going wrong) would need more skin than
         // the grid allows: dt is then shortened so that it cannot close the skin it has.
         const double dt_bound = courant_ * fields_.kernel.h / c_s_;
         w.sort();
-        if constexpr (density_mode == DensityMode::continuity) w.ps.use(w.ps.drho), w.ps.use(w.ps.rho_n), w.ps.use(w.ps.rho_sum);
+        use_fields(w);
         const double u_max = w.max_fluid_norm(w.ps.ux, w.ps.uz);
         const double skin = std::min(1.05 * dt_bound * u_max + 1e-9 * fields_.kernel.h, w.max_skin());
         dt_skin_ = u_max > 0 ? skin / (1.05 * u_max) : std::numeric_limits<double>::infinity();
         if (verlet_) {
             // Verlet's continuity pass makes its own kernel factors here and its density and
-            // force passes come after the first drift, so the list keeps no distances; a
-            // fresh run's first step finds here the rates it then carries.
+            // force passes come after the first drift, so the list keeps no distances.
             w.find_neighbours(skin, nullptr);
-            if (!w.rates_carried) {
-                update_fields(w);
-                compute_forces(w);
-                carry_rates(w);
-                w.rates_carried = true;
-            }
+            first_rates(w);
             return;
         }
         // The distances for the density pass below (which gathers positions with div r).
@@ -89,6 +87,56 @@ public:
     void compute_rates(World& w) override { compute_forces(w); }
 
 private:
+    // The continuity density's scratch fields, as many as the particles the sort left (with
+    // mirror walls it makes the images).
+    static void use_fields(World& w) {
+        if constexpr (density_mode == DensityMode::continuity) w.ps.use(w.ps.drho), w.ps.use(w.ps.rho_n), w.ps.use(w.ps.rho_sum);
+    }
+
+    // A fresh run's first Verlet step finds here the rates it then carries.
+    void first_rates(World& w) {
+        if (w.rates_carried) return;
+        update_fields(w);
+        compute_forces(w);
+        carry_rates(w);
+        w.rates_carried = true;
+    }
+
+    // time.stepping = "dual" (Zhang, Rezavand & Hu 2020): the cell sort and the list of
+    // radius 2h + time.skin h once an advection step, which ends after courant_advection
+    // min(h / max(|u|, u_ref), h^2 / nu) (nu the viscosity model's), at an output time (so that a restart from a
+    // frame continues the same steps), or once the particles may have moved far enough
+    // to close the skin: each acoustic step moves a particle by at most
+    // dt (|u^n| + |u^(n+1)|) / 2, so a pair approaches by at most twice their sum, drift_bound_.
+    // The next acoustic step that would need more skin than is left starts a new list.
+    void prepare_advection(World& w) {
+        const double h = fields_.kernel.h, half_skin = 0.5 * w.max_skin();
+        double u_max = 0.0;
+        if (!list_due_) {
+            u_max = w.max_fluid_norm(w.ps.ux, w.ps.uz);
+            drift_bound_ += 0.5 * w.last_dt * (u_max_last_ + u_max);
+            const double next_drift = 1.05 * u_max * courant_ * (h / c_s_);   // at the velocity bound
+            list_due_ = w.t >= advection_end_ || drift_bound_ + next_drift > half_skin;
+        }
+        if (list_due_) {
+            w.sort();   // first: before a run's first sort the grid has no blocks to reduce over
+            use_fields(w);
+            u_max = w.max_fluid_norm(w.ps.ux, w.ps.uz);
+            w.find_neighbours(w.max_skin(), nullptr);
+            list_due_ = false;
+            fresh_list_ = true;
+            drift_bound_ = 0.0;
+            double advection = h / std::max(u_max, u_ref_);
+            // The viscosity of the model (not the turbulent part, which the acoustic steps' own
+            // bound follows; its field is not made before the first).
+            if (const double nu = model_viscosity(); nu > 0) advection = std::min(advection, h * h / nu);
+            advection_end_ = w.t + courant_advection_ * advection;
+        }
+        u_max_last_ = u_max;
+        dt_skin_ = u_max > 0 ? (half_skin - drift_bound_) / (1.05 * u_max) : std::numeric_limits<double>::infinity();
+        first_rates(w);
+    }
+
     // Monaghan's predictor-corrector: forces at r^n, a half step, fields and forces at
     // r^(n+1/2), the whole step (wcsph_integrator.hpp).
     double advance_pc(World& w, double dt_cap) {
@@ -122,8 +170,10 @@ private:
         const double dt = step.dt;
         w.last_step = step;
         if constexpr (density_mode == DensityMode::continuity) {
+            w.times.integration += omp_get_wtime() - t0;   // the continuity pass counts as forces
             if (!repulsive_walls && w.common_mass() > 0) continuity_pass<true>(w);
             else continuity_pass<false>(w);
+            t0 = omp_get_wtime();
             wcsph_integrator::leap_density<density_mode>(w, rate_, 0.5 * (w.last_dt + dt), fields_.extrapolated_walls);
         }
         wcsph_integrator::drift(w, 0.5 * dt);
@@ -131,7 +181,13 @@ private:
         w.refresh_images();
         w.times.integration += omp_get_wtime() - t0;
 
-        update_fields(w);
+        // Dual stepping: the first acoustic step of an advection step re-initialises the
+        // continuity density from the positions (wcsph_fields.hpp); one landing on an output
+        // time ends the advection step.
+        const bool reinitialise = fresh_list_ && density_reinit_;
+        if (fresh_list_) ++w.advection_steps, fresh_list_ = false;
+        if (dual_ && dt >= dt_cap) list_due_ = true;
+        update_fields(w, reinitialise);
         compute_forces(w);
 
         t0 = omp_get_wtime();
@@ -146,9 +202,9 @@ private:
     // The fields at these positions (wcsph_fields.hpp), then what the force pass's options
     // need from them: the kernel correction, the turbulent / surface viscosity, antuono's
     // density gradient.
-    void update_fields(World& w) {
+    void update_fields(World& w, bool reinitialise_density = false) {
         const double t0 = omp_get_wtime();
-        fields_.update(w);
+        fields_.update(w, reinitialise_density);
         if constexpr (kernel_corrected) compute_kernel_correction(w, fields_.pair_F);
         if constexpr (variable_viscosity) compute_extra_viscosity<kernel_corrected>(w, fields_.pair_F);
         if constexpr (diffusion == DensityDiffusionKind::antuono) renormalised_density_gradient(w, fields_.pair_F, grad_rho_x_, grad_rho_z_);
@@ -360,16 +416,22 @@ private:
     // the skin and dt_cap; a_max is f_a.
     TimeStep time_step(const World& w, double dt_cap, double a_max) const {
         const double h = fields_.kernel.h;
-        // Artificial viscosity acts like nu = alpha c_s h / 8 in 2D (Monaghan 1992).
-        double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
-        if constexpr (variable_viscosity)
-            nu_max += max_extra_viscosity(w);
+        const double nu_max = viscosity_bound_nu(w);
         TimeStepBounds b;
         b.velocity = courant_ * (h / c_s_);   // the coefficient last, as Eq. 23 has it
         if (a_max > 0) b.force = courant_force_ * std::sqrt(h / a_max);
         if (nu_max > 0) b.viscous = courant_viscous_ * (h * h / nu_max);
         return choose_time_step(b, dt_max_, dt_skin_, dt_cap);
     }
+
+    // The largest viscosity of Eq. 23's viscous bound. Artificial viscosity acts like
+    // nu = alpha c_s h / 8 in 2D (Monaghan 1992).
+    double viscosity_bound_nu(const World& w) const {
+        double nu_max = model_viscosity();
+        if constexpr (variable_viscosity) nu_max += max_extra_viscosity(w);
+        return nu_max;
+    }
+    double model_viscosity() const { return viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0; }
 
     WcsphFields<Kernel> fields_;   // density, flags and pressure: one pass for every variant
     double dt_skin_ = 0.0;         // the dt that keeps this step inside the list's skin
@@ -381,6 +443,15 @@ private:
     bool no_slip_images_;          // mirror walls with no slip: the viscous terms add ps.noslip_u* (mirror_walls.cpp)
     double gx_, gz_, courant_, courant_force_, courant_viscous_, dt_max_;
     bool verlet_;                  // time.integrator = "verlet"
+    // time.stepping = "dual" (prepare_advection)
+    bool dual_;
+    bool density_reinit_;          // time.density_reinit = "free-surface" (the continuity density only)
+    double courant_advection_, u_ref_;
+    bool list_due_ = true;         // the next prepare sorts and builds the list (always at a run's or restart's start)
+    bool fresh_list_ = false;      // the next step is the first on its list: an advection step
+    double advection_end_ = 0.0;   // s: the advection step's end
+    double drift_bound_ = 0.0;     // m: the farthest a particle may have moved since the list
+    double u_max_last_ = 0.0;      // the largest fluid speed at the last prepare
     DensityDiffusionConstants diffusion_;
     std::vector<double> grad_rho_x_, grad_rho_z_;   // antuono's renormalised density gradient
     std::vector<double> rate_;                      // Verlet's continuity pass: D rho/Dt at the step's start

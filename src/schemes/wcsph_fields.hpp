@@ -7,7 +7,10 @@
 // The choices it does see (summation, the tensile correction's W, massless walls) are read
 // once per pass, outside the pair loop.
 
+#include <algorithm>
+
 #include "density_pass.hpp"
+#include "kernel_values.hpp"
 #include "tait_equation.hpp"
 #include "wall_pressure.hpp"
 
@@ -26,6 +29,8 @@ struct WcsphFields {
     bool nonnegative_surface_pressure;   // "tait-nonnegative": Tait's, but no tension where flagged
     PairFactors pair_F;                  // (1/r) dW/dr per neighbour-list entry, from the last density pass
     PairFactors pair_W;                  // W per entry, kept only for the tensile correction
+    double rho0;
+    double inv_lattice_ratio;            // 1 / the kernel's summation density at rest spacing over rho0
 
     explicit WcsphFields(const Settings& s)
         : kernel(s.h()),
@@ -33,16 +38,27 @@ struct WcsphFields {
           surface_test(s), summation(s.method.density == DensityMode::summation), keep_W(s.corrections.tensile),
           repulsive_walls(s.boundary.treatment == BoundaryTreatment::repulsive),
           extrapolated_walls(s.boundary.extrapolated_walls), zero_surface_pressure(s.wcsph.zero_surface_pressure),
-          nonnegative_surface_pressure(s.wcsph.nonnegative_surface_pressure) {}
+          nonnegative_surface_pressure(s.wcsph.nonnegative_surface_pressure), rho0(s.physics.rho0),
+          inv_lattice_ratio(1.0 / lattice_density_ratio(kernel, s.domain.dr0)) {}
+
+    // Zhang, Rezavand & Hu (2020), for a flow with a free surface: from the continuity
+    // density rho and the sum rho_star (normalised to rho0 at rest spacing), the sum where
+    // rho is below it; above it (at the surface, where the sum lacks neighbours, or where
+    // the sum has drifted from rho) rho_star + (rho - rho_star) rho0 / rho, nearly rho.
+    double reinitialised_density(double rho, double rho_star) const {
+        return rho_star + std::max(0.0, rho - rho_star) * rho0 / rho;
+    }
 
     // Density, flags and pressure of fluid and wall particles (fluid alone with massless
     // walls, whose p is 0); the walls' pressure from the fluid where extrapolated; then the
-    // dummies copy their wall particle.
-    void update(World& w) {
+    // dummies copy their wall particle. With reinitialise (time.stepping = "dual", the
+    // continuity density), the fluid's density first re-initialised from the sum.
+    void update(World& w, bool reinitialise = false) {
         ParticleStore& ps = w.ps;
         double* rho_sum = summation ? ps.rho.data() : ps.rho_sum.data();
         summation_density(w, kernel, pair_F, [&](std::uint32_t i, double sum) {
             rho_sum[i] = sum;
+            if (reinitialise && ps.kind[i] == fluid) ps.rho[i] = reinitialised_density(ps.rho[i], sum * inv_lattice_ratio);
             ps.surface[i] = surface_test(ps, i, sum);
             // A flagged wall particle of the paper's walls keeps P = 0 either way: its density,
             // integrated with no diffusion, would push the arriving fluid off (Buchner's end wall
@@ -56,7 +72,7 @@ struct WcsphFields {
             for_each_particle(w.grid, wall, wall, [&](std::uint32_t i) { ps.p[i] = 0.0, ps.p_rho2[i] = 0.0; });
         // Several ranks: what the next passes read of the neighbours (a continuity density,
         // state, is shared where it is integrated).
-        if (summation) w.share(ps.rho);
+        if (summation || reinitialise) w.share(ps.rho);
         w.share(ps.surface, ps.p, ps.p_rho2);
         if (extrapolated_walls) {
             extrapolate_wall_pressure(w, kernel, tait);
