@@ -8,8 +8,9 @@ Courant 0.3), the steps, the steps a neighbour list served, and the floor probe 
 reference run's (the predictor-corrector at Courant 0.1): its mean over 0.3 s to t_end and that
 mean's difference from the reference's, its noise (the RMS of the series less its 10 ms running
 mean) and the RMS difference of the two running means from 0.05 s on. The flow is chaotic: two
-runs that differ in round-off only (Verlet, and dual stepping without re-initialisation at the
-same Courant number) differ by tens of Pa there too.
+runs that differ little (Verlet, and dual stepping without re-initialisation at the same
+Courant number: round-off, and the steps one list a step's skin shortens) differ by tens of
+Pa there too.
 
     perf/stepping.py [--dr0 0.0025] [--t-end 0.5] [--courants 0.3,0.6,0.8] [--keep DIR [--reuse]]
 
