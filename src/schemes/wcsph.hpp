@@ -111,17 +111,19 @@ private:
     // The next acoustic step that would need more skin than is left starts a new list.
     void prepare_advection(World& w) {
         const double h = fields_.kernel.h, half_skin = 0.5 * w.max_skin();
-        double u_max = 0.0;
-        if (!list_due_) {
-            u_max = w.max_fluid_norm(w.ps.ux, w.ps.uz);
+        // The largest speed, an exact maximum the sort does not change: taken before it, except
+        // where the list is due already (a run's first sort: the grid has no blocks to reduce over).
+        const bool due_already = list_due_;
+        double u_max = due_already ? 0.0 : w.max_fluid_norm(w.ps.ux, w.ps.uz);
+        if (!due_already) {
             drift_bound_ += 0.5 * w.last_dt * (u_max_last_ + u_max);
             const double next_drift = 1.05 * u_max * courant_ * (h / c_s_);   // at the velocity bound
             list_due_ = w.t >= advection_end_ || drift_bound_ + next_drift > half_skin;
         }
         if (list_due_) {
-            w.sort();   // first: before a run's first sort the grid has no blocks to reduce over
+            w.sort();
             use_fields(w);
-            u_max = w.max_fluid_norm(w.ps.ux, w.ps.uz);
+            if (due_already) u_max = w.max_fluid_norm(w.ps.ux, w.ps.uz);
             w.find_neighbours(w.max_skin(), nullptr);
             list_due_ = false;
             fresh_list_ = true;
