@@ -337,9 +337,11 @@ void read_domain(KeyReader& r, const toml::table& root, Settings& s) {
 // the setting is accepted (so that every case runs with either scheme) and noted as
 // without effect (io/case_keys.cpp).
 void read_density_diffusion(KeyReader& r, Settings& s) {
-    // The default: fourtakas with the continuity density (docs/evidence.md), none with summation.
-    const DensityDiffusionKind by_default =
-        s.method.density == DensityMode::continuity ? DensityDiffusionKind::fourtakas : DensityDiffusionKind::none;
+    // The default: fourtakas with the continuity density (docs/evidence.md), none with summation
+    // and with the Riemann formulation (its own dissipation).
+    const DensityDiffusionKind by_default = s.method.density == DensityMode::continuity && !s.wcsph.riemann
+                                                ? DensityDiffusionKind::fourtakas
+                                                : DensityDiffusionKind::none;
     s.wcsph.density_diffusion = r.choice("wcsph.density_diffusion", by_default,
                                          {{"none", DensityDiffusionKind::none}, {"molteni", DensityDiffusionKind::molteni},
                                           {"antuono", DensityDiffusionKind::antuono},
@@ -355,6 +357,27 @@ void read_density_diffusion(KeyReader& r, Settings& s) {
     if (s.method.density != DensityMode::continuity)
         r.fail("wcsph.density_diffusion", "needs method.density = \"continuity\": it is a term of the continuity "
                                           "equation (Eq. 14), and density summation has none");
+}
+
+// wcsph.formulation (Zhang, Hu & Adams 2017): a pair of the continuity density's momentum and
+// continuity terms, so refused with summation and with what changes those terms beside it
+// (the kernel and tensile corrections, massless repulsive walls). With ISPH noted as without
+// effect.
+void read_formulation(KeyReader& r, Settings& s) {
+    s.wcsph.riemann = r.choice("wcsph.formulation", false, {{"standard", false}, {"riemann", true}});
+    if (!s.wcsph.riemann) return;
+    if (s.method.scheme == SchemeKind::isph) {   // noted by note_inert_keys
+        s.wcsph.riemann = false;
+        return;
+    }
+    if (s.method.density != DensityMode::continuity)
+        r.fail("wcsph.formulation", "\"riemann\" needs method.density = \"continuity\": its dissipation is a term of the "
+                                    "continuity equation");
+    if (s.corrections.kernel_gradient) r.fail("wcsph.formulation", "\"riemann\" not with corrections.kernel_gradient");
+    if (s.corrections.tensile) r.fail("wcsph.formulation", "\"riemann\" not with corrections.tensile");
+    if (s.boundary.treatment == BoundaryTreatment::repulsive)
+        r.fail("wcsph.formulation", "\"riemann\" needs wall particles with a pressure (not boundary.treatment = "
+                                    "\"repulsive\")");
 }
 
 // wcsph.surface_pressure: whether WCSPH sets P = 0 on the particles its free-surface test
@@ -461,6 +484,8 @@ void resolve_derived(Settings& s) {
 
 namespace {
 Settings settings_from(toml::table root, const std::string& path, const std::vector<std::string>& overrides);
+std::string num(double v);
+const char* density_diffusion_name(DensityDiffusionKind k);
 }
 
 Settings load_case(const std::string& path, const std::vector<std::string>& overrides) {
@@ -538,7 +563,9 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     s.viscosity.alpha_s = r.number_at_least("viscosity.alpha_s", s.viscosity.alpha_s, 0.0, false);
     s.viscosity.model = r.choice("viscosity.model", ViscosityModel::artificial,
                                  {{"laminar", ViscosityModel::laminar}, {"artificial", ViscosityModel::artificial}});
-    s.viscosity.alpha = r.number_at_least("viscosity.alpha", s.viscosity.alpha, 0.0, false);
+    read_formulation(r, s);
+    // The Riemann formulation dissipates by itself: no artificial viscosity unless asked for.
+    s.viscosity.alpha = r.number_at_least("viscosity.alpha", s.wcsph.riemann ? 0.0 : s.viscosity.alpha, 0.0, false);
     // Without artificial viscosity (laminar, or alpha = 0) noted rather than refused, so that
     // a paper case (which sets it) runs with --set viscosity.model=laminar.
     s.viscosity.alpha_wall = r.number_at_least("viscosity.alpha_wall", 0.0, 0.0, false);   // docs/evidence.md
@@ -579,6 +606,14 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     s.wcsph.gamma = r.number_at_least("wcsph.gamma", s.wcsph.gamma, 1.0, false);
     read_density_diffusion(r, s);
     read_surface_pressure(r, s);
+    if (s.wcsph.riemann) {   // what a user adds to its own dissipation, said
+        if (s.viscosity.model == ViscosityModel::artificial && s.viscosity.alpha > 0)
+            s.notes.push_back(path + ": viscosity.alpha = " + num(s.viscosity.alpha) +
+                              " adds artificial viscosity to the Riemann formulation's own dissipation");
+        if (s.wcsph.density_diffusion != DensityDiffusionKind::none)
+            s.notes.push_back(path + ": wcsph.density_diffusion = \"" + density_diffusion_name(s.wcsph.density_diffusion) +
+                              "\" adds density diffusion to the Riemann formulation's own dissipation");
+    }
 
     if (s.method.scheme != SchemeKind::isph)
         for (const char* key : {"isph.variant", "isph.di_relaxation", "isph.di_smoothing", "isph.di_timescale",
@@ -824,7 +859,7 @@ std::string settings_to_toml(const Settings& s) {
        << (s.wcsph.density_diffusion != DensityDiffusionKind::none ? "delta = " + num(s.wcsph.delta) + "\n" : std::string())
        << "surface_pressure = \""
        << (s.wcsph.zero_surface_pressure ? "zero" : s.wcsph.nonnegative_surface_pressure ? "tait-nonnegative" : "tait")
-       << "\"\n"
+       << "\"\nformulation = \"" << (s.wcsph.riemann ? "riemann" : "standard") << "\"\n"
        << "\n";
     if (s.method.scheme == SchemeKind::isph)
         os << "[isph]\nvariant = \"" << (s.isph.variant == IsphVariant::dv ? "dv" : "di") << "\"\n"

@@ -31,7 +31,7 @@ const std::vector<CaseKey>& case_key_table() {
         {"method.surface_beta", "number", "0.9", "(0, 1)"},
         {"method.surface_div_threshold", "number", "1.5", "(0, 2)"},
         {"viscosity.model", "choice", "\"artificial\"", "\"artificial\", \"laminar\""},
-        {"viscosity.alpha", "number", "0.1", ">= 0"},
+        {"viscosity.alpha", "number", "0.1, 0 with wcsph.formulation = \"riemann\"", ">= 0"},
         {"viscosity.alpha_wall", "number", "0.0", ">= 0"},
         {"viscosity.turbulence", "choice", "\"none\"", "\"none\", \"smagorinsky\""},
         {"viscosity.cs", "number", "0.12", ">= 0"},
@@ -51,9 +51,10 @@ const std::vector<CaseKey>& case_key_table() {
         {"wcsph.c_factor", "number", "10.0", "> 0"},
         {"wcsph.u_ref", "number, m/s", "0, which is sqrt(2 g H)", ">= 0"},
         {"wcsph.gamma", "number", "7.0", ">= 1"},
-        {"wcsph.density_diffusion", "choice", "\"fourtakas\" with continuity, \"none\" with summation",
+        {"wcsph.density_diffusion", "choice", "\"fourtakas\" with continuity, \"none\" with summation or riemann",
          "\"none\", \"molteni\", \"antuono\", \"fourtakas\""},
         {"wcsph.delta", "number", "0.1", "> 0"},
+        {"wcsph.formulation", "choice", "\"standard\"", "\"standard\", \"riemann\""},
         {"wcsph.surface_pressure", "choice", "\"tait\" with continuity, \"zero\" with summation",
          "\"zero\", \"tait\", \"tait-nonnegative\""},
         {"isph.variant", "choice", "\"di\"", "\"di\", \"dv\""},
@@ -185,6 +186,7 @@ std::vector<InertKey> inert_keys(const Settings& s) {
         add("wcsph.density_diffusion", "a term of WCSPH's continuity equation; ISPH has no density equation");
         add("wcsph.delta", "a term of WCSPH's continuity equation; ISPH has no density equation");
         add("wcsph.surface_pressure", "ISPH's free surface is the P = 0 condition of its pressure equation");
+        add("wcsph.formulation", "WCSPH's momentum and continuity terms; ISPH's pressure comes from its PPE");
         add("time.integrator", "a WCSPH integrator; ISPH's step is its projection (Eqs. 6-11)");
         add("time.stepping", "WCSPH's; ISPH's list serves its one step");
         add("time.courant_advection", "a setting of WCSPH's time.stepping = \"dual\"");

@@ -3,6 +3,9 @@
 // Every function takes F = (1/r) dW/dr, so that grad_i W_ij = F r_ij, and returns a
 // scalar; the caller multiplies by the vector it belongs to. Pure and inline, so
 // that each can be tested on its own and the neighbour loop stays generic.
+#include <algorithm>
+#include <cmath>
+
 #include "kernel_values.hpp"
 
 namespace wisp::pair {
@@ -59,6 +62,28 @@ inline double artificial_viscosity(double m_j, double alpha_cs_h, double rho_i, 
     // mu_ij / rho_bar in one division (divisions bound the force pass).
     const double pi_ij = -2.0 * alpha_cs_h * approaching / ((r2 + 0.01 * h2) * (rho_i + rho_j));
     return m_j * pi_ij * F;
+}
+
+// The Riemann formulation (Zhang, Hu & Adams 2017): along the line of pair (i, j) a linearised
+// Riemann problem of impedance Z = rho0 c_s, left state i, right state j, whose interface
+// pressure replaces the pair's pressures in the momentum equation,
+//   acceleration -= 2 m_j P* / (rho_i rho_j) grad_i W_ij,
+//   P* = (P_i + P_j) / 2 + beta Z du / 2,  beta = min(3 max(du, 0) / c_s, 1),
+// du = -u_ij . r_ij / r the speed at which the pair closes (U_L - U_R); beta, their limiter,
+// keeps the dissipation to pairs that close, and low. Returns m_j 2 P* F / (rho_i rho_j):
+// the acceleration is -that times r_ij.
+inline double riemann_pressure_gradient(double m_j, double p_i, double p_j, double rho_i, double rho_j, double F, double du,
+                                        double Z, double inv_cs) {
+    const double beta = std::min(3.0 * positive_part(du) * inv_cs, 1.0);   // not fmin: its NaN rule keeps loops scalar
+    const double p_star = 0.5 * (p_i + p_j) + 0.5 * beta * Z * du;
+    return m_j * 2.0 * p_star * F / (rho_i * rho_j);
+}
+
+// Its continuity term's dissipation, from the interface velocity's part (P_i - P_j) / (2 Z)
+// along the line: D rho_i/Dt += rho_i (m_j / rho_j) F r (P_i - P_j) / Z, which spreads a
+// pressure difference (F < 0: the higher pressure's density falls).
+inline double riemann_density_dissipation(double m_j, double rho_i, double rho_j, double F, double r, double dp, double inv_Z) {
+    return rho_i * m_j / rho_j * F * r * dp * inv_Z;
 }
 
 // Density diffusion (docs/accuracy.md): D rho_i/Dt += delta h c_s V_j psi_ij . grad_i W_ij.

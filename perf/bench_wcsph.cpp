@@ -163,6 +163,14 @@ void option_costs(const std::string& case_file, double dr0, int threads, long st
              {"method.density=continuity", "wcsph.density_diffusion=fourtakas", "boundary.wall_pressure=extrapolated",
               "time.integrator=verlet"}},
             {"time.integrator=verlet", {"time.integrator=verlet"}},
+            // The Riemann formulation in place of the engine's dissipation (artificial
+            // viscosity and fourtakas' diffusion), by each integrator.
+            {"extrapolated walls + riemann",
+             {"method.density=continuity", "wcsph.density_diffusion=none", "boundary.wall_pressure=extrapolated",
+              "viscosity.alpha=0", "wcsph.formulation=riemann"}},
+            {"the row above + verlet",
+             {"method.density=continuity", "wcsph.density_diffusion=none", "boundary.wall_pressure=extrapolated",
+              "viscosity.alpha=0", "wcsph.formulation=riemann", "time.integrator=verlet"}},
         };
         variants.insert(variants.begin() + 3, continuity.begin(), continuity.end());
     }

@@ -2,7 +2,8 @@
 """WCSPH's ways to step, per simulated second and against a reference in time: case A by the
 engine's defaults (cases/dambreak.toml) with the predictor-corrector, position Verlet, and
 Verlet with dual stepping (time.stepping = "dual", with and without the density's
-re-initialisation) at several Courant numbers, each run once, in turns, on the same machine.
+re-initialisation) at several Courant numbers, and with --riemann the Riemann formulation
+(wcsph.formulation = "riemann") by each of them, each run once, in turns, on the same machine.
 Per run it prints the wall time and its ratio to the defaults' (the predictor-corrector at
 Courant 0.3), the steps, the steps a neighbour list served, and the floor probe beside the
 reference run's (the predictor-corrector at Courant 0.1): its mean over 0.3 s to t_end and that
@@ -12,7 +13,7 @@ runs that differ little (Verlet, and dual stepping without re-initialisation at 
 Courant number: round-off, and the steps one list a step's skin shortens) differ by tens of
 Pa there too.
 
-    perf/stepping.py [--dr0 0.0025] [--t-end 0.5] [--courants 0.3,0.6,0.8] [--keep DIR [--reuse]]
+    perf/stepping.py [--dr0 0.0025] [--t-end 0.5] [--courants 0.3,0.6,0.8] [--riemann] [--keep DIR [--reuse]]
 
 Needs Debian's python3-h5py and numpy. At dr0 = 0.0025 to 0.5 s: about 8 minutes on 2 cores.
 """
@@ -27,6 +28,7 @@ from wisp_runs import add_common_arguments, output_dir, run_case
 
 VERLET = ["time.integrator=verlet"]
 DUAL = VERLET + ["time.stepping=dual"]
+RIEMANN = ["wcsph.formulation=riemann"]
 
 
 def probes(path):
@@ -45,6 +47,8 @@ def main():
     ap.add_argument("--dr0", type=float, default=0.0025)
     ap.add_argument("--t-end", type=float, default=0.5)
     ap.add_argument("--courants", default="0.3,0.6,0.8", help="the Courant numbers of the dual runs")
+    ap.add_argument("--riemann", action="store_true",
+                    help="add the Riemann formulation (wcsph.formulation = riemann) by each way to step, after the others")
     ap.add_argument("--reuse", action="store_true", help="with --keep: read the runs already there instead of running them")
     add_common_arguments(ap)
     args = ap.parse_args()
@@ -56,6 +60,9 @@ def main():
     for c in args.courants.split(","):
         runs.append((f"Verlet, dual, Courant {c}", DUAL + [f"time.courant={c}"]))
         runs.append((f"Verlet, dual, no re-initialisation, Courant {c}", DUAL + [f"time.courant={c}", "time.density_reinit=none"]))
+    if args.riemann:
+        runs += [("Riemann, predictor-corrector, Courant 0.3", RIEMANN), ("Riemann, Verlet, Courant 0.3", RIEMANN + VERLET)]
+        runs += [(f"Riemann, Verlet, dual, Courant {c}", RIEMANN + DUAL + [f"time.courant={c}"]) for c in args.courants.split(",")]
     results = []
     for k, (name, sets) in enumerate(runs):
         out = os.path.join(outdir, f"run{k}.h5")

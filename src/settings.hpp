@@ -110,6 +110,11 @@ struct Settings {
         double delta = 0.1;      // the diffusion coefficient is delta h c_s
         bool zero_surface_pressure = false;   // surface_pressure = "zero" (Eq. 24: P = 0 where flagged) or "tait" (Eq. 4 on fluid)
         bool nonnegative_surface_pressure = false;   // surface_pressure = "tait-nonnegative": Tait's, tension set to 0 where flagged
+        // formulation = "riemann": the pair's pressure in the momentum equation and a pressure
+        // dissipation in the continuity equation from a linearised Riemann problem along its
+        // line (Zhang, Hu & Adams 2017), in place of artificial viscosity and density
+        // diffusion by default; "standard": Eqs. 14 and 15.
+        bool riemann = false;
     } wcsph;
 
     struct {

@@ -15,7 +15,7 @@ echo "$out" | grep -qE '^0\.01 +1 +[0-9]+ +[0-9]+ +5 \|' || fail "wisp_bench: no
 
 # option_rows OUTPUT: the variant rows, each ending in a step time, a ratio and the iterations.
 option_rows() { echo "$1" | grep -cE '^[a-z].* [0-9]+\.[0-9]{3} +[0-9]+\.[0-9]{3} +[0-9]+\.[0-9]$'; }
-for mode in options:16 isph-options:18; do
+for mode in options:18 isph-options:18; do
     flag=${mode%%:*} want=${mode##*:}
     out=$("$bench" --$flag --dr0 0.01 --threads 1 --steps 10 2>&1) || fail "wisp_bench --$flag exited $?: $out"
     echo "$out" | grep -q "20 steps each in 10 turns of 2" || fail "wisp_bench --$flag: not run in turns: $out"

@@ -48,6 +48,12 @@ expect 2 "key 'corrections.kernel_gradient': not with time.integrator = \"verlet
     check "$src/cases/dambreak.toml" --set time.integrator=verlet --set corrections.kernel_gradient=true
 expect 2 "key 'wcsph.density_diffusion': \"antuono\" not with time.integrator = \"verlet\"" -- \
     check "$src/cases/dambreak.toml" --set time.integrator=verlet --set wcsph.density_diffusion=antuono
+# The Riemann formulation is a pair of the continuity density's terms; artificial viscosity
+# beside its own dissipation is said.
+expect 2 "key 'wcsph.formulation': \"riemann\" needs method.density = \"continuity\"" -- \
+    check "$src/cases/dambreak.toml" --set wcsph.formulation=riemann --set method.density=summation
+expect 0 "note: .*viscosity.alpha = 0.1 adds artificial viscosity to the Riemann formulation's own dissipation" -- \
+    check "$src/cases/dambreak.toml" --set wcsph.formulation=riemann --set viscosity.alpha=0.1
 
 # How P ranks would share the cells; 0 ranks refused.
 expect 0 "^# Over 3 ranks: each computes a contiguous range of the" -- check "$src/cases/dambreak_wet.toml" --ranks 3

@@ -94,6 +94,7 @@ inline const std::vector<KeyValue>& walked_keys() {
         {"wcsph.density_diffusion", "\"antuono\"", {}},
         {"wcsph.delta", "0.3", {}},
         {"wcsph.surface_pressure", "\"zero\"", {}},
+        {"wcsph.formulation", "\"riemann\"", {}},
         {"isph.variant", "\"dv\"", {}},
         {"isph.di_relaxation", "0.5", {}},
         {"isph.di_smoothing", "3", {}},
@@ -163,6 +164,7 @@ inline const std::vector<std::vector<std::string>> contexts = {
     {"method.scheme=isph", "isph.solver=eigen-bicgstab"},
     {"method.scheme=isph", "isph.preconditioner=boomeramg"},
     {"method.scheme=isph", "isph.pressure_gradient=difference"},
+    {"wcsph.formulation=riemann"},
 };
 
 // What 12 steps leave, in particle-id order, or the failure; on `ranks` (one by default).

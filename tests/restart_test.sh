@@ -53,6 +53,16 @@ for walls in dummy mirror; do
         full_d.h5 half_d.h5 || fail "a dual restart's count of advection steps differs ($walls)"
 done
 
+# The Riemann formulation: its Verlet continuity pass reads the pressures the last momentum
+# pass left, which the frames keep. Bit for bit too, by either integrator.
+for integrator in predictor_corrector verlet; do
+    r=(--set wcsph.formulation=riemann --set time.integrator=$integrator --set domain.dr0=0.01 --set output.every=0.05 --quiet)
+    "$wisp" run "$case" "${r[@]}" --set time.t_end=0.2 --out full_r.h5 >/dev/null || fail "full Riemann run $integrator"
+    "$wisp" run "$case" "${r[@]}" --set time.t_end=0.1 --out half_r.h5 >/dev/null || fail "half Riemann run $integrator"
+    "$wisp" run --restart half_r.h5 --set time.t_end=0.2 --quiet >/dev/null || fail "Riemann restart $integrator"
+    same_results full_r.h5 half_r.h5
+done
+
 # BoomerAMG set up every solve restarts bit for bit as well (with reuse, to the solver's
 # tolerance only: the restart sets the hierarchy up afresh; docs/design.md).
 amg=(--set method.scheme=isph --set isph.preconditioner=boomeramg --set isph.amg_reuse_steps=1 --set domain.dr0=0.01

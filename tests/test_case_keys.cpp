@@ -174,7 +174,7 @@ TEST_CASE("every row of docs/tests.md's table of figures is reported by a test")
     std::string sources;
     for (const char* name : {"test_hydrostatic", "test_dambreak_dry", "test_isph_ppe", "test_tensile", "test_repulsive",
                              "test_elliptical_drop", "test_kernel_correction", "test_across_ranks", "test_verlet",
-                             "test_dual_stepping"}) {
+                             "test_dual_stepping", "test_riemann"}) {
         std::ifstream in(std::string(WISP_SOURCE_DIR) + "/tests/" + name + ".cpp");
         sources += std::string(std::istreambuf_iterator<char>(in), {});
     }

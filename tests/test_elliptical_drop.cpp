@@ -76,13 +76,16 @@ struct DropFigures {
     std::string minor_axis, major_axis;
 };
 
-void check_convergence(const std::string& scheme, const std::vector<double>& dr0s, const DropFigures& figures) {
+void check_convergence(const std::string& scheme, const std::vector<double>& dr0s, const DropFigures& figures,
+                       const std::string& option = {}) {
     double last = 1.0;
     DropError finest{};
     for (std::size_t k = 0; k < dr0s.size(); ++k) {
-        const DropError e = run_drop({"method.scheme=" + scheme, "domain.dr0=" + std::to_string(dr0s[k])});
+        std::vector<std::string> overrides = {"method.scheme=" + scheme, "domain.dr0=" + std::to_string(dr0s[k])};
+        if (!option.empty()) overrides.push_back(option);
+        const DropError e = run_drop(overrides);
         const double order = k ? std::log(last / e.position) / std::log(dr0s[k - 1] / dr0s[k]) : 0.0;
-        MESSAGE(scheme << " dr0 = " << dr0s[k] << ": X " << 100 * e.X << " %, Z " << 100 * e.Z << " %, position RMS / R "
+        MESSAGE(scheme << " " << option << " dr0 = " << dr0s[k] << ": X " << 100 * e.X << " %, Z " << 100 * e.Z << " %, position RMS / R "
                        << e.position << (k ? ", observed order " + std::to_string(order) : std::string()) << ", "
                        << e.wall_s << " s");
         CHECK(e.position < last);
@@ -110,4 +113,11 @@ TEST_CASE("elliptical drop, ISPH: positions converge, semi-axes near the exact o
 TEST_CASE("elliptical drop, WCSPH: positions converge, semi-axes near the exact ones") {
     check_convergence("wcsph", {0.05, 0.0333, 0.025},
                       {{"drop.wcsph_order_1", "drop.wcsph_order_2"}, "drop.wcsph_minor_axis", "drop.wcsph_major_axis"});
+}
+
+// The Riemann formulation in place of Eqs. 14-15 (its dissipation, without density diffusion).
+TEST_CASE("elliptical drop, WCSPH with the Riemann formulation: positions converge, semi-axes near the exact ones") {
+    check_convergence("wcsph", {0.05, 0.0333, 0.025},
+                      {{"drop.riemann_order_1", "drop.riemann_order_2"}, "drop.riemann_minor_axis", "drop.riemann_major_axis"},
+                      "wcsph.formulation=riemann");
 }

@@ -78,11 +78,12 @@ TEST_CASE("Eq. 15 pressure gradient: zero for uniform pressure at an interior po
 // The force of j on i is minus that of i on j, so the production force pass conserves
 // momentum: on a jittered drop with unequal densities (and so pressures and masses that
 // differ from pair to pair), no walls and no gravity, sum_i m_i a_i vanishes to round-off
-// against sum_i m_i |a_i|, pressure and artificial viscosity together, and laminar viscosity.
+// against sum_i m_i |a_i|, pressure and artificial viscosity together, and laminar viscosity;
+// and by the Riemann formulation, whose interface pressure is the same seen from i and from j.
 TEST_CASE("the WCSPH force pass conserves momentum: sum_i m_i a_i = 0 with unequal densities and masses") {
-    for (const char* viscosity : {"viscosity.model=artificial", "viscosity.model=laminar"}) {
-        CAPTURE(viscosity);
-        World w(test::load("elliptical_drop.toml", {"domain.dr0=0.1", viscosity, "physics.nu=1e-3"}));
+    for (const char* variant : {"viscosity.model=artificial", "viscosity.model=laminar", "wcsph.formulation=riemann"}) {
+        CAPTURE(variant);
+        World w(test::load("elliptical_drop.toml", {"domain.dr0=0.1", variant, "physics.nu=1e-3"}));
         ParticleStore& ps = w.ps;
         std::mt19937_64 rng(11);
         std::uniform_real_distribution<double> jitter(-0.2, 0.2);

@@ -36,10 +36,12 @@ namespace wisp {
 
 template <class Kernel, DensityMode density_mode, ViscosityModel viscosity_model, bool kernel_corrected,
           bool variable_viscosity, bool tensile, bool repulsive_walls,
-          DensityDiffusionKind diffusion = DensityDiffusionKind::none>
+          DensityDiffusionKind diffusion = DensityDiffusionKind::none, bool riemann = false>
 class Wcsph final : public Scheme {
     static_assert(diffusion == DensityDiffusionKind::none || density_mode == DensityMode::continuity,
                   "density diffusion is a term of the continuity equation");
+    static_assert(!riemann || (density_mode == DensityMode::continuity && !kernel_corrected && !tensile && !repulsive_walls),
+                  "the Riemann formulation: the continuity density, dummy or mirror walls, no corrections");
     static constexpr bool diffusive = diffusion != DensityDiffusionKind::none;
 
 public:
@@ -54,6 +56,11 @@ public:
           density_reinit_(density_mode == DensityMode::continuity && s.time.density_reinit),
           courant_advection_(s.time.courant_advection), u_ref_(s.wcsph.u_ref), diffusion_(s) {
         inv_W_dr0_ = 1.0 / fields_.kernel.W(s.domain.dr0);
+        rho0_ = s.physics.rho0;
+        dummy_walls_ = s.boundary.treatment == BoundaryTreatment::dummy;
+        impedance_ = s.physics.rho0 * s.sound_speed;
+        inv_cs_ = 1.0 / s.sound_speed;
+        r_floor_ = 1e-9 * s.h();
         repulsive_D_ = s.boundary.D;
         repulsive_rb2_ = s.boundary.r_b * s.boundary.r_b;
     }
@@ -218,14 +225,24 @@ private:
     // walls' pressure is extrapolated: their density follows from it).
     void compute_forces(World& w) {
         const double t0 = omp_get_wtime();
+        // The Riemann formulation without artificial viscosity (its default): a loop without it.
+        if constexpr (riemann) {
+            if (alpha_cs_h_ == 0.0) {
+                if (w.common_mass() > 0) force_pass<true, false>(w);
+                else force_pass<false, false>(w);
+                w.times.forces += omp_get_wtime() - t0;
+                return;
+            }
+        }
         if constexpr (repulsive_walls) force_pass<false>(w);   // massless walls: never one mass for all
         else if (w.common_mass() > 0) force_pass<true>(w);
         else force_pass<false>(w);
         w.times.forces += omp_get_wtime() - t0;
     }
 
-    // With uniform_mass, every particle has w.common_mass(): a constant, not gathered.
-    template <bool uniform_mass>
+    // With uniform_mass, every particle has w.common_mass(): a constant, not gathered. Without
+    // artificial_viscosity, artificial viscosity's terms are left out (alpha = 0).
+    template <bool uniform_mass, bool artificial_viscosity = viscosity_model == ViscosityModel::artificial>
     void force_pass(World& w) {
         ParticleStore& ps = w.ps;
         const double common_mass = w.common_mass();
@@ -255,6 +272,13 @@ private:
             double dx[chunk], dz[chunk], dux[chunk], duz[chunk], rhoj[chunk], pr2j[chunk], mj[chunk], nuj[chunk], nuj_extra[chunk];
             double tx[chunk], tz[chunk], tr[chunk], is_wall[chunk], is_fluid[chunk], gjx[chunk], gjz[chunk], av_scale[chunk];
             double ox[chunk], oz[chunk];   // no-slip mirror images: the viscous terms' extra velocity
+            double pj[chunk], dummy_wall[chunk];   // the Riemann formulation
+            const double tank_length = w.extent.tank_length, impedance = impedance_, inv_impedance = 1.0 / impedance_;
+            const double inv_cs = inv_cs_, r_floor = r_floor_;
+            const double pi = riemann ? ps.p[i] : 0.0;
+            // Its dissipation spreads the pressure's difference less its hydrostatic part,
+            // rho0 g . r_ij, which would otherwise load the fluid at the surface and walls.
+            const double hydro_x = rho0_ * gravity_x, hydro_z = rho0_ * gravity_z;
             for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += chunk) {
                 const std::uint32_t count = std::min<std::uint32_t>(chunk, e - k0);
                 for (std::uint32_t c = 0; c < count; ++c) {
@@ -266,8 +290,9 @@ private:
                     if constexpr (variable_viscosity) nuj_extra[c] = ps.nu_extra[j], nuj[c] = nu_ + nuj_extra[c];
                     if constexpr (repulsive_walls) is_wall[c] = ps.kind[j] == wall ? 1.0 : 0.0;
                     if constexpr (diffusive) is_fluid[c] = ps.kind[j] == fluid ? 1.0 : 0.0;
+                    if constexpr (riemann) pj[c] = ps.p[j], dummy_wall[c] = dummy_walls_ && ps.kind[j] != fluid ? 1.0 : 0.0;
                     if (no_slip_images_) ox[c] = ps.noslip_ux[j], oz[c] = ps.noslip_uz[j];
-                    if constexpr (viscosity_model == ViscosityModel::artificial)   // viscosity.alpha_wall against walls
+                    if constexpr (artificial_viscosity)   // viscosity.alpha_wall against walls
                         av_scale[c] = ps.kind[j] == fluid ? 1.0 : wall_av_ratio_;
                     if constexpr (diffusion == DensityDiffusionKind::antuono) gjx[c] = grad_rho_x_[j], gjz[c] = grad_rho_z_[j];
                 }
@@ -277,8 +302,9 @@ private:
                 if constexpr (variable_viscosity) pad_lanes(count, padded, nuj, nuj_extra);
                 if constexpr (repulsive_walls) pad_lanes(count, padded, is_wall);
                 if constexpr (diffusive) pad_lanes(count, padded, is_fluid);
+                if constexpr (riemann) pad_lanes(count, padded, pj, dummy_wall);
                 if (no_slip_images_) pad_lanes(count, padded, ox, oz);
-                if constexpr (viscosity_model == ViscosityModel::artificial) pad_lanes(count, padded, av_scale);
+                if constexpr (artificial_viscosity) pad_lanes(count, padded, av_scale);
                 if constexpr (diffusion == DensityDiffusionKind::antuono) pad_lanes(count, padded, gjx, gjz);
                 const float* F = pair_F + k0;   // read to padded: the list ends in pair_lanes spare entries
                 for (std::uint32_t c = 0; c < padded; ++c) {
@@ -287,7 +313,21 @@ private:
                     double cx = dx[c], cz = dz[c];
                     if constexpr (kernel_corrected) cx = l_xx * dx[c] + l_xz * dz[c], cz = l_zx * dx[c] + l_zz * dz[c];
                     const double u_dot_c = dux[c] * cx + duz[c] * cz;   // u_ij . grad W / F
-                    double s = pair::pressure_gradient(m_j, pr2i, pr2j[c], F[c]);
+                    double s;
+                    double dissipation = 0.0;   // the Riemann formulation's, in D rho_i/Dt
+                    if constexpr (riemann) {
+                        // Both closing speeds, then the one that applies: a division in one arm
+                        // of a branch would keep the loop from vectorising.
+                        const double r = std::sqrt(r2) + r_floor;
+                        const double along_line = -(dux[c] * dx[c] + duz[c] * dz[c]) / r;
+                        const double against_wall = wall_closing_speed(uxi, uzi, xi - dx[c], zi - dz[c], tank_length);
+                        const double closes = dummy_wall[c] > 0.0 ? against_wall : along_line;
+                        s = pair::riemann_pressure_gradient(m_j, pi, pj[c], rhoi, rhoj[c], F[c], closes, impedance, inv_cs);
+                        dissipation = pair::riemann_density_dissipation(m_j, rhoi, rhoj[c], F[c], r,
+                                                                        pi - pj[c] - hydro_x * dx[c] - hydro_z * dz[c], inv_impedance);
+                    } else {
+                        s = pair::pressure_gradient(m_j, pr2i, pr2j[c], F[c]);
+                    }
                     if constexpr (tensile)
                         s += m_j * F[c] * pair::tensile_term(pr2i, pr2j[c], fields_.pair_W[k0 + c] * inv_W_dr0_);
                     double fx = -s * cx, fz = -s * cz;
@@ -298,12 +338,14 @@ private:
                         fx += v * (dux[c] - (no_slip_images_ ? ox[c] : 0.0));
                         fz += v * (duz[c] - (no_slip_images_ ? oz[c] : 0.0));
                     } else {
-                        // mu_ij keeps u_ij . r_ij (Eq. 21); only grad W is corrected.
-                        const double u_dot_r = dux[c] * dx[c] + duz[c] * dz[c];
-                        const double v =
-                            av_scale[c] * pair::artificial_viscosity(m_j, alpha_cs_h_, rhoi, rhoj[c], F[c], u_dot_r, r2, h2);
-                        fx -= v * cx;
-                        fz -= v * cz;
+                        if constexpr (artificial_viscosity) {
+                            // mu_ij keeps u_ij . r_ij (Eq. 21); only grad W is corrected.
+                            const double u_dot_r = dux[c] * dx[c] + duz[c] * dz[c];
+                            const double v =
+                                av_scale[c] * pair::artificial_viscosity(m_j, alpha_cs_h_, rhoi, rhoj[c], F[c], u_dot_r, r2, h2);
+                            fx -= v * cx;
+                            fz -= v * cz;
+                        }
                         if constexpr (variable_viscosity) {   // turbulent / surface viscosity beside it
                             const double r_dot_grad = F[c] * (dx[c] * cx + dz[c] * cz);
                             const double l = pair::laminar_viscosity(m_j, mui_extra, rhoj[c] * nuj_extra[c], rhoi, rhoj[c],
@@ -322,6 +364,7 @@ private:
                         constexpr bool antuono = diffusion == DensityDiffusionKind::antuono;
                         tr[c] = density_rate(m_j, F[c], u_dot_c, diffusive ? diffusion_i * is_fluid[c] : 0.0, dx[c], dz[c], rhoi,
                                              rhoj[c], antuono ? grad_rho_xi + gjx[c] : 0.0, antuono ? grad_rho_zi + gjz[c] : 0.0);
+                        if constexpr (riemann) tr[c] += dissipation;
                     }
                 }
                 for (std::uint32_t c = 0; c < count; ++c) {
@@ -335,6 +378,16 @@ private:
             }
             if constexpr (density_mode == DensityMode::continuity) ps.drho[i] = drho;
         });
+    }
+
+    // Against a dummy wall's particle at (xj, zj) the Riemann problem's right state is the
+    // fluid's mirror image across the wall, at rest: the pair closes at -2 u_i . n, n the
+    // inward normal of the tank's wall it belongs to (floor z < 0, sides x < 0 and x > L, their
+    // corners along the diagonal). Mirror walls' images carry their mirrored velocity already.
+    static double wall_closing_speed(double uxi, double uzi, double xj, double zj, double tank_length) {
+        const double nx = (xj < 0.0 ? 1.0 : 0.0) - (xj > tank_length ? 1.0 : 0.0), nz = zj < 0.0 ? 1.0 : 0.0;
+        const double norm = nx != 0.0 && nz != 0.0 ? 0.7071067811865476 : 1.0;
+        return -2.0 * norm * (uxi * nx + uzi * nz);
     }
 
     // Verlet: the momentum pass's rates, carried into the next step (its half kick, its
@@ -358,7 +411,8 @@ private:
         ParticleStore& ps = w.ps;
         const double common_mass = w.common_mass();
         const std::uint32_t* nbr = w.neighbours.data();
-        if constexpr (diffusion == DensityDiffusionKind::fourtakas) diffusion_.set_gravity_scale(w.gravity_scale());
+        const double gravity_scale = w.gravity_scale();
+        if constexpr (diffusion == DensityDiffusionKind::fourtakas) diffusion_.set_gravity_scale(gravity_scale);
         const Kind last = !repulsive_walls && !fields_.extrapolated_walls ? wall : fluid;
         const double half_last_dt = 0.5 * w.last_dt;
         rate_.resize(ps.size());   // not ps.drho: the carried rate, which the diffusion term reads at every neighbour
@@ -369,6 +423,10 @@ private:
             double drho = 0.0;
             constexpr std::uint32_t chunk = neighbour_chunk;
             double dx[chunk], dz[chunk], dux[chunk], duz[chunk], rhoj[chunk], mj[chunk], is_fluid[chunk], tr[chunk];
+            double pj[chunk];   // the Riemann formulation's dissipation: the pressures of the last momentum pass
+            const double r_floor = r_floor_, inv_impedance = 1.0 / impedance_;
+            const double pi = riemann ? ps.p[i] : 0.0;
+            const double hydro_x = rho0_ * gravity_scale * gx_, hydro_z = rho0_ * gravity_scale * gz_;
             for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += chunk) {
                 const std::uint32_t count = std::min<std::uint32_t>(chunk, e - k0);
                 for (std::uint32_t c = 0; c < count; ++c) {
@@ -378,6 +436,7 @@ private:
                     rhoj[c] = diffusive ? ps.rho[j] + half_last_dt * ps.drho[j] : ps.rho[j];
                     if constexpr (!uniform_mass) mj[c] = ps.mass[j];
                     if constexpr (diffusive) is_fluid[c] = ps.kind[j] == fluid ? 1.0 : 0.0;
+                    if constexpr (riemann) pj[c] = ps.p[j];
                 }
                 for (std::uint32_t c = 0; c < count; ++c) {
                     // Beyond 2h (the list's skin) the kernel's factor is 0.
@@ -385,6 +444,9 @@ private:
                     const double F = fields_.kernel.W_and_F(r).F;
                     tr[c] = density_rate(uniform_mass ? common_mass : mj[c], F, dux[c] * dx[c] + duz[c] * dz[c],
                                          diffusive ? diffusion_i * is_fluid[c] : 0.0, dx[c], dz[c], rhoi, rhoj[c], 0.0, 0.0);
+                    if constexpr (riemann)
+                        tr[c] += pair::riemann_density_dissipation(uniform_mass ? common_mass : mj[c], rhoi, rhoj[c], F, r + r_floor,
+                                                                   pi - pj[c] - hydro_x * dx[c] - hydro_z * dz[c], inv_impedance);
                 }
                 for (std::uint32_t c = 0; c < count; ++c) drho += tr[c];
             }
@@ -438,6 +500,9 @@ private:
     WcsphFields<Kernel> fields_;   // density, flags and pressure: one pass for every variant
     double dt_skin_ = 0.0;         // the dt that keeps this step inside the list's skin
     double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction
+    bool dummy_walls_ = true;      // set in the constructor
+    double rho0_, impedance_, inv_cs_;   // the Riemann formulation: rho0, rho0 c_s, 1 / c_s
+    double r_floor_;               // 1e-9 h: added to a pair's distance where it divides
     double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2
     double c_s_;
     double nu_, eta2_, alpha_cs_h_;

@@ -13,35 +13,54 @@ namespace wisp {
 
 namespace wcsph_dispatch {
 
-template <class Kernel, DensityMode D, DensityDiffusionKind Diff, ViscosityModel V, bool variable, bool corrected, bool tensile>
+// R: the Riemann formulation (wcsph.formulation), which the case file allows with neither
+// correction nor repulsive walls: those variants are not made for it.
+template <class Kernel, DensityMode D, DensityDiffusionKind Diff, ViscosityModel V, bool variable, bool corrected, bool tensile,
+          bool R>
 std::unique_ptr<Scheme> with_walls(const Settings& s) {
-    if (s.boundary.treatment == BoundaryTreatment::repulsive)
-        return std::make_unique<Wcsph<Kernel, D, V, corrected, variable, tensile, true, Diff>>(s);
-    return std::make_unique<Wcsph<Kernel, D, V, corrected, variable, tensile, false, Diff>>(s);
+    if constexpr (!R)
+        if (s.boundary.treatment == BoundaryTreatment::repulsive)
+            return std::make_unique<Wcsph<Kernel, D, V, corrected, variable, tensile, true, Diff>>(s);
+    return std::make_unique<Wcsph<Kernel, D, V, corrected, variable, tensile, false, Diff, R>>(s);
 }
 
-template <class Kernel, DensityMode D, DensityDiffusionKind Diff, ViscosityModel V, bool variable, bool corrected>
+template <class Kernel, DensityMode D, DensityDiffusionKind Diff, ViscosityModel V, bool variable, bool corrected, bool R>
 std::unique_ptr<Scheme> with_tensile(const Settings& s) {
-    if (s.corrections.tensile) return with_walls<Kernel, D, Diff, V, variable, corrected, true>(s);
-    return with_walls<Kernel, D, Diff, V, variable, corrected, false>(s);
+    if constexpr (!R)
+        if (s.corrections.tensile) return with_walls<Kernel, D, Diff, V, variable, corrected, true, R>(s);
+    return with_walls<Kernel, D, Diff, V, variable, corrected, false, R>(s);
 }
 
-template <class Kernel, DensityMode D, DensityDiffusionKind Diff, ViscosityModel V, bool variable>
+template <class Kernel, DensityMode D, DensityDiffusionKind Diff, ViscosityModel V, bool variable, bool R>
 std::unique_ptr<Scheme> with_correction(const Settings& s) {
-    if (s.corrections.kernel_gradient) return with_tensile<Kernel, D, Diff, V, variable, true>(s);
-    return with_tensile<Kernel, D, Diff, V, variable, false>(s);
+    if constexpr (!R)
+        if (s.corrections.kernel_gradient) return with_tensile<Kernel, D, Diff, V, variable, true, R>(s);
+    return with_tensile<Kernel, D, Diff, V, variable, false, R>(s);
 }
 
 // Turbulent and surface viscosity add to the laminar nu, or with artificial viscosity
 // form a laminar term of their own beside it.
-template <class Kernel, DensityMode D, DensityDiffusionKind Diff>
+template <class Kernel, DensityMode D, DensityDiffusionKind Diff, bool R = false>
 std::unique_ptr<Scheme> with_viscosity(const Settings& s) {
     if (s.viscosity.model == ViscosityModel::artificial) {
-        if (s.viscosity.variable()) return with_correction<Kernel, D, Diff, ViscosityModel::artificial, true>(s);
-        return with_correction<Kernel, D, Diff, ViscosityModel::artificial, false>(s);
+        if (s.viscosity.variable()) return with_correction<Kernel, D, Diff, ViscosityModel::artificial, true, R>(s);
+        return with_correction<Kernel, D, Diff, ViscosityModel::artificial, false, R>(s);
     }
-    if (s.viscosity.variable()) return with_correction<Kernel, D, Diff, ViscosityModel::laminar, true>(s);
-    return with_correction<Kernel, D, Diff, ViscosityModel::laminar, false>(s);
+    if (s.viscosity.variable()) return with_correction<Kernel, D, Diff, ViscosityModel::laminar, true, R>(s);
+    return with_correction<Kernel, D, Diff, ViscosityModel::laminar, false, R>(s);
+}
+
+// The Riemann formulation: the continuity density with each density diffusion.
+template <class Kernel>
+std::unique_ptr<Scheme> riemann_variant(const Settings& s) {
+    constexpr DensityMode C = DensityMode::continuity;
+    switch (s.wcsph.density_diffusion) {
+        case DensityDiffusionKind::molteni: return with_viscosity<Kernel, C, DensityDiffusionKind::molteni, true>(s);
+        case DensityDiffusionKind::antuono: return with_viscosity<Kernel, C, DensityDiffusionKind::antuono, true>(s);
+        case DensityDiffusionKind::fourtakas: return with_viscosity<Kernel, C, DensityDiffusionKind::fourtakas, true>(s);
+        case DensityDiffusionKind::none: break;
+    }
+    return with_viscosity<Kernel, C, DensityDiffusionKind::none, true>(s);
 }
 
 }  // namespace wcsph_dispatch
@@ -50,6 +69,7 @@ template <class Kernel>
 std::unique_ptr<Scheme> make_wcsph(const Settings& s) {
     using namespace wcsph_dispatch;
     constexpr DensityMode C = DensityMode::continuity;
+    if (s.wcsph.riemann) return riemann_variant<Kernel>(s);
     if (s.method.density == DensityMode::summation) return with_viscosity<Kernel, DensityMode::summation, DensityDiffusionKind::none>(s);
     switch (s.wcsph.density_diffusion) {
         case DensityDiffusionKind::molteni: return with_viscosity<Kernel, C, DensityDiffusionKind::molteni>(s);
