@@ -19,7 +19,17 @@ and, at one resolution, two more axes: the time step (Courant 0.05, 0.1, 0.2, 0.
 scheme, dry and caseA) and the ISPH solver tolerance (isph.tol 1e-2, 1e-4, 1e-6, each
 solver, still and dry).
 
-    perf/run_vs_error.py --out DIR [--quick] [--wisp build/wisp] [--threads 2]
+With --combinations it runs instead WCSPH's ways to step and its formulation (issue 34), each
+the engine's defaults plus its keys, at three resolutions each: "defaults" (the
+predictor-corrector), "verlet" (time.integrator = verlet), "verlet-dual" (and time.stepping =
+dual at Courant 0.6) and "verlet-dual-riemann" (and wcsph.formulation = riemann, with no
+artificial viscosity: the case files name alpha = 0.1), on the elliptical drop, still water
+from P = 0 with a 0.5 s gravity ramp, the dry dam break (self-convergence against a fourth,
+finer run), case A by the engine's defaults (cases/dambreak.toml: the floor probe's noise and
+mean) and Buchner's dam break (cases/dambreak_buchner.toml to 1.3 s, t sqrt(g/H) = 5.3: the
+end-wall probe's impact time, 1 ms peak, impulse and plateau against the data).
+
+    perf/run_vs_error.py --out DIR [--quick] [--combinations] [--wisp build/wisp] [--threads 2]
 
 Writes DIR/runs/*.h5, DIR/results.csv (one row per run), DIR/run_vs_error_*.png (error
 against wall time per measure, one line per scheme) and DIR/report.md (observed orders, and
@@ -29,7 +39,10 @@ run whose result file is complete is read, not run again.
 import os
 import sys
 
+import numpy as np
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import buchner  # noqa: E402
 from measures import (drop_axes_error, front_at, martin_moyce, probe_noise, rms_relative,  # noqa: E402
                       still_water, worst_mean_density_error)
 from study import (Runner, arguments, fmt, observed_order, pyplot, run_columns, save_figure,  # noqa: E402
@@ -44,6 +57,22 @@ SCHEMES = {
     "isph-eigen": ["method.scheme=isph", "isph.solver=eigen-bicgstab"],
 }
 ISPH = [s for s in SCHEMES if s != "wcsph"]
+DUAL = ["time.integrator=verlet", "time.stepping=dual", "time.courant=0.6"]
+COMBINATIONS = {
+    "defaults": [],
+    "verlet": ["time.integrator=verlet"],
+    "verlet-dual": DUAL,
+    "verlet-dual-riemann": DUAL + ["wcsph.formulation=riemann", "viscosity.alpha=0"],
+}
+
+
+def scheme_sets(scheme):
+    """The --set list that makes a scheme or a combination (wcsph-fourtakas otherwise)."""
+    if scheme in SCHEMES:
+        return list(SCHEMES[scheme])
+    if scheme in COMBINATIONS:
+        return list(COMBINATIONS[scheme])
+    return ["method.scheme=wcsph", "method.density=continuity", "wcsph.density_diffusion=fourtakas"]
 
 
 def plan(quick):
@@ -74,10 +103,37 @@ def plan(quick):
     return runs, quick
 
 
+def plan_combinations(quick):
+    """--combinations: every combination at three resolutions of each case (the dry dam break's
+    fourth, finest, is its self-convergence reference)."""
+    res = {
+        "drop": [0.1, 0.08, 0.0667] if quick else [0.05, 0.0333, 0.025],
+        "still": [0.04, 0.03, 0.02] if quick else [0.02, 0.01, 0.005],
+        "dry": [A / n for n in ((12, 16, 20, 24) if quick else (20, 40, 60, 120))],
+        "caseA": [0.025, 0.02, 0.015] if quick else [0.01, 0.0075, 0.005],
+        "buchner": [0.06, 0.05, 0.04] if quick else [0.02, 0.015, 0.01],
+    }
+    return [(case, combination, dr0, [], "resolution", dr0) for case, dr0s in res.items() for combination in COMBINATIONS
+            for dr0 in dr0s], quick
+
+
+def combination_case_sets(case, sets, quick):
+    """The case file and --set list of a --combinations run whose case differs from the main study's."""
+    if case == "still":   # from P = 0, gravity ramped up over 0.5 s (0.1 s with --quick)
+        return "hydrostatic.toml", sets + ["domain.initial_pressure=zero", f"physics.gravity_ramp={0.1 if quick else 0.5}",
+                                           f"time.t_end={0.3 if quick else 1.0}", "output.every=0"]
+    if case == "caseA":   # the engine's defaults, not the paper's case file
+        return "dambreak.toml", sets + [f"time.t_end={0.5 if quick else 1.0}", "output.every=0"]
+    if case == "buchner":
+        return "dambreak_buchner.toml", sets + ["time.t_end=1.3", "output.every=0"]
+    return None
+
+
 def case_sets(case, scheme, dr0, quick):
     """The case file and the --set list of one run."""
-    sets = list(SCHEMES.get(scheme, ["method.scheme=wcsph", "method.density=continuity",
-                                     "wcsph.density_diffusion=fourtakas"])) + [f"domain.dr0={dr0!r}"]
+    sets = scheme_sets(scheme) + [f"domain.dr0={dr0!r}"]
+    if scheme in COMBINATIONS and (special := combination_case_sets(case, sets, quick)):
+        return special
     if case == "still":
         return "hydrostatic.toml", sets + ["domain.initial_pressure=zero", f"time.t_end={0.3 if quick else 1.0}",
                                            "output.every=0"]
@@ -102,8 +158,30 @@ def measure(case, result, quick):
     if case == "dry":
         T, Z = martin_moyce()
         return {"dry_front_mm": rms_relative(front_at(result, T), Z) if ok else None}
+    if case == "buchner":
+        return buchner_errors(result) if ok else dict.fromkeys(BUCHNER_KEYS)
     noise, mean = probe_noise(result, t_to=0.5 if quick else 1.0) if ok else (None, None)
     return {"caseA_noise_pa": noise, "caseA_probe_mean_pa": mean, "caseA_density_error": worst_mean_density_error(result)}
+
+
+BUCHNER_KEYS = ("buchner_impact", "buchner_peak", "buchner_impulse", "buchner_plateau")
+
+
+def buchner_data():
+    data = np.loadtxt(buchner.DATA, delimiter=",", comments="#", skiprows=4)
+    order = np.argsort(data[:, 0])
+    return buchner.measures(data[order, 0], data[order, 1])
+
+
+def buchner_errors(result):
+    """The end-wall probe P1 against Buchner's data (perf/buchner.py's measures): the impact's
+    difference in t sqrt(g/H), and the 1 ms peak's, the impulse's and the plateau's relative errors."""
+    t_scale = np.sqrt(buchner.G / buchner.H)
+    t, v = result.probes["P1"]
+    run = buchner.measures(t * t_scale, v / (buchner.RHO0 * buchner.G * buchner.H), 1e-3 * t_scale)
+    data = buchner_data()
+    return {"buchner_impact": run[0] - data[0], "buchner_peak": run[2] / data[1] - 1,
+            "buchner_impulse": run[3] / data[3] - 1, "buchner_plateau": run[4] / data[4] - 1}
 
 
 def self_convergence(rows, results):
@@ -132,6 +210,13 @@ MEASURES = [("still_p_rms", "still water: RMS pressure error / rho0 g H", True),
             ("dry_front_self", "dry dam break: front difference from the finest run", True),
             ("caseA_noise_pa", "case A: floor probe noise, Pa", False),
             ("caseA_density_error", "case A: largest |mean density error|", False)]
+# --combinations: case A's probe by the engine's defaults (its mean has no exact answer), and Buchner's probe.
+COMBINATION_MEASURES = [m for m in MEASURES if m[0] != "caseA_density_error"] + [
+    ("caseA_probe_mean_pa", "case A: floor probe mean, Pa", False),
+    ("buchner_impact", "Buchner: impact time - the data's, in t sqrt(g/H)", False),
+    ("buchner_peak", "Buchner: 1 ms peak, relative to the data's", False),
+    ("buchner_impulse", "Buchner: impulse, relative to the data's", False),
+    ("buchner_plateau", "Buchner: plateau, relative to the data's", False)]
 
 
 def plot(rows, out, key, title):
@@ -166,7 +251,7 @@ def first_to_reach(rows, key):
     return target, reach
 
 
-def report(rows, out, quick, plots):
+def report(rows, out, quick, plots, measures):
     lines = ["# Run time against error" + (" (--quick: coarse, short)" if quick else ""), "",
              "Every number below comes from the runs in `runs/` of this folder, made or read by this "
              "invocation of `perf/run_vs_error.py`; `results.csv` has one row per run. Wall times are "
@@ -176,7 +261,10 @@ def report(rows, out, quick, plots):
         lines += ["Runs that did not complete (their error columns are empty):", ""]
         lines += [f"- {r['name']}: {r['status']}" for r in failed]
         lines.append("")
-    for key, title, converges in MEASURES:
+    if any(r["scheme"] in COMBINATIONS for r in rows):
+        lines += ["WCSPH's combinations, each the engine's defaults plus: " +
+                  "; ".join(f"**{c}** {' '.join(sets) or '(nothing)'}" for c, sets in COMBINATIONS.items()) + ".", ""]
+    for key, title, converges in measures:
         case = key.split("_")[0]
         res = [r for r in rows if r["case"] == case and r["axis"] == "resolution"]
         lines += [f"## {title}", "", f"![{key}](run_vs_error_{key}.png)", ""]
@@ -201,7 +289,7 @@ def report(rows, out, quick, plots):
         ax_rows = [r for r in rows if r["axis"] == axis]
         if not ax_rows:
             continue
-        keys = [k for k, _, _ in MEASURES if any(r.get(k) not in (None, "") for r in ax_rows)]
+        keys = [k for k, _, _ in measures if any(r.get(k) not in (None, "") for r in ax_rows)]
         lines += [f"## The {label} axis", "",
                   table(["case", "scheme", "dr0", axis, "status", "steps", "wall s"] + keys,
                         [[r["case"], r["scheme"], r["dr0"], r["axis_value"], short_status(r), r["steps"], r["wall_s"]] +
@@ -213,15 +301,18 @@ def report(rows, out, quick, plots):
 
 def main():
     ap = arguments(__doc__)
+    ap.add_argument("--combinations", action="store_true",
+                    help="WCSPH's ways to step and its formulation against the defaults, instead of the schemes")
     args = ap.parse_args()
-    runs, quick = plan(args.quick)
+    runs, quick = plan_combinations(args.quick) if args.combinations else plan(args.quick)
+    measures = COMBINATION_MEASURES if args.combinations else MEASURES
     runner = Runner(args, "run_vs_error", len(runs))
     rows, results = [], []
     for case, scheme, dr0, extra, axis, value in runs:
         name = f"{case}_{scheme}_{axis}_{value:g}" + ("" if axis == "resolution" else f"_dr0_{dr0:.4g}")
         case_file, sets = case_sets(case, scheme, dr0, quick)
         result = runner.run(name, case_file, sets + extra)
-        row = {"name": name, "case": case, "scheme": scheme, "options": " ".join(sets[len(SCHEMES.get(scheme, [])):] + extra),
+        row = {"name": name, "case": case, "scheme": scheme, "options": " ".join(sets[len(scheme_sets(scheme)):] + extra),
                "dr0": dr0, "axis": axis, "axis_value": value}
         row.update(run_columns(result))
         row["threads"] = args.threads
@@ -230,8 +321,8 @@ def main():
         results.append(result)
     self_convergence(rows, results)
     write_csv(os.path.join(args.out, "results.csv"), rows)
-    plots = [plot(rows, args.out, key, title) for key, title, _ in MEASURES]
-    report(rows, args.out, quick, plots)
+    plots = [plot(rows, args.out, key, title) for key, title, _ in measures]
+    report(rows, args.out, quick, plots, measures)
     print(f"run_vs_error: {len(rows)} runs; {os.path.join(args.out, 'report.md')}, results.csv and {len(plots)} plots")
 
 

@@ -6,7 +6,7 @@ wisp=$1
 src=$2
 dir=$(mktemp -d -p "$3")
 trap 'rm -rf "$dir"' EXIT
-for spec in run_vs_error stability "stability --grid defaults"; do
+for spec in run_vs_error "run_vs_error --combinations" stability "stability --grid defaults"; do
   read -r study extra <<< "$spec"
   out="$dir/${spec// /_}"
   # shellcheck disable=SC2086
