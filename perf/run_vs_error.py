@@ -203,6 +203,8 @@ def self_convergence(rows, results):
                 rows[k]["dry_front_self"] = rms_relative(front_at(results[k], T), ref_front)
 
 
+# (column, title, converges): True for an error that should fall with dr0 (observed orders
+# and the first to reach it), False for one that need not (the first to reach it only).
 MEASURES = [("still_p_rms", "still water: RMS pressure error / rho0 g H", True),
             ("drop_axes", "elliptical drop: semi-axis error", True),
             ("drop_position", "elliptical drop: RMS position error / R", True),
@@ -212,7 +214,7 @@ MEASURES = [("still_p_rms", "still water: RMS pressure error / rho0 g H", True),
             ("caseA_density_error", "case A: largest |mean density error|", False)]
 # --combinations: case A's probe by the engine's defaults (its mean has no exact answer), and Buchner's probe.
 COMBINATION_MEASURES = [m for m in MEASURES if m[0] != "caseA_density_error"] + [
-    ("caseA_probe_mean_pa", "case A: floor probe mean, Pa", False),
+    ("caseA_probe_mean_pa", "case A: floor probe mean, Pa", None),   # a value, not an error: the table only
     ("buchner_impact", "Buchner: impact time - the data's, in t sqrt(g/H)", False),
     ("buchner_peak", "Buchner: 1 ms peak, relative to the data's", False),
     ("buchner_impulse", "Buchner: impulse, relative to the data's", False),
@@ -272,6 +274,8 @@ def report(rows, out, quick, plots, measures):
         lines.append(table(header, [[r["scheme"], r["dr0"], r["particles"], r["steps"], r["wall_s"], r.get(key)]
                                     for r in res]))
         lines.append("")
+        if converges is None:
+            continue
         if converges:
             orders = []
             for scheme in sorted({r["scheme"] for r in res}):
