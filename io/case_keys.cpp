@@ -177,7 +177,8 @@ std::vector<InertKey> inert_keys(const Settings& s) {
                                        "its dummies copy their wall particle's pressure");
     if (s.wcsph.c_s > 0) {
         add("wcsph.c_factor", "wcsph.c_s is given");
-        add("wcsph.u_ref", "wcsph.c_s is given");
+        // Dual stepping's advection step reads u_ref too: h / max(|u|, u_ref).
+        if (!s.time.dual) add("wcsph.u_ref", "wcsph.c_s is given");
     }
     if (isph) {
         add("method.density", "ISPH solves for the pressure and uses the summation density (Eq. 13) for its "

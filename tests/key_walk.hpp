@@ -165,6 +165,9 @@ inline const std::vector<std::vector<std::string>> contexts = {
     {"method.scheme=isph", "isph.preconditioner=boomeramg"},
     {"method.scheme=isph", "isph.pressure_gradient=difference"},
     {"wcsph.formulation=riemann"},
+    // Massless repulsive walls by dual stepping: their density is not integrated (it once
+    // read a stale rate, and differed between 1 and 3 ranks).
+    {"boundary.treatment=repulsive", "time.integrator=verlet", "time.stepping=dual", "time.courant=0.6"},
 };
 
 // What 12 steps leave, in particle-id order, or the failure; on `ranks` (one by default).

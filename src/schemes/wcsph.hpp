@@ -154,7 +154,7 @@ private:
         const TimeStep step = time_step(w, dt_cap, w.max_fluid_norm(w.ps.ax, w.ps.az));
         const double dt = step.dt;
         w.last_step = step;
-        wcsph_integrator::predict<density_mode>(w, dt, fields_.extrapolated_walls);
+        wcsph_integrator::predict<density_mode>(w, dt, fixed_walls());
         w.refresh_images();
         w.times.integration += omp_get_wtime() - t0;
 
@@ -162,7 +162,7 @@ private:
         compute_forces(w);
 
         const double t1 = omp_get_wtime();
-        wcsph_integrator::correct<density_mode>(w, dt, fields_.extrapolated_walls);
+        wcsph_integrator::correct<density_mode>(w, dt, fixed_walls());
         w.end_step(dt, repulsive_walls);
         w.times.integration += omp_get_wtime() - t1;
         return dt;
@@ -183,7 +183,7 @@ private:
             if (!repulsive_walls && w.common_mass() > 0) continuity_pass<true>(w);
             else continuity_pass<false>(w);
             t0 = omp_get_wtime();
-            wcsph_integrator::leap_density<density_mode>(w, rate_, 0.5 * (w.last_dt + dt), fields_.extrapolated_walls);
+            wcsph_integrator::leap_density<density_mode>(w, rate_, 0.5 * (w.last_dt + dt), fixed_walls());
         }
         wcsph_integrator::drift(w, 0.5 * dt);
         wcsph_integrator::half_kick(w, dt);
@@ -379,6 +379,11 @@ private:
             if constexpr (density_mode == DensityMode::continuity) ps.drho[i] = drho;
         });
     }
+
+    // Walls whose density the continuity equation does not carry: extrapolated walls (their
+    // density follows from their pressure) and massless repulsive walls (no rate is made for
+    // them; integrating one read another particle's stale rate after a sort).
+    bool fixed_walls() const { return fields_.extrapolated_walls || repulsive_walls; }
 
     // Against a dummy wall's particle at (xj, zj) the Riemann problem's right state is the
     // fluid's mirror image across the wall, at rest: the pair closes at -2 u_i . n, n the

@@ -13,9 +13,9 @@
 namespace wisp::wcsph_integrator {
 
 template <DensityMode density_mode>
-bool integrates_density(const ParticleStore& ps, std::uint32_t i, bool extrapolated_walls) {
+bool integrates_density(const ParticleStore& ps, std::uint32_t i, bool fixed_walls) {
     if constexpr (density_mode == DensityMode::continuity)
-        return ps.kind[i] == fluid || (ps.kind[i] == wall && !extrapolated_walls);
+        return ps.kind[i] == fluid || (ps.kind[i] == wall && !fixed_walls);
     return false;
 }
 
@@ -28,7 +28,7 @@ void share_state(World& w) {
 
 // Predictor: phi^(n+1/2) = phi^n + dt/2 (D phi/Dt)^n, keeping u^n (and rho^n) for the corrector.
 template <DensityMode density_mode>
-void predict(World& w, double dt, bool extrapolated_walls) {
+void predict(World& w, double dt, bool fixed_walls) {
     ParticleStore& ps = w.ps;
     for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
         for (std::uint32_t i = begin; i < end; ++i) {
@@ -39,7 +39,7 @@ void predict(World& w, double dt, bool extrapolated_walls) {
                 ps.ux[i] += 0.5 * dt * ps.ax[i];
                 ps.uz[i] += 0.5 * dt * ps.az[i];
             }
-            if (integrates_density<density_mode>(ps, i, extrapolated_walls))
+            if (integrates_density<density_mode>(ps, i, fixed_walls))
                 ps.rho_n[i] = ps.rho[i], ps.rho[i] += 0.5 * dt * ps.drho[i];
         }
     });
@@ -50,7 +50,7 @@ void predict(World& w, double dt, bool extrapolated_walls) {
 // with the averaged velocity (Eq. 11), r^n + dt/2 (u^n + u^(n+1)), taken from
 // r^(n+1/2) = r^n + dt/2 u^n, so that r^n need not be kept.
 template <DensityMode density_mode>
-void correct(World& w, double dt, bool extrapolated_walls) {
+void correct(World& w, double dt, bool fixed_walls) {
     ParticleStore& ps = w.ps;
     for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
         for (std::uint32_t i = begin; i < end; ++i) {
@@ -60,7 +60,7 @@ void correct(World& w, double dt, bool extrapolated_walls) {
                 ps.x[i] += 0.5 * dt * ps.ux[i];
                 ps.z[i] += 0.5 * dt * ps.uz[i];
             }
-            if (integrates_density<density_mode>(ps, i, extrapolated_walls)) ps.rho[i] = ps.rho_n[i] + dt * ps.drho[i];
+            if (integrates_density<density_mode>(ps, i, fixed_walls)) ps.rho[i] = ps.rho_n[i] + dt * ps.drho[i];
         }
     });
     share_state<density_mode>(w);
@@ -83,11 +83,11 @@ void correct(World& w, double dt, bool extrapolated_walls) {
 // u^(n+1), on the momentum pass's kernel factors, first order too; its mean with u^n's,
 // unstable.
 template <DensityMode density_mode>
-void leap_density(World& w, const std::vector<double>& rate, double dt_span, bool extrapolated_walls) {
+void leap_density(World& w, const std::vector<double>& rate, double dt_span, bool fixed_walls) {
     ParticleStore& ps = w.ps;
     for_each_block(w.grid, [&](std::uint32_t begin, std::uint32_t end) {
         for (std::uint32_t i = begin; i < end; ++i)
-            if (integrates_density<density_mode>(ps, i, extrapolated_walls)) ps.rho[i] += dt_span * rate[i];
+            if (integrates_density<density_mode>(ps, i, fixed_walls)) ps.rho[i] += dt_span * rate[i];
     });
     w.share(w.ps.rho);
 }
