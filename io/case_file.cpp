@@ -671,11 +671,20 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
 
     if (!r.has("time.t_end")) r.fail("time.t_end", "required: the simulated time in s");
     s.time.t_end = r.number_at_least("time.t_end", 0.0, 0.0, true);
-    // WCSPH's default is 0.3: measured by perf/run_vs_error.py's time-step axis, its dry dam
-    // break front moves by under 1 % and case A's probe noise by under 15 % from 0.1 to 0.3,
-    // at a third of the steps; ISPH keeps 0.1 (at 0.2 its front moves 3.5-4.4 %, at 0.3 the
-    // dry dam break diverges). The paper's case files set 0.1 themselves.
-    const double default_courant = s.method.scheme == SchemeKind::wcsph ? 0.3 : 0.1;
+    // WCSPH with the continuity density steps by Verlet with dual stepping by default (docs/
+    // evidence.md, time.stepping: perf/run_vs_error.py --combinations), where Verlet applies
+    // (not with the kernel correction or antuono's diffusion); otherwise, and with summation
+    // (the paper's), by the predictor-corrector.
+    const bool by_verlet = s.method.scheme == SchemeKind::wcsph && s.method.density == DensityMode::continuity &&
+                           !s.corrections.kernel_gradient && s.wcsph.density_diffusion != DensityDiffusionKind::antuono;
+    s.time.verlet = r.choice("time.integrator", by_verlet, {{"predictor_corrector", false}, {"verlet", true}});
+    s.time.dual = r.choice("time.stepping", by_verlet && s.time.verlet, {{"single", false}, {"dual", true}});
+    // WCSPH's default is 0.6 with dual stepping (its list's skin leaves room for it), 0.3
+    // otherwise: measured by perf/run_vs_error.py's time-step axis, its dry dam break front
+    // moves by under 1 % and case A's probe noise by under 15 % from 0.1 to 0.3, at a third of
+    // the steps; ISPH keeps 0.1 (at 0.2 its front moves 3.5-4.4 %, at 0.3 the dry dam break
+    // diverges). The paper's case files set 0.1 themselves.
+    const double default_courant = s.method.scheme != SchemeKind::wcsph ? 0.1 : s.time.dual ? 0.6 : 0.3;
     s.time.courant = r.number_at_least("time.courant", default_courant, 0.0, true);
     if (s.time.courant > 1.0) r.fail("time.courant", "expected a number in (0, 1]");
     // Eq. 23 applies one C_t to its three bounds; each may have its own (by default courant's).
@@ -686,7 +695,6 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     }
     s.time.dt_max = r.number_at_least("time.dt_max", s.time.dt_max, 0.0, false);
     s.time.max_steps = r.integer("time.max_steps", 0, 0);
-    s.time.verlet = r.choice("time.integrator", false, {{"predictor_corrector", false}, {"verlet", true}});
     // Verlet's continuity pass runs at the step's start, half a step from the density pass
     // that makes the correction matrices and antuono's density gradients.
     if (s.time.verlet && s.method.scheme == SchemeKind::wcsph && s.method.density == DensityMode::continuity) {
@@ -699,7 +707,6 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     }
     // The dual criteria (Zhang, Rezavand & Hu 2020): the list once an advection step, the
     // acoustic steps inside it by Verlet, which needs no second list stage.
-    s.time.dual = r.choice("time.stepping", false, {{"single", false}, {"dual", true}});
     if (s.time.dual && s.method.scheme == SchemeKind::wcsph && !s.time.verlet)
         r.fail("time.stepping", "\"dual\" needs time.integrator = \"verlet\" (the predictor-corrector's second stage reads "
                                 "distances its list stored)");

@@ -89,7 +89,7 @@ inline const std::vector<KeyValue>& walked_keys() {
         {"boundary.D", "1e-2", {}},
         {"wcsph.c_s", "30.0", {}},
         {"wcsph.c_factor", "12.0", {}},
-        {"wcsph.u_ref", "3.0", {}},
+        {"wcsph.u_ref", "30.0", {}},   // above the flows' speeds: it bites in dual stepping's advection step too
         {"wcsph.gamma", "4.0", {}},
         {"wcsph.density_diffusion", "\"antuono\"", {}},
         {"wcsph.delta", "0.3", {}},
@@ -116,8 +116,10 @@ inline const std::vector<KeyValue>& walked_keys() {
         {"time.courant_force", "1e-4", {}},     // small enough to set the step from rest
         {"time.courant_viscous", "1e-7", {}},   // and laminar viscosity's bound (h^2 / nu: minutes)
         {"time.dt_max", "1e-5", {}},
-        {"time.integrator", "verlet", {}},
-        {"time.stepping", "\"dual\"", {"time.integrator=verlet"}},
+        // Away from the defaults of the continuity density (a value that is already the
+        // context's is skipped); the contexts below step back to them from the others.
+        {"time.integrator", "\"predictor_corrector\"", {}},
+        {"time.stepping", "\"single\"", {}},
         // Within 12 steps it bites through the density's re-initialisation (with the
         // summation density, only where a new list's sort reorders a cell).
         {"time.courant_advection", "0.05", {"time.integrator=verlet", "time.stepping=dual", "method.density=continuity"}},
@@ -168,6 +170,8 @@ inline const std::vector<std::vector<std::string>> contexts = {
     // Massless repulsive walls by dual stepping: their density is not integrated (it once
     // read a stale rate, and differed between 1 and 3 ranks).
     {"boundary.treatment=repulsive", "time.integrator=verlet", "time.stepping=dual", "time.courant=0.6"},
+    {"time.integrator=predictor_corrector"},
+    {"method.density=summation", "time.integrator=verlet"},
 };
 
 // What 12 steps leave, in particle-id order, or the failure; on `ranks` (one by default).

@@ -30,7 +30,9 @@ struct Prepared {
 
 std::unique_ptr<Prepared> diffusion_of(const std::string& variant, const std::function<double(double, double)>& field,
                                        bool jitter, const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> overrides = {"wcsph.density_diffusion=" + variant};
+    // The standard formulation (the Riemann one adds its own dissipation), one list a step
+    // (dual stepping would re-initialise the density field set below).
+    std::vector<std::string> overrides = {"wcsph.density_diffusion=" + variant, "wcsph.formulation=standard", "time.stepping=single"};
     overrides.insert(overrides.end(), extra.begin(), extra.end());
     auto p = std::make_unique<Prepared>(test::load("hydrostatic.toml", overrides));
     World& w = p->world;

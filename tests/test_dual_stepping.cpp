@@ -79,7 +79,8 @@ TEST_CASE("dual stepping with a list every step and no re-initialisation is plai
     // The same cells (2.05 h) and a list every step (an advection step far shorter than a
     // step): the dual list's pairs beyond the single one's radius have W = F = 0 and add
     // exact zeros.
-    const std::vector<std::string> base = {"domain.dr0=0.01", "time.integrator=verlet", "time.max_steps=150"};
+    const std::vector<std::string> base = {"domain.dr0=0.01", "time.integrator=verlet", "time.stepping=single", "time.courant=0.3",
+                                           "time.max_steps=150"};
     std::vector<std::string> dual = base;
     dual.insert(dual.end(), {"time.stepping=dual", "time.skin=0.05", "time.courant_advection=1e-6", "time.density_reinit=none"});
     const std::vector<double> plain = end_state(base), by_dual = end_state(dual);
@@ -108,7 +109,8 @@ TEST_CASE("the re-initialised density: the normalised sum below it, nearly the c
 }
 
 TEST_CASE("the still tank by dual stepping, 1 s: the hydrostatic pressure kept") {
-    Simulation sim(test::load("hydrostatic.toml", {"time.integrator=verlet", "time.stepping=dual"}));
+    // The standard formulation (the defaults, with the Riemann one: test_hydrostatic's row).
+    Simulation sim(test::load("hydrostatic.toml", {"time.integrator=verlet", "time.stepping=dual", "wcsph.formulation=standard"}));
     const RunSummary r = sim.run(nullptr, false);
     REQUIRE(r.status == "completed");
     const test::Profile p = test::hydrostatic_profile(sim.world().ps, sim.world().settings);

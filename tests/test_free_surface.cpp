@@ -57,7 +57,7 @@ TEST_CASE("surface detection keys: each criterion's threshold belongs to it") {
 TEST_CASE("WCSPH surface pressure: zero on flagged particles, or Tait's of their own density") {
     for (const char* choice : {"wcsph.surface_pressure=zero", "wcsph.surface_pressure=tait"}) {
         CAPTURE(choice);
-        World w(test::load("hydrostatic.toml", {choice}));
+        World w(test::load("hydrostatic.toml", {choice, "time.integrator=predictor_corrector"}));   // its prepare makes the pressure from rho
         const Settings& s = w.settings;
         make_scheme(s)->prepare(w);
         const ParticleStore& ps = w.ps;
@@ -81,7 +81,7 @@ TEST_CASE("WCSPH surface pressure: zero on flagged particles, or Tait's of their
 TEST_CASE("WCSPH surface pressure: tait-nonnegative sets the flagged particles' tension to 0, and only theirs") {
     for (const char* choice : {"wcsph.surface_pressure=tait", "wcsph.surface_pressure=tait-nonnegative"}) {
         CAPTURE(choice);
-        World w(test::load("hydrostatic.toml", {choice}));
+        World w(test::load("hydrostatic.toml", {choice, "time.integrator=predictor_corrector"}));   // its prepare makes the pressure from rho
         const Settings& s = w.settings;
         auto scheme = make_scheme(s);
         scheme->prepare(w);

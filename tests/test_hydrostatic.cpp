@@ -257,7 +257,9 @@ TEST_CASE("still water from P = 0, 2 s: ISPH settles to rho0 g (H - z); WCSPH's 
     const char* diffusion[2] = {"wcsph.density_diffusion=none", "wcsph.density_diffusion=fourtakas"};
     double theory_rate = 0.0;
     for (int k = 0; k < 2; ++k) {
-        Simulation sim(test::load("hydrostatic.toml", {"domain.initial_pressure=zero", "time.t_end=0.25", diffusion[k]}));
+        // By the predictor-corrector: dual stepping's density re-initialisation damps the mode too.
+        Simulation sim(test::load("hydrostatic.toml", {"domain.initial_pressure=zero", "time.t_end=0.25", diffusion[k],
+                                                       "time.integrator=predictor_corrector"}));
         World& w = sim.world();
         const double wave_number = 3.141592653589793 / (2.0 * 0.3);
         theory_rate = 0.1 * w.settings.h() * w.settings.sound_speed * wave_number * wave_number;
@@ -285,7 +287,10 @@ TEST_CASE("still water from P = 0, 2 s: ISPH settles to rho0 g (H - z); WCSPH's 
 // the surface feels exactly that share of g (its pressure gradient is zero), and an
 // extrapolated wall particle carries that share of its full-gravity pressure.
 TEST_CASE("gravity_ramp: gravity rises as (1 - cos(pi t / T)) / 2 and reaches the fluid and the walls") {
-    World w(test::load("hydrostatic.toml", {"domain.initial_pressure=zero", "physics.gravity_ramp=0.4"}));
+    // The predictor-corrector: its prepare makes the fields at every call (dual stepping's only
+    // when an advection step starts).
+    World w(test::load("hydrostatic.toml", {"domain.initial_pressure=zero", "physics.gravity_ramp=0.4",
+                                            "time.integrator=predictor_corrector"}));
     const double pi = 3.141592653589793;
     w.t = 0.0;
     CHECK(w.gravity_scale() == 0.0);

@@ -91,7 +91,9 @@ TEST_CASE("Riemann formulation: no dissipation from a hydrostatic field") {
 // The still tank of test_hydrostatic by the Riemann formulation alone (no artificial viscosity,
 // its default, which the case file's alpha = 0.1 would add to; no density diffusion), after 1 s.
 TEST_CASE("hydrostatic tank, WCSPH with the Riemann formulation, 1 s: pressure profile, containment, stillness") {
-    Simulation sim(test::load("hydrostatic.toml", {"wcsph.formulation=riemann", "viscosity.alpha=0"}));
+    // By the predictor-corrector (test_dual_stepping has the still tank by dual stepping).
+    Simulation sim(test::load("hydrostatic.toml", {"wcsph.formulation=riemann", "viscosity.alpha=0",
+                                                   "time.integrator=predictor_corrector"}));
     const RunSummary r = sim.run(nullptr, false);
     CHECK(r.t == 1.0);
     const ParticleStore& ps = sim.world().ps;

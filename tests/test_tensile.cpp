@@ -23,6 +23,7 @@ double smallest_gap_after(bool tensile, double duration) {
     Simulation sim(test::load("hydrostatic.toml", {"domain.tank=[0.2, 0.2]", "domain.fluid=[[0.0, 0.0, 0.2, 0.2]]",
                                                    "domain.dr0=0.005", "domain.initial_pressure=zero", "physics.gravity=[0.0, 0.0]",
                                                    "viscosity.model=laminar", "wcsph.c_s=10.0", "wcsph.density_diffusion=none",
+                                                   "time.integrator=predictor_corrector", "wcsph.formulation=standard",
                                                    tensile ? "corrections.tensile=true" : "corrections.tensile=false"}));
     World& w = sim.world();
     ParticleStore& ps = w.ps;
@@ -52,7 +53,8 @@ double smallest_gap_after(bool tensile, double duration) {
 }  // namespace
 
 TEST_CASE("negative pressure: particles clump without the tensile correction, stay regular with it") {
-    CHECK(wisp::test::load("hydrostatic.toml").time.courant == 0.3);   // the default the figures hold at
+    // The predictor-corrector at its default Courant number, 0.3.
+    CHECK(wisp::test::load("hydrostatic.toml", {"time.integrator=predictor_corrector"}).time.courant == 0.3);
     test::figure("tensile.without", smallest_gap_after(false, 0.12));
     test::figure("tensile.with", smallest_gap_after(true, 0.12));
 }

@@ -9,6 +9,7 @@
 //    keeps its value (the pressure and viscous terms are antisymmetric pair by pair).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -31,7 +32,12 @@ struct Positions {
 Positions run_at(const std::string& integrator, double dt, const std::vector<std::string>& more) {
     std::ostringstream dt_max;
     dt_max << "time.dt_max=" << std::setprecision(17) << dt;
-    std::vector<std::string> overrides = {"domain.dr0=0.1", "time.integrator=" + integrator, dt_max.str(), "output.every=0"};
+    // The standard formulation, one list a step (the defaults' Riemann terms and dual stepping
+    // each have rows of their own), unless `more` says otherwise.
+    std::vector<std::string> overrides = {"domain.dr0=0.1", "time.integrator=" + integrator, dt_max.str(), "output.every=0",
+                                          "wcsph.formulation=standard"};
+    if (std::none_of(more.begin(), more.end(), [](const std::string& m) { return m.rfind("time.stepping=", 0) == 0; }))
+        overrides.push_back("time.stepping=single");
     overrides.insert(overrides.end(), more.begin(), more.end());
     Simulation sim(test::load("elliptical_drop.toml", overrides));
     const RunSummary r = sim.run(nullptr, false);
