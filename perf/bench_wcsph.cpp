@@ -150,27 +150,29 @@ void option_costs(const std::string& case_file, double dr0, int threads, long st
         variants.push_back({"viscosity.alpha_wall=0.1", {"viscosity.alpha_wall=0.1"}});
     } else {
         // Density diffusion is a term of the continuity equation: compare with that row.
+        const std::string PC = "time.integrator=predictor_corrector";
         const std::vector<std::pair<std::string, std::vector<std::string>>> continuity = {
-            {"method.density=continuity", {"method.density=continuity", "wcsph.density_diffusion=none"}},
-            {"continuity + molteni", {"method.density=continuity", "wcsph.density_diffusion=molteni"}},
-            {"continuity + antuono", {"method.density=continuity", "wcsph.density_diffusion=antuono"}},
-            {"continuity + fourtakas", {"method.density=continuity", "wcsph.density_diffusion=fourtakas"}},
+            // By the predictor-corrector, which the continuity density no longer gets by default.
+            {"method.density=continuity", {"method.density=continuity", "wcsph.density_diffusion=none", PC}},
+            {"continuity + molteni", {"method.density=continuity", "wcsph.density_diffusion=molteni", PC}},
+            {"continuity + antuono", {"method.density=continuity", "wcsph.density_diffusion=antuono", PC}},
+            {"continuity + fourtakas", {"method.density=continuity", "wcsph.density_diffusion=fourtakas", PC}},
             {"fourtakas + extrapolated walls",
-             {"method.density=continuity", "wcsph.density_diffusion=fourtakas", "boundary.wall_pressure=extrapolated"}},
+             {"method.density=continuity", "wcsph.density_diffusion=fourtakas", "boundary.wall_pressure=extrapolated", PC}},
             // Position Verlet against the predictor-corrector: the row above (the engine's
             // defaults) and the case's summation density, each by the other integrator.
             {"the row above + verlet",
              {"method.density=continuity", "wcsph.density_diffusion=fourtakas", "boundary.wall_pressure=extrapolated",
-              "time.integrator=verlet"}},
+              "time.integrator=verlet", "time.stepping=single"}},
             {"time.integrator=verlet", {"time.integrator=verlet"}},
             // The Riemann formulation in place of the engine's dissipation (artificial
             // viscosity and fourtakas' diffusion), by each integrator.
             {"extrapolated walls + riemann",
              {"method.density=continuity", "wcsph.density_diffusion=none", "boundary.wall_pressure=extrapolated",
-              "viscosity.alpha=0", "wcsph.formulation=riemann"}},
+              "viscosity.alpha=0", "wcsph.formulation=riemann", PC}},
             {"the row above + verlet",
              {"method.density=continuity", "wcsph.density_diffusion=none", "boundary.wall_pressure=extrapolated",
-              "viscosity.alpha=0", "wcsph.formulation=riemann", "time.integrator=verlet"}},
+              "viscosity.alpha=0", "wcsph.formulation=riemann", "time.integrator=verlet", "time.stepping=single"}},
         };
         variants.insert(variants.begin() + 3, continuity.begin(), continuity.end());
     }

@@ -21,8 +21,9 @@ solver, still and dry).
 
 With --combinations it runs instead WCSPH's ways to step and its formulation (issue 34), each
 the engine's defaults plus its keys, at three resolutions each: "defaults" (the
-predictor-corrector), "verlet" (time.integrator = verlet), "verlet-dual" (and time.stepping =
-dual at Courant 0.6) and "verlet-dual-riemann" (and wcsph.formulation = riemann, with no
+predictor-corrector at Courant 0.3, the defaults until issue 34), "verlet" (time.integrator =
+verlet, time.stepping = single), "verlet-dual" (time.stepping = dual at Courant 0.6: today's
+defaults) and "verlet-dual-riemann" (and wcsph.formulation = riemann, with no
 artificial viscosity: the case files name alpha = 0.1), on the elliptical drop, still water
 from P = 0 with a 0.5 s gravity ramp, the dry dam break (self-convergence against a fourth,
 finer run), case A by the engine's defaults (cases/dambreak.toml: the floor probe's noise and
@@ -58,9 +59,9 @@ SCHEMES = {
 }
 ISPH = [s for s in SCHEMES if s != "wcsph"]
 DUAL = ["time.integrator=verlet", "time.stepping=dual", "time.courant=0.6"]
-COMBINATIONS = {
-    "defaults": [],
-    "verlet": ["time.integrator=verlet"],
+COMBINATIONS = {   # "defaults": the predictor-corrector, the defaults until issue 34 (item 5)
+    "defaults": ["time.integrator=predictor_corrector"],
+    "verlet": ["time.integrator=verlet", "time.stepping=single"],
     "verlet-dual": DUAL,
     "verlet-dual-riemann": DUAL + ["wcsph.formulation=riemann", "viscosity.alpha=0"],
 }

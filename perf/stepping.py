@@ -4,8 +4,8 @@ engine's defaults (cases/dambreak.toml) with the predictor-corrector, position V
 Verlet with dual stepping (time.stepping = "dual", with and without the density's
 re-initialisation) at several Courant numbers, and with --riemann the Riemann formulation
 (wcsph.formulation = "riemann") by each of them, each run once, in turns, on the same machine.
-Per run it prints the wall time and its ratio to the defaults' (the predictor-corrector at
-Courant 0.3), the steps, the steps a neighbour list served, and the floor probe beside the
+Per run it prints the wall time and its ratio to the old defaults' (the predictor-corrector at
+Courant 0.3; the defaults are now Verlet with dual stepping at Courant 0.6), the steps, the steps a neighbour list served, and the floor probe beside the
 reference run's (the predictor-corrector at Courant 0.1): its mean over 0.3 s to t_end and that
 mean's difference from the reference's, its noise (the RMS of the series less its 10 ms running
 mean) and the RMS difference of the two running means from 0.05 s on. The flow is chaotic: two
@@ -26,8 +26,9 @@ import numpy as np
 
 from wisp_runs import add_common_arguments, output_dir, run_case
 
-VERLET = ["time.integrator=verlet"]
-DUAL = VERLET + ["time.stepping=dual"]
+PC = ["time.integrator=predictor_corrector"]   # the defaults until issue 34 (item 5)
+VERLET = ["time.integrator=verlet", "time.stepping=single"]
+DUAL = ["time.integrator=verlet", "time.stepping=dual"]
 RIEMANN = ["wcsph.formulation=riemann"]
 
 
@@ -54,14 +55,14 @@ def main():
     args = ap.parse_args()
     outdir = output_dir(args, "wisp_stepping_")
     base = [f"domain.dr0={args.dr0}", f"time.t_end={args.t_end}", "output.every=0.05"]
-    runs = [("reference: predictor-corrector, Courant 0.1", ["time.courant=0.1"]),
-            ("predictor-corrector, Courant 0.3 (the defaults)", []),
+    runs = [("reference: predictor-corrector, Courant 0.1", PC + ["time.courant=0.1"]),
+            ("predictor-corrector, Courant 0.3 (the old defaults)", PC),
             ("Verlet, Courant 0.3", VERLET)]
     for c in args.courants.split(","):
         runs.append((f"Verlet, dual, Courant {c}", DUAL + [f"time.courant={c}"]))
         runs.append((f"Verlet, dual, no re-initialisation, Courant {c}", DUAL + [f"time.courant={c}", "time.density_reinit=none"]))
     if args.riemann:
-        runs += [("Riemann, predictor-corrector, Courant 0.3", RIEMANN), ("Riemann, Verlet, Courant 0.3", RIEMANN + VERLET)]
+        runs += [("Riemann, predictor-corrector, Courant 0.3", RIEMANN + PC), ("Riemann, Verlet, Courant 0.3", RIEMANN + VERLET)]
         runs += [(f"Riemann, Verlet, dual, Courant {c}", RIEMANN + DUAL + [f"time.courant={c}"]) for c in args.courants.split(",")]
     results = []
     for k, (name, sets) in enumerate(runs):

@@ -3,11 +3,14 @@
 0.005 and 0.0025 m, by both schemes with the paper's settings (the case file's; ISPH with
 hypre BiCGSTAB, Jacobi, tolerance 0.01, DV's source, Brookshaw's rows and no shifting, which
 the paper did not have), plus
-ISPH with BoomerAMG and with Eigen's BiCGSTAB. The paper's columns (particles, CPU time,
+ISPH with BoomerAMG and with Eigen's BiCGSTAB, and WCSPH by the engine's defaults
+(cases/dambreak.toml: Verlet with dual stepping at Courant 0.6, continuity with fourtakas'
+diffusion, extrapolated walls) beside its paper-settings row. The paper's columns (particles, CPU time,
 mean dt, the WCSPH / ISPH ratio) with the paper's numbers beside ours (a Core2 Duo T7500),
 and the fitted exponent of cost against particle count per scheme (the paper: ISPH 1.7,
 WCSPH 1.5). Goals (issue 9): the whole table in under 15 minutes on 2 threads, ISPH with
-BoomerAMG growing no faster than n^1.55; the report says whether each is met.
+BoomerAMG growing no faster than n^1.55; (issue 34) every WCSPH row at least 3 times faster
+by the engine's defaults than by the paper's settings; the report says whether each is met.
 
     perf/table1.py --out DIR [--quick] [--wisp build/wisp] [--threads 2]
 
@@ -40,7 +43,10 @@ SCHEMES = {
     "wcsph": ["method.scheme=wcsph"],
     "isph-boomeramg": PAPER_ISPH + ["isph.preconditioner=boomeramg"],
     "isph-eigen": PAPER_ISPH + ["isph.solver=eigen-bicgstab"],
+    "wcsph-defaults": [],
 }
+# Each scheme's case file: the paper's case A, or the same flow by the engine's defaults.
+CASE_FILE = {"wcsph-defaults": "dambreak.toml"}
 
 
 def plot(rows, out):
@@ -64,6 +70,14 @@ def plot(rows, out):
     return save_figure(fig, out, "table1_cost")
 
 
+def defaults_gain(by_scheme):
+    """The paper-settings WCSPH row's wall time over the engine's defaults' (None unless both completed)."""
+    paper, ours = by_scheme.get("wcsph"), by_scheme.get("wcsph-defaults")
+    if not paper or not ours or paper["status"] != "completed" or ours["status"] != "completed":
+        return None
+    return paper["wall_s"] / ours["wall_s"]
+
+
 def report(rows, out, t_end, quick):
     total = sum(r["wall_s"] for r in rows)
     lines = ["# The paper's Table 1" + (" (--quick: two resolutions, 0.3 s)" if quick else ""), "",
@@ -84,10 +98,12 @@ def report(rows, out, t_end, quick):
         ratio = wcsph["wall_s"] / isph["wall_s"] if isph and wcsph else None
         body.append([dr0, (isph or wcsph)["particles"], p[0], isph and isph["wall_s"], wcsph and wcsph["wall_s"], ratio,
                      p[1], p[2], p[2] / p[1] if p[1] else None, isph and isph["mean_dt"], wcsph and wcsph["mean_dt"],
-                     p[3], p[4], by.get("isph-boomeramg", {}).get("wall_s"), by.get("isph-eigen", {}).get("wall_s")])
+                     p[3], p[4], by.get("isph-boomeramg", {}).get("wall_s"), by.get("isph-eigen", {}).get("wall_s"),
+                     by.get("wcsph-defaults", {}).get("wall_s"), defaults_gain(by)])
     lines.append(table(["dr0 (m)", "particles", "paper", "ISPH s", "WCSPH s", "WCSPH / ISPH", "paper ISPH s",
                         "paper WCSPH s", "paper ratio", "ISPH mean dt", "WCSPH mean dt", "paper ISPH dt",
-                        "paper WCSPH dt", "ISPH BoomerAMG s", "ISPH Eigen s"], body))
+                        "paper WCSPH dt", "ISPH BoomerAMG s", "ISPH Eigen s", "WCSPH defaults s",
+                        "WCSPH paper / defaults"], body))
     lines += ["", "Fitted exponent of cost against particles (least squares, log-log):", ""]
     exps = {}
     for scheme in SCHEMES:
@@ -96,10 +112,15 @@ def report(rows, out, t_end, quick):
         paper = PAPER_EXPONENT.get(scheme)
         lines.append(f"- {scheme}: {fmt(exps[scheme], 3)}" + (f" (paper {paper})" if paper else ""))
     amg = exps.get("isph-boomeramg")
+    gains = [g for g in (defaults_gain({r["scheme"]: r for r in rows if r["dr0"] == d}) for d in {r["dr0"] for r in rows})
+             if g is not None]
     lines += ["", "Goals:", "",
               f"- whole table under 15 minutes: {total / 60:.1f} minutes, " + ("met" if total < 900 else "**missed**"),
               "- ISPH with BoomerAMG no faster than n^1.55: " +
               (f"{amg:.2f}, " + ("met" if amg <= 1.55 else "**missed**") if amg is not None else "not measured"),
+              "- every WCSPH row at least 3 times faster by the engine's defaults: " +
+              (f"{min(gains):.2f} to {max(gains):.2f} times, " + ("met" if min(gains) >= 3 else "**missed**")
+               if gains else "not measured"),
               "", "![cost](table1_cost.png)"]
     if quick:
         lines += ["", "(--quick runs are too short and too coarse for the goals to mean anything.)"]
@@ -115,7 +136,7 @@ def main():
     rows = []
     for dr0 in dr0s:
         for scheme, sets in SCHEMES.items():
-            result = runner.run(f"caseA_{scheme}_{dr0:g}", "dambreak_wet.toml",
+            result = runner.run(f"caseA_{scheme}_{dr0:g}", CASE_FILE.get(scheme, "dambreak_wet.toml"),
                                 sets + [f"domain.dr0={dr0!r}", f"time.t_end={t_end}", "output.every=0"])
             row = {"scheme": scheme, "dr0": dr0, "options": " ".join(sets), "threads": args.threads}
             row.update(run_columns(result))
