@@ -341,6 +341,37 @@ TEST_CASE("DI's source: a uniform error passes the smoothing, a particle-scale o
             if (smoothed[i] != 0.0) CHECK(std::abs(quarter[i] / (0.25 * smoothed[i]) - 1.0) < 1e-13);
     }
 
+    SUBCASE("beside the surface only a compression beyond the band, and what lies beyond it") {
+        // Rows with a surface neighbour (truncated supports) carry no expansion, and of a
+        // compression only its part beyond DensityErrorSource::compressed_near_surface, and
+        // that only beside a wall particle (the side walls' top rows and the fluid beside
+        // them); the rows inside carry all of it, smoothed (uniform: unchanged).
+        const double band = DensityErrorSource::compressed_near_surface - 1.0;
+        for (const double compression : {0.05, 0.5 * band, -0.05}) {
+            CAPTURE(compression);
+            for (std::size_t i = 0; i < ps.size(); ++i) ps.rho[i] = rho_rest * (1.0 + compression);
+            source.compute(w, pair_W, self_W(kernel));
+            const std::vector<double>& row_source = source.for_step(w, 1.0);
+            int beside_wall = 0, away = 0;
+            for (std::uint32_t i = 0; i < ps.size(); ++i) {
+                if ((ps.kind[i] != fluid && ps.kind[i] != wall) || ps.surface[i]) continue;
+                bool near_surface = false, near_wall = false;
+                for (std::uint32_t k = w.neighbours.begin(i); k < w.neighbours.end(i); ++k) {
+                    const std::uint32_t j = w.neighbours.data()[k];
+                    near_surface = near_surface || (ps.surface[j] && ps.kind[j] != dummy);
+                    near_wall = near_wall || ps.kind[j] == wall;
+                }
+                if (!near_surface) continue;
+                ++(near_wall ? beside_wall : away);
+                const double expected = near_wall ? -relaxation * std::max(compression - band, 0.0) : 0.0;
+                CHECK(row_source[i] == doctest::Approx(expected).epsilon(1e-12));
+            }
+            MESSAGE("rows beside the surface: " << beside_wall << " beside a wall, " << away << " away from one");
+            CHECK(beside_wall >= 12);   // the side walls' rows below the top and the fluid beside them (14)
+            CHECK(away >= 60);          // the fluid's rows below the top one (72)
+        }
+    }
+
     SUBCASE("an error alternating from particle to particle") {
         // Small, so that the volumes m_j / rho_j stay uniform: they vary by the error, which
         // over a sum kappa times smaller leaves about 2e-5 of it.

@@ -34,6 +34,15 @@ namespace wisp {
 
 class DensityErrorSource {
 public:
+    // Near the surface truncation only lowers the summation density, so a row there that
+    // lies above this times rho_rest beside a wall is compressed into it, and carries what
+    // lies beyond (continuous in rho). 1.02: below it the still tank's rows stay (the tests'
+    // figures did not move), and a particle pressed into a wall's corner passes it within
+    // 0.06 s (docs/accuracy.md, "DI beside the surface"); at 1.00 and 1.01 the still tank
+    // from the hydrostatic start rose from 0.45 % to 1.08 % and 0.64 % of rho0 g H. Only
+    // beside a dummy wall's particle: a thin jet up a mirror wall (test_walls) diverged.
+    static constexpr double compressed_near_surface = 1.02;
+
     DensityErrorSource(const Settings& s, double rho_rest)
         : rho_rest_(rho_rest), relaxation_(s.isph.di_relaxation),
           passes_(s.isph.variant == IsphVariant::di ? s.isph.di_smoothing : 0),
@@ -55,7 +64,12 @@ public:
             for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e && !near_surface; ++k)
                 near_surface = ps.surface[nbr[k]] && ps.kind[nbr[k]] != dummy;
             carries_[i] = !near_surface && ps.mass[i] > 0;   // the paper's repulsive walls are massless
-            source_[i] = carries_[i] ? relaxation_ * (rho_rest_ - ps.rho[i]) / rho_rest_ : 0.0;
+            const double beyond_band = ps.rho[i] - compressed_near_surface * rho_rest_;
+            const bool compressed = near_surface && !ps.surface[i] && ps.mass[i] > 0 && beyond_band > 0.0 &&
+                                    beside_wall_particle(w, i);
+            source_[i] = carries_[i]  ? relaxation_ * (rho_rest_ - ps.rho[i]) / rho_rest_
+                         : compressed ? -relaxation_ * beyond_band / rho_rest_
+                                      : 0.0;
         });
         w.share(carries_, source_);   // the smoothing reads the neighbours'
         for (int pass = 0; pass < passes_; ++pass) {
@@ -96,6 +110,14 @@ public:
     }
 
 private:
+    // Whether a dummy wall's particle (with mass) lies in i's support.
+    static bool beside_wall_particle(const World& w, std::uint32_t i) {
+        const std::uint32_t* nbr = w.neighbours.data();
+        for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k)
+            if (w.ps.kind[nbr[k]] == wall && w.ps.mass[nbr[k]] > 0) return true;
+        return false;
+    }
+
     double rho_rest_, relaxation_;
     int passes_;
     double reference_step_;
