@@ -113,3 +113,22 @@ TEST_CASE("a particle through a side wall below the corner region stops the run,
         CHECK(what.find("particle " + std::to_string(id) + " went through a wall") != std::string::npos);
     }
 }
+
+// ISPH's DI beside the surface (density_error_source.hpp, docs/accuracy.md "DI beside the
+// surface"): case A at dr0 = 0.01 m has a wet bed two particles deep, so every row of it has
+// a surface neighbour and carried no density error. At h = 1.5 dr0 the bed's particle in the
+// far wall's corner (id 87) then sank into the wall at rest, from t = 0, and went through
+// the floor at t = 0.27 s. A row beside a wall now carries its compression beyond the band.
+TEST_CASE("ISPH: the wet bed's particle in the far corner stays out of the walls (case A, dr0 = 0.01, h = 1.5 dr0)") {
+    Simulation sim(test::load("dambreak.toml", {"method.scheme=isph", "method.h_factor=1.5", "time.courant=0.1",
+                                                "viscosity.alpha_wall=0.0", "domain.dr0=0.01", "time.t_end=0.5"}));
+    RunSummary r;
+    REQUIRE_NOTHROW(r = sim.run(nullptr, false));
+    CHECK(r.t == doctest::Approx(0.5));
+    CHECK(sim.world().fluid_outside() == 0);
+    const ParticleStore& ps = sim.world().ps;
+    std::size_t corner = 0;
+    while (ps.id[corner] != 87) ++corner;
+    MESSAGE("the corner's particle at t = 0.5 s: x = " << ps.x[corner] << " m, z = " << ps.z[corner] << " m");
+    CHECK(ps.z[corner] > 0.0);   // above the floor's face (it starts at x = 0.875, z = 0.005 m)
+}
