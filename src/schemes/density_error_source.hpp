@@ -5,7 +5,8 @@
 // adds div(u*) / dt. rho_rest is the kernel's own summation density on a lattice of
 // spacing dr0. Near the free surface (a surface particle in the support) the summation
 // density is low from kernel truncation, not expansion, so those rows keep the DV source
-// alone; so do massless rows (the paper's repulsive walls, whose density is not summed).
+// alone, but for a compression into a wall (compressed_near_surface); so do massless rows
+// (the paper's repulsive walls, whose density is not summed).
 //
 // Three settings shape it:
 // - isph.di_relaxation scales the error: at 1 (the bare formula, which undoes the whole
