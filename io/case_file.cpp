@@ -12,6 +12,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <stdexcept>
 
 #include "case_keys.hpp"
@@ -687,10 +688,15 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     const double default_courant = s.method.scheme != SchemeKind::wcsph ? 0.1 : s.time.dual ? 0.6 : 0.3;
     s.time.courant = r.number_at_least("time.courant", default_courant, 0.0, true);
     if (s.time.courant > 1.0) r.fail("time.courant", "expected a number in (0, 1]");
-    // Eq. 23 applies one C_t to its three bounds; each may have its own (by default courant's).
-    for (auto [key, value] : {std::pair{"time.courant_force", &s.time.courant_force},
-                              std::pair{"time.courant_viscous", &s.time.courant_viscous}}) {
-        *value = r.number_at_least(key, s.time.courant, 0.0, true);
+    // Eq. 23 applies one C_t to its three bounds; each may have its own (by default courant's,
+    // but ISPH's force bound on the whole acceleration: 0.025, measured on perf/stability.py's
+    // grid of case A, where 12 of 18 runs complete against 6 with courant's, for 8-15 % more
+    // steps on the dry dam break and its front within 0.3 %; docs/evidence.md, time.courant_force).
+    const double default_courant_force = s.method.scheme == SchemeKind::isph ? 0.025 : s.time.courant;
+    for (auto [key, value, default_value] :
+         {std::tuple{"time.courant_force", &s.time.courant_force, default_courant_force},
+          std::tuple{"time.courant_viscous", &s.time.courant_viscous, s.time.courant}}) {
+        *value = r.number_at_least(key, default_value, 0.0, true);
         if (*value > 1.0) r.fail(key, "expected a number in (0, 1]");
     }
     s.time.dt_max = r.number_at_least("time.dt_max", s.time.dt_max, 0.0, false);

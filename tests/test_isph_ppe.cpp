@@ -134,6 +134,8 @@ TEST_CASE_TEMPLATE("ISPH projections of still water give the hydrostatic pressur
     const bool amg = P::value == 1;
     const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", "method.density=summation",
                                                        "domain.initial_pressure=zero", "viscosity.model=laminar",
+                                                       // the step it was written for: Eq. 23's one C_t on the force bound
+                                                       "time.courant_force=0.1",
                                                        "isph.tol=1e-8", amg ? "isph.preconditioner=boomeramg" : "isph.preconditioner=jacobi"});
     World w(s);
     Isph<CubicSpline, ViscosityModel::laminar> isph(s);
@@ -251,6 +253,48 @@ TEST_CASE("each PPE row holds its diagonal and one entry per column, and a hypre
         CHECK(system.col == cols_before);
         CHECK(system.value == values_before);
     }
+}
+
+// PressurePoisson's pin_islands: rows whose set reaches no free-surface particle (a blob
+// the surface test did not flag) would make the system singular; they become P = 0 rows.
+// The still tank with its flags: nothing pinned. With every flag cleared the whole tank is
+// such a set: every row becomes the identity with rhs 0. With one surface particle: none.
+TEST_CASE("PPE rows cut off from the free surface are set to P = 0, and only those") {
+    const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", "method.density=summation"});
+    World w(s);
+    PairFactors pair_F;
+    test::perturb_and_prepare(w, pair_F);
+    auto assemble = [&](PressurePoisson& ppe, LinearSystem& system) {
+        ppe.assemble(w, pair_F, s.physics.rho0, 0.01 * s.h() * s.h(), 1e-3, nullptr, system);
+    };
+    auto identity_rows = [](const LinearSystem& system) {
+        int identity = 0;
+        for (int row = 0; row < system.rows(); ++row) {
+            bool is_identity = system.rhs[row] == 0.0;
+            for (int e = system.row_start[row]; e < system.row_start[row + 1]; ++e)
+                is_identity = is_identity && system.value[e] == (system.col[e] == row ? 1.0 : 0.0);
+            identity += is_identity;
+        }
+        return identity;
+    };
+    PressurePoisson flagged, none, one;
+    LinearSystem system;
+    assemble(flagged, system);
+    CHECK(flagged.pinned_rows() == 0);
+    std::vector<std::uint8_t> flags(w.ps.surface.begin(), w.ps.surface.end());
+    std::fill(w.ps.surface.begin(), w.ps.surface.end(), 0);
+    assemble(none, system);
+    CHECK(none.pinned_rows() == system.rows());
+    CHECK(identity_rows(system) == system.rows());
+    std::size_t top = 0;   // the highest fluid particle: a surface particle again
+    while (w.ps.kind[top] != fluid) ++top;
+    for (std::size_t i = top; i < w.ps.size(); ++i)
+        if (w.ps.kind[i] == fluid && w.ps.z[i] > w.ps.z[top]) top = i;
+    w.ps.surface[top] = 1;
+    assemble(one, system);
+    CHECK(one.pinned_rows() == 0);
+    CHECK(identity_rows(system) == 1);
+    std::copy(flags.begin(), flags.end(), w.ps.surface.begin());
 }
 
 // Solves systems of particles moved by `jitter` dr0 each (new sparsity and cell order each

@@ -266,7 +266,8 @@ TEST_CASE("the time step is its smallest bound, then dt_max, the skin and the la
     CHECK(choose_time_step(none, 0.0, TimeStepBounds::none, 0.01).dt == 0.01);
 }
 
-// time.courant_force and time.courant_viscous default to time.courant (Eq. 23's one C_t),
+// time.courant_force and time.courant_viscous default to time.courant (Eq. 23's one C_t; ISPH's
+// force bound: 0.025),
 // and each bound takes its own.
 TEST_CASE("Eq. 23's coefficients: courant's by default, each its own when set") {
     const Settings d = test::load("hydrostatic.toml");
@@ -280,8 +281,24 @@ TEST_CASE("Eq. 23's coefficients: courant's by default, each its own when set") 
     const TimeStep& step = sim.world().last_step;
     const double h = s.h(), nu = s.viscosity.alpha * s.sound_speed * h / 8.0;   // artificial viscosity's
     CHECK(step.bounds.viscous == doctest::Approx(0.125 * h * h / nu).epsilon(1e-12));
-    CHECK(step.bounds.force == doctest::Approx(0.1 * std::sqrt(h / 9.81)).epsilon(1e-3));   // still water: f_a = g
+    // ISPH's force bound: C_t on the predicted acceleration (at rest: g), and C_f on the last
+    // step's whole acceleration (none before the first step).
+    CHECK(step.bounds.force == doctest::Approx(0.25 * std::sqrt(h / 9.81)).epsilon(1e-3));
     CHECK(step.bounds.velocity == TimeStepBounds::none);   // at rest
-    CHECK(step.limit == DtLimit::force);
+    CHECK(step.limit == (step.bounds.viscous < step.bounds.force ? DtLimit::viscous : DtLimit::force));
     CHECK(sim.world().last_dt == step.dt);
+    const double whole = sim.world().last_max_accel;   // the pressure holds most of gravity
+    CHECK(whole > 0.0);
+    CHECK(whole < 9.81);
+    sim.scheme().prepare(sim.world());
+    sim.scheme().advance(sim.world(), 1.0);
+    const TimeStep& second = sim.world().last_step;
+    MESSAGE("the still tank's second step: force bound " << second.bounds.force << " s, the whole acceleration "
+                                                       << whole << " m/s^2 before it");
+    CHECK(0.1 * std::sqrt(h / whole) < 0.25 * std::sqrt(h / 9.81));   // so the whole acceleration's part binds
+    CHECK(second.bounds.force == doctest::Approx(0.1 * std::sqrt(h / whole)).epsilon(1e-12));
+    CHECK(second.bounds.force > 0.1 * std::sqrt(h / 9.81));   // Eq. 23 with f_a = g and C_f's 0.1 would bind it
+    // ISPH's own default on the force bound (docs/evidence.md, time.courant_force).
+    CHECK(test::load("hydrostatic.toml", {"method.scheme=isph"}).time.courant_force == 0.025);
+    CHECK(test::load("hydrostatic.toml", {"method.scheme=isph", "time.courant=0.3"}).time.courant_force == 0.025);
 }

@@ -97,6 +97,7 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
     if (system.number_rows_by_id && !w.team.many()) number_rows_by_id(ps, rows, system.stable_row);   // one rank
     else system.stable_row.clear();
     system.row_start.resize(rows + 1);
+    anchored_.assign(rows, 0);
     system.rhs.resize(rows);
     system.solution.resize(rows);
     system.row_start[0] = 0;
@@ -137,6 +138,7 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
             const int local = row - first_row;
             system.solution[local] = ps.p[i];
             if (ps.surface[i]) {
+                anchored_[local] = 1;
                 cols[count] = row, values[count] = 1.0, ++count;
                 system.rhs[local] = 0.0;
                 system.row_start[local + 1] = count;
@@ -168,6 +170,7 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
                 if (j == i) continue;        // own dummies: P_j = P_i
                 diagonal += a;
                 if (!ps.surface[j]) entries.emplace_back(row_of_[j], -a);
+                else anchored_[local] = 1;   // a Dirichlet neighbour (P = 0 known)
             }
             entries.emplace_back(row, diagonal);
             // One entry per column: several dummies can stand for one wall particle.
@@ -206,6 +209,39 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
         for (std::uint32_t i = w.grid.block_first_particle(b), e = w.grid.block_first_particle(b + 1); i < e; ++i)
             if (row_of_[i] >= 0) system.row_start[row_of_[i] - first_row + 1] += base;
     });
+    pin_islands(system);
+}
+
+// A set of rows that reach no free-surface particle through the matrix (a blob of a few
+// particles cut off from the fluid, dense enough with its mirror images not to be flagged
+// as surface) has only Neumann rows: the system is singular there, and BiCGSTAB diverges
+// (a thin jet up a mirror wall, test_walls: 2 such rows, the solve at 1e228). Such a blob
+// has free surface all round: its rows become P = 0, as surface rows are. Found by a
+// union-find over this rank's rows (one pass over the entries); on several ranks a set
+// that reaches another rank's rows counts as reaching the surface.
+void PressurePoisson::pin_islands(LinearSystem& system) {
+    const int rows = system.rows(), first_row = system.first_row;
+    island_parent_.resize(rows);
+    for (int r = 0; r < rows; ++r) island_parent_[r] = r;
+    auto root = [&](int r) {
+        while (island_parent_[r] != r) r = island_parent_[r] = island_parent_[island_parent_[r]];
+        return r;
+    };
+    for (int r = 0; r < rows; ++r)
+        for (int e = system.row_start[r]; e < system.row_start[r + 1]; ++e) {
+            const int c = system.col[e] - first_row;
+            if (c < 0 || c >= rows) anchored_[r] = 1;   // another rank's row
+            else if (c != r) island_parent_[root(r)] = root(c);
+        }
+    for (int r = 0; r < rows; ++r)   // a set is anchored if any of its rows is
+        if (anchored_[r]) anchored_[root(r)] = 1;
+    for (int r = 0; r < rows; ++r) {
+        if (anchored_[root(r)]) continue;
+        for (int e = system.row_start[r]; e < system.row_start[r + 1]; ++e)
+            system.value[e] = system.col[e] - first_row == r ? 1.0 : 0.0;
+        system.rhs[r] = 0.0, system.solution[r] = 0.0;
+        ++pinned_rows_;
+    }
 }
 
 #define WISP_ASSEMBLE(corrected, consistent)                                                                \

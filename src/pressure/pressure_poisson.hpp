@@ -4,7 +4,9 @@
 // assembled in CSR with one row per fluid and wall particle.
 //
 // Rows, written as A P = b with A = -(Eq. 18) so that A has a positive diagonal:
-// - free-surface particle (Eq. 24): A_ii = 1, b_i = 0 (Dirichlet P = 0);
+// - free-surface particle (Eq. 24): A_ii = 1, b_i = 0 (Dirichlet P = 0); so too every row
+//   of a set that reaches no free-surface particle through the matrix (pin_islands: a
+//   blob the surface test missed, whose Neumann rows alone are singular);
 // - other fluid and wall particles: A_ii = sum_j a_ij, A_ij = -a_ij, with
 //   a_ij = 8 m_j / (2 rho0)^2 (-r_ij . grad W) / (r^2 + eta^2) > 0, and b_i = -div(u*)_i / dt
 //   (DV), minus e_i / dt^2 with the DI variant's density error e_i = (rho0 - rho_i) / rho0.
@@ -52,10 +54,18 @@ public:
     // P = 0 on the free surface, dummies from their wall particle.
     void scatter(World& w, const LinearSystem& system, bool zero_negative_fluid, bool zero_negative_walls) const;
 
+    // Rows set to P = 0 because their set of rows reached no free-surface particle
+    // (pin_islands), over the run so far.
+    long pinned_rows() const { return pinned_rows_; }
+
 private:
+    void pin_islands(LinearSystem& system);
     void number_rows_by_id(const ParticleStore& ps, int rows, std::vector<int>& stable_row);
 
     std::vector<int> row_of_;      // particle index -> row (-1: dummy or spilled)
+    std::vector<char> anchored_;   // per local row: a Dirichlet row, or one with a Dirichlet neighbour
+    std::vector<int> island_parent_;   // pin_islands' union-find
+    long pinned_rows_ = 0;
     std::vector<int> row_of_id_;   // particle id -> its row in the numbering by id (-1: none)
     std::vector<std::size_t> block_offset_, block_count_;   // each block's place in the CSR arrays, and its entries
     std::vector<std::vector<std::pair<int, double>>> block_entries_;   // one row's entries, per block

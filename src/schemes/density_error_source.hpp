@@ -18,8 +18,8 @@
 //   that, undone each step, is pressure noise; what the source is for, the fluid's slow
 //   drift from its rest density, is smooth and passes through (a uniform error exactly).
 // - isph.di_timescale = "gravity": di_relaxation is the share undone in a step of
-//   C_f sqrt(h / |g|) (C_f: time.courant_force, by default time.courant), the step gravity
-//   alone allows (still water's); a shorter step
+//   C_t sqrt(h / |g|) (C_t: time.courant, 0.1 by default), the step gravity alone allowed
+//   by Eq. 23's one coefficient (still water's, when it was measured); a shorter step
 //   undoes a share in proportion, so the error relaxes at one rate in time whatever the
 //   step. With "step", or without gravity, every step undoes di_relaxation.
 #include <cmath>
@@ -107,7 +107,7 @@ public:
     static double reference_step(const Settings& s) {
         const double g = std::hypot(s.physics.gx, s.physics.gz);
         if (!s.isph.di_gravity_timescale || g == 0.0) return 0.0;
-        return s.time.courant_force * std::sqrt(s.h() / g);   // Eq. 23's force bound with f_a = g
+        return s.time.courant * std::sqrt(s.h() / g);   // Eq. 23's one C_t with f_a = g: still water's step
     }
 
 private:

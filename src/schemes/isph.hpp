@@ -123,6 +123,12 @@ public:
         if (consistent_laplacian_) ppe_.assemble<kernel_corrected, true>(w, pair_F_, rho0_, eta2_, dt, density_source, system_);
         else ppe_.assemble<kernel_corrected, false>(w, pair_F_, rho0_, eta2_, dt, density_source, system_);
         w.times.ppe_assemble += omp_get_wtime() - t0;
+        if (ppe_.pinned_rows() > 0 && !told_of_islands_ && w.team.leads()) {   // said once, by one rank
+            told_of_islands_ = true;
+            std::fprintf(stderr, "\nwisp: note: at step %ld, t = %.6g s, %ld PPE rows cut off from the free surface "
+                                 "(a blob the surface test did not flag) were set to P = 0\n",
+                         w.step + 1, w.t, ppe_.pinned_rows());
+        }
         t0 = omp_get_wtime();
         report_ = solver_->solve(system_);
         w.times.ppe_solve += omp_get_wtime() - t0;
@@ -298,10 +304,17 @@ private:
         w.last_max_accel = w.max_fluid_norm(ps.ax, ps.az);
     }
 
-    // Eq. 23 with U the largest particle speed; f_a the largest of this step's predicted
-    // acceleration and the last step's whole acceleration; nu_max the laminar nu (plus the
-    // largest turbulent and surface viscosity), or for artificial viscosity its equivalent
-    // alpha c_s h / 8.
+    // Eq. 23 with U the largest particle speed; nu_max the laminar nu (plus the largest
+    // turbulent and surface viscosity), or for artificial viscosity its equivalent
+    // alpha c_s h / 8; and the force bound in two parts: C_t sqrt(h / f) with f the largest
+    // predicted acceleration (gravity and the viscous term), and C_f sqrt(h / a) with a the
+    // largest whole acceleration of the last step (none at the first). With C_f = C_t (the
+    // paper's files) that is Eq. 23's bound with f_a the larger of the two, as before.
+    // The whole acceleration is what the pressure leaves: near 0 in still water, which
+    // keeps the step gravity allows, and large at a dam break's impacts, where ISPH's
+    // default C_f = 0.025 sets the step (docs/evidence.md, time.courant_force). C_f on the
+    // predicted acceleration too made a still tank take 4 times the steps (2,304 against 578
+    // over 2 s at dr0 = 0.01).
     // Each bound has its own coefficient (time.courant, courant_force, courant_viscous).
     TimeStep time_step(const World& w, double dt_cap) const {
         const ParticleStore& ps = w.ps;
@@ -309,8 +322,8 @@ private:
         const double h = kernel_.h;
         TimeStepBounds b;
         if (u_max > 0) b.velocity = courant_ * (h / u_max);   // the coefficient last, as Eq. 23 has it
-        const double fa = std::max(a_max, w.last_max_accel);
-        if (fa > 0) b.force = courant_force_ * std::sqrt(h / fa);
+        if (a_max > 0) b.force = courant_ * std::sqrt(h / a_max);
+        if (w.last_max_accel > 0) b.force = std::min(b.force, courant_force_ * std::sqrt(h / w.last_max_accel));
         double nu_max = viscosity_model == ViscosityModel::laminar ? nu_ : alpha_cs_h_ / 8.0;
         if constexpr (variable_viscosity)
             nu_max += max_extra_viscosity(w);
@@ -349,6 +362,7 @@ private:
     double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction
     double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2
     int warnings_ = 0;
+    bool told_of_islands_ = false;   // the note on rows set to P = 0 by PressurePoisson's pin_islands
     std::unique_ptr<ParticleShifting<Kernel>> shifting_;   // isph.shifting = "lind", else null
 };
 
