@@ -12,8 +12,8 @@
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <tuple>
 #include <stdexcept>
+#include <tuple>
 
 #include "case_keys.hpp"
 #include "toml_parser.hpp"
@@ -691,7 +691,8 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     // Eq. 23 applies one C_t to its three bounds; each may have its own (by default courant's,
     // but ISPH's force bound on the whole acceleration: 0.025, measured on perf/stability.py's
     // grid of case A, where 12 of 18 runs complete against 6 with courant's, for 8-15 % more
-    // steps on the dry dam break and its front within 0.3 %; docs/evidence.md, time.courant_force).
+    // steps on the dry dam break (its front within 0.3 %) and 40 % more on case A; with it
+    // time.courant = 0.25 keeps the front within 0.6 %; docs/evidence.md, time.courant_force).
     const double default_courant_force = s.method.scheme == SchemeKind::isph ? 0.025 : s.time.courant;
     for (auto [key, value, default_value] :
          {std::tuple{"time.courant_force", &s.time.courant_force, default_courant_force},
