@@ -41,7 +41,8 @@ public:
     // figures did not move), and a particle pressed into a wall's corner passes it within
     // 0.06 s (docs/accuracy.md, "DI beside the surface"); at 1.00 and 1.01 the still tank
     // from the hydrostatic start rose from 0.45 % to 1.08 % and 0.64 % of rho0 g H. Only
-    // beside a dummy wall's particle: a thin jet up a mirror wall (test_walls) diverged.
+    // beside a dummy wall's particle: a thin jet up a mirror wall (test_walls) diverged
+    // (before PressurePoisson::pin_islands, which may have been the cause).
     static constexpr double compressed_near_surface = 1.02;
 
     DensityErrorSource(const Settings& s, double rho_rest)
