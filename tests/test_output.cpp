@@ -267,8 +267,7 @@ TEST_CASE("the time step is its smallest bound, then dt_max, the skin and the la
 }
 
 // time.courant_force and time.courant_viscous default to time.courant (Eq. 23's one C_t; ISPH's
-// force bound: 0.025),
-// and each bound takes its own.
+// force bound: 0.025), and each bound takes its own.
 TEST_CASE("Eq. 23's coefficients: courant's by default, each its own when set") {
     const Settings d = test::load("hydrostatic.toml");
     CHECK(d.time.courant_force == d.time.courant);
