@@ -689,11 +689,12 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     s.time.courant = r.number_at_least("time.courant", default_courant, 0.0, true);
     if (s.time.courant > 1.0) r.fail("time.courant", "expected a number in (0, 1]");
     // Eq. 23 applies one C_t to its three bounds; each may have its own (by default courant's,
-    // but ISPH's force bound on the whole acceleration: 0.025, measured on perf/stability.py's
-    // grid of case A, where 12 of 18 runs complete against 6 with courant's, for 8-15 % more
-    // steps on the dry dam break (its front within 0.3 %) and 40 % more on case A; with it
-    // time.courant = 0.25 keeps the front within 0.6 %; docs/evidence.md, time.courant_force).
-    const double default_courant_force = s.method.scheme == SchemeKind::isph ? 0.025 : s.time.courant;
+    // but ISPH's force bound on the whole acceleration: 0.05, measured on perf/stability.py's
+    // grid of case A, where 12 of 18 runs complete against 6 with courant's, for 1 % more
+    // steps on the dry dam break (its front within 0.4 %), 3 % more on Buchner's and 12 % more
+    // on case A; 0.025 completes the same 12 at 40 % more on case A and moved Buchner's
+    // impact and back-wave beyond their spread; docs/evidence.md, time.courant_force).
+    const double default_courant_force = s.method.scheme == SchemeKind::isph ? 0.05 : s.time.courant;
     for (auto [key, value, default_value] :
          {std::tuple{"time.courant_force", &s.time.courant_force, default_courant_force},
           std::tuple{"time.courant_viscous", &s.time.courant_viscous, s.time.courant}}) {

@@ -76,7 +76,7 @@ const std::vector<CaseKey>& case_key_table() {
         {"isph.shifting_cap", "number, dr0", "0.0", ">= 0, 0 for no cap"},
         {"time.t_end", "number, s", "required", "> 0"},
         {"time.courant", "number", "0.6 for WCSPH with dual stepping, 0.3 without, 0.1 for ISPH", "(0, 1]"},
-        {"time.courant_force", "number", "0.025 for ISPH, time.courant for WCSPH", "(0, 1]"},
+        {"time.courant_force", "number", "0.05 for ISPH, time.courant for WCSPH", "(0, 1]"},
         {"time.courant_viscous", "number", "time.courant", "(0, 1]"},
         {"time.dt_max", "number, s", "0.0", ">= 0, 0 for no cap"},
         {"time.max_steps", "integer", "0", ">= 0, 0 for no limit"},

@@ -13,18 +13,21 @@ t = 1 s, over a grid of
 (480 runs; --quick: 8 runs, 0.3 s each, at h = 1.2 and 2.4 dr0, Courant 0.1 and 0.4,
 artificial viscosity 0.1, tensile off, the paper's stabiliser).
 
---grid defaults maps today's defaults instead: every key at the engine's default (case A's
-file sets the paper's summation density, alpha_wall = 0.1 and density walls: those are set
-back to continuity with fourtakas' diffusion, 0 and extrapolated walls) but
+The paper's grid runs cases/dambreak_wet.toml with one C_t on all three bounds of Eq. 23
+(time.courant, courant_force and courant_viscous the same), as the paper does.
+
+--grid defaults maps today's defaults instead: case A by cases/dambreak.toml (the same
+tank, column, bed and probes, no method key), every key at the engine's default but
 
   scheme       wcsph, isph
   kernel       cubic, wendland
   h / dr0      1.2, 1.5, 2.0
-  Courant      0.1, 0.2, 0.4 (time.courant; the force and viscous bounds follow it)
+  Courant      0.1, 0.2, 0.4 (time.courant; the force bound keeps its default: for ISPH
+               its own coefficient, for WCSPH time.courant's)
   ISPH option  the defaults; isph.pressure_gradient = "difference"; isph.negative_pressure
                = "walls" (the walls' tension clamped only); both
 
-(90 runs). Each run is classified, in this order, by stated criteria over its frames (every
+(90 runs; --schemes isph --options defaults: ISPH's 18 at its defaults). Each run is classified, in this order, by stated criteria over its frames (every
 0.1 s), twice: strictly (one pair, one particle) and tolerantly (at most 0.1 % of the
 fluid particles at any frame, --tolerated 0.001; at dr0 = 0.01 case A has 820 fluid
 particles, so 0.1 % tolerates none: one pair is 0.24 %):
@@ -36,7 +39,13 @@ particles, so 0.1 % tolerates none: one pair is 0.24 %):
                passed 10 %; tolerant: more than 0.1 % of those particles passed it
   stable       none of these
 
-    perf/stability.py --out DIR [--grid paper|defaults] [--quick] [--wisp build/wisp] [--threads 2]
+    perf/stability.py --out DIR [--grid paper|defaults] [--quick] [--schemes wcsph,isph]
+                      [--options defaults,...] [--set KEY=VALUE ...] [--wisp build/wisp] [--threads 2]
+
+--set adds a case key to every run of the grid (for example --set time.courant_force=0.05
+to map another force bound); its keys are part of each run's name, so a grid with other
+--set keys does not reuse these runs. A run the grid sets itself (scheme, kernel, h,
+Courant, the option's keys) is set after --set and wins.
 
 Writes DIR/runs/*.h5, DIR/results.csv, DIR/stability_wcsph.png and stability_isph.png (one
 map per scheme) and DIR/report.md. Resumes: complete result files are read, not rerun.
@@ -61,10 +70,8 @@ STABILISER = {"wcsph": {"summation": ["method.density=summation"],
               "isph": {"no-shift": ["isph.shifting=none"], "lind": ["isph.shifting=lind"]}}
 
 
-# --grid defaults: the engine's defaults where case A's file sets the paper's (the rest of
-# its keys are the geometry, the probes and the paper's h = 1.2 dr0 and Courant 0.1, which
-# the grid sets), and ISPH's options of issue 35 beside them (WCSPH: its defaults alone).
-ENGINE_DEFAULTS = ["method.density=continuity", "viscosity.alpha_wall=0.0", "boundary.wall_pressure=extrapolated"]
+# --grid defaults: cases/dambreak.toml (case A by the engine's defaults), and ISPH's options
+# of issue 35 beside them (WCSPH: its defaults alone).
 ISPH_OPTION = {"defaults": [], "difference": ["isph.pressure_gradient=difference"],
                "walls-clamp": ["isph.negative_pressure=walls"],
                "difference+walls-clamp": ["isph.pressure_gradient=difference", "isph.negative_pressure=walls"]}
@@ -167,9 +174,11 @@ def counts(rows, key):
     return ", ".join(f"{c} {sum(r[key] == c for r in rows)}" for c in CLASSES)
 
 
-def report(rows, out, quick, plots, grid_name, tolerated):
+def report(rows, out, quick, plots, grid_name, tolerated, extra_sets):
     lines = ["# Stability stress map" + (" (--quick: a corner of the grid, 0.3 s)" if quick else ""), "",
-             f"Case A at dr0 = 0.01 m, grid `{grid_name}`. Every number comes from the runs in `runs/`, made or "
+             f"Case A at dr0 = 0.01 m, grid `{grid_name}`"
+             + (f", with {', '.join('`' + s + '`' for s in extra_sets)} on every run" if extra_sets else "")
+             + ". Every number comes from the runs in `runs/`, made or "
              "read by this invocation of `perf/stability.py`; `results.csv` has one row per run. Criteria, in "
              "order: diverged (the run stopped: non-finite value or a particle through a wall), clumped (two fluid "
              "particles closer than 0.3 dr0 in a frame), compressed (a fluid particle off the surface more "
@@ -205,28 +214,34 @@ def report(rows, out, quick, plots, grid_name, tolerated):
         f.write("\n".join(lines) + "\n")
 
 
-def planned_runs(grid_name, quick):
-    """(name, row fields, --set keys) of every run of the grid."""
+def planned_runs(grid_name, quick, extra_sets=(), schemes=("wcsph", "isph"), options=tuple(ISPH_OPTION)):
+    """(name, case file, row fields, --set keys) of every run of the grid: `extra_sets` (--set)
+    first, so that the grid's own keys win, and named in each run's name."""
     t_end = 0.3 if quick else 1.0
     common = [f"domain.dr0={DR0}", f"time.t_end={t_end}", "output.every=0.1"]
+    suffix = "".join("_" + "".join(ch if ch.isalnum() or ch in ".-" else "-" for ch in s) for s in extra_sets)
     if grid_name == "defaults":
-        cells = defaults_grid()
+        cells = [c for c in defaults_grid() if c[0] in schemes and c[4] in options]
         if quick:
             cells = [c for c in cells if c[2] == 1.2 and c[3] in (0.1, 0.4) and c[1] == "cubic" and c[4] in ("defaults", "difference")]
         for scheme, kernel, h, courant, option in cells:
-            name = f"engine-defaults_{scheme}_{kernel}_h{h:g}_C{courant:g}_{option}"
+            name = f"engine-defaults_{scheme}_{kernel}_h{h:g}_C{courant:g}_{option}" + suffix
             fields = {"scheme": scheme, "setting": f"{kernel}, {option}", "group": kernel, "h_factor": h, "courant": courant,
                       "kernel": kernel, "option": option}
-            yield name, fields, [f"method.scheme={scheme}", f"method.kernel={kernel}", f"method.h_factor={h}",
-                                 f"time.courant={courant}"] + ENGINE_DEFAULTS + ISPH_OPTION[option] + common
+            yield name, "dambreak.toml", fields, list(extra_sets) + [
+                f"method.scheme={scheme}", f"method.kernel={kernel}", f"method.h_factor={h}",
+                f"time.courant={courant}"] + ISPH_OPTION[option] + common
         return
     for scheme, visc, h, courant, tensile, stabiliser in grid(quick):
-        name = f"{scheme}_{visc}_h{h:g}_C{courant:g}_tensile-{'on' if tensile else 'off'}_{stabiliser}"
+        if scheme not in schemes:
+            continue
+        name = f"{scheme}_{visc}_h{h:g}_C{courant:g}_tensile-{'on' if tensile else 'off'}_{stabiliser}" + suffix
         fields = {"scheme": scheme, "setting": f"{visc}, tensile {'on' if tensile else 'off'}, {stabiliser}", "group": visc,
                   "viscosity": visc, "h_factor": h, "courant": courant, "tensile": tensile, "stabiliser": stabiliser}
-        yield name, fields, [f"method.scheme={scheme}", f"method.h_factor={h}", f"time.courant={courant}",
-                             f"corrections.tensile={'true' if tensile else 'false'}"] + \
-            VISCOSITY[visc] + STABILISER[scheme][stabiliser] + common
+        yield name, "dambreak_wet.toml", fields, list(extra_sets) + [
+            f"method.scheme={scheme}", f"method.h_factor={h}", f"time.courant={courant}",
+            f"time.courant_force={courant}", f"time.courant_viscous={courant}",
+            f"corrections.tensile={'true' if tensile else 'false'}"] + VISCOSITY[visc] + STABILISER[scheme][stabiliser] + common
 
 
 def main():
@@ -235,12 +250,23 @@ def main():
                         help="the tolerant criterion's share of the fluid particles (default 0.001)")
     parser.add_argument("--grid", choices=("paper", "defaults"), default="paper",
                         help="the paper's options (480 runs) or today's defaults with issue 35's options and a kernel axis (90)")
+    parser.add_argument("--schemes", default="wcsph,isph", help="the schemes to map, comma-separated (default both)")
+    parser.add_argument("--options", default=",".join(ISPH_OPTION),
+                        help="--grid defaults: ISPH's options to map, comma-separated (default all four)")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="a case key for every run (repeatable; part of each run's name)")
     args = parser.parse_args()
-    runs = list(planned_runs(args.grid, args.quick))
+    schemes, options = args.schemes.split(","), args.options.split(",")
+    for bad in [s for s in schemes if s not in ("wcsph", "isph")] + [o for o in options if o not in ISPH_OPTION]:
+        parser.error(f"unknown scheme or option {bad!r} (schemes: wcsph, isph; options: {', '.join(ISPH_OPTION)})")
+    for s in args.set:
+        if "=" not in s:
+            parser.error(f"--set {s!r}: expected KEY=VALUE")
+    runs = list(planned_runs(args.grid, args.quick, args.set, schemes, options))
     runner = Runner(args, "stability", len(runs))
     rows = []
-    for name, fields, sets in runs:
-        result = runner.run(name, "dambreak_wet.toml", sets)
+    for name, case, fields, sets in runs:
+        result = runner.run(name, case, sets)
         cls, when, cls_tolerant, when_tolerant, closest, deviation = classify(result, args.tolerated)
         row = {"name": name, **fields, "class": cls, "when": when, "class_tolerant": cls_tolerant,
                "when_tolerant": when_tolerant, "closest_dr0": closest, "max_density_deviation": deviation}
@@ -248,8 +274,8 @@ def main():
         row["threads"] = args.threads
         rows.append(row)
     write_csv(os.path.join(args.out, "results.csv"), rows)
-    plots = [draw_map(rows, s, args.out, key) for s in ("wcsph", "isph") for key in ("class", "class_tolerant")]
-    report(rows, args.out, args.quick, plots, args.grid, args.tolerated)
+    plots = [draw_map(rows, s, args.out, key) for s in schemes for key in ("class", "class_tolerant")]
+    report(rows, args.out, args.quick, plots, args.grid, args.tolerated, args.set)
     print(f"stability: {len(rows)} runs; {counts(rows, 'class')}; tolerant: {counts(rows, 'class_tolerant')}; "
           f"{os.path.join(args.out, 'report.md')}")
 

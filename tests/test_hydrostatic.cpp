@@ -1,7 +1,8 @@
 // Hydrostatic tank after 1 s (docs/method.md section 12): P(z) = rho0 g (H - z) (RMS) more
 // than 3 dr0 below the surface, as a share of rho0 g H, with the engine's defaults; ISPH at
 // dr0 = 0.005 m (the P = 0 surface row sits dr0 / 2 below the water line, which alone is
-// 1.7 % at the case's 0.01 m); no particle leaves the tank; the fluid mass stays constant.
+// 1.7 % at the case's 0.01 m), ISPH's as the median over 0.75-1 s; no particle leaves the
+// tank; the fluid mass stays constant.
 // Dummy walls, and mirror walls. Each figure and its bound are docs/tests.md's ("What the tests
 // guarantee", tests/documented_figures.hpp).
 #include <doctest/doctest.h>
@@ -27,6 +28,29 @@ double fluid_mass(const ParticleStore& ps) {
     for (std::size_t i = 0; i < ps.size(); ++i)
         if (ps.kind[i] == fluid) m += ps.mass[i];
     return m;
+}
+
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// ISPH's still tank: the deep particles' RMS error (% of rho0 g H) as the median of 11
+// instants over 0.75-1 s, since one instant meets the one-step kicks of surface flags that
+// flip (0.4-3.4 % frame to frame with mirror walls, docs/evidence.md, "Long runs").
+// Returns the median and the last run's summary (at t = 1 s).
+std::pair<double, RunSummary> isph_settled_rms(Simulation& sim) {
+    World& w = sim.world();
+    std::vector<double> rms;
+    RunSummary r;
+    for (int k = 0; k <= 10; ++k) {
+        w.settings.time.t_end = 0.75 + 0.025 * k;
+        r = sim.run(nullptr, false);
+        CHECK(r.status == "completed");
+        rms.push_back(100 * test::hydrostatic_profile(w.ps, w.settings).rms);
+    }
+    return {median(rms), r};
 }
 }  // namespace
 
@@ -68,14 +92,16 @@ TEST_CASE("hydrostatic tank with mirror walls, WCSPH and ISPH, 1 s: pressure pro
         Simulation sim(test::load("hydrostatic.toml", overrides));
         const ParticleStore& ps = sim.world().ps;
         const double mass0 = fluid_mass(ps);
-        const RunSummary r = sim.run(nullptr, false);
+        // ISPH: the median over 0.75-1 s; WCSPH: at 1 s.
+        const auto [isph_rms, r] = isph ? isph_settled_rms(sim) : std::pair{0.0, sim.run(nullptr, false)};
         CHECK(r.t == 1.0);
         const test::Profile p = test::hydrostatic_profile(ps, sim.world().settings);
-        MESSAGE(std::string(isph ? "ISPH" : "WCSPH") << " with mirror walls: RMS pressure error / (rho0 g H) = " << p.rms
-                                                     << ", " << r.mirror_bounces << " bounces, " << r.boundary_particles
+        const double rms = isph ? isph_rms : 100 * p.rms;
+        MESSAGE(std::string(isph ? "ISPH" : "WCSPH") << " with mirror walls: RMS pressure error / (rho0 g H) = " << rms
+                                                     << " %, " << r.mirror_bounces << " bounces, " << r.boundary_particles
                                                      << " images at the end");
         CHECK(p.count > 1000);
-        test::figure(isph ? "still_tank.isph_mirror" : "still_tank.wcsph_mirror", 100 * p.rms);
+        test::figure(isph ? "still_tank.isph_mirror" : "still_tank.wcsph_mirror", rms);
         CHECK(p.outside == 0);
         CHECK(r.fluid_outside == 0);
         CHECK(r.fluid_in_walls == 0);
@@ -89,13 +115,13 @@ TEST_CASE_TEMPLATE("hydrostatic tank, ISPH, 1 s: pressure profile, containment, 
                                                    DensityInvariant::value ? "isph.variant=di" : "isph.variant=dv"}));
     const ParticleStore& ps = sim.world().ps;
     const double mass0 = fluid_mass(ps);
-    const RunSummary r = sim.run(nullptr, false);
+    const auto [rms, r] = isph_settled_rms(sim);   // the median over 0.75-1 s
     CHECK(r.t == 1.0);
     const test::Profile p = test::hydrostatic_profile(ps, sim.world().settings);
-    MESSAGE(std::string(DensityInvariant::value ? "DI" : "DV") << ": RMS pressure error / (rho0 g H) = " << p.rms << " over " << p.count
+    MESSAGE(std::string(DensityInvariant::value ? "DI" : "DV") << ": RMS pressure error / (rho0 g H) = " << rms << " % over " << p.count
                                                     << " particles, " << r.steps << " steps, " << r.ppe_iters_mean << " PPE iterations a step");
     CHECK(p.count > 3000);
-    test::figure(DensityInvariant::value ? "still_tank.isph" : "still_tank.isph_dv", 100 * p.rms);
+    test::figure(DensityInvariant::value ? "still_tank.isph" : "still_tank.isph_dv", rms);
     CHECK(p.outside == 0);
     CHECK(std::fabs(fluid_mass(ps) - mass0) <= 1e-12 * mass0);
 }
@@ -190,14 +216,6 @@ TEST_CASE("extrapolated wall pressure: exact on a hydrostatic field") {
     CHECK(dry > 10);
 
 }
-
-namespace {
-double median(std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    const std::size_t n = values.size();
-    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-}  // namespace
 
 // Still water started from P = 0 (not from the hydrostatic answer), after 2 s: the RMS
 // error and the largest speed as medians over 1.75-2 s, since single instants meet the

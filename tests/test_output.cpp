@@ -267,7 +267,7 @@ TEST_CASE("the time step is its smallest bound, then dt_max, the skin and the la
 }
 
 // time.courant_force and time.courant_viscous default to time.courant (Eq. 23's one C_t; ISPH's
-// force bound: 0.025), and each bound takes its own.
+// force bound: 0.05), and each bound takes its own.
 TEST_CASE("Eq. 23's coefficients: courant's by default, each its own when set") {
     const Settings d = test::load("hydrostatic.toml");
     CHECK(d.time.courant_force == d.time.courant);
@@ -298,6 +298,6 @@ TEST_CASE("Eq. 23's coefficients: courant's by default, each its own when set") 
     CHECK(second.bounds.force == doctest::Approx(0.1 * std::sqrt(h / whole)).epsilon(1e-12));
     CHECK(second.bounds.force > 0.1 * std::sqrt(h / 9.81));   // Eq. 23 with f_a = g and C_f's 0.1 would bind it
     // ISPH's own default on the force bound (docs/evidence.md, time.courant_force).
-    CHECK(test::load("hydrostatic.toml", {"method.scheme=isph"}).time.courant_force == 0.025);
-    CHECK(test::load("hydrostatic.toml", {"method.scheme=isph", "time.courant=0.3"}).time.courant_force == 0.025);
+    CHECK(test::load("hydrostatic.toml", {"method.scheme=isph"}).time.courant_force == 0.05);
+    CHECK(test::load("hydrostatic.toml", {"method.scheme=isph", "time.courant=0.3"}).time.courant_force == 0.05);
 }

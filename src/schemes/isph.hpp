@@ -312,7 +312,7 @@ private:
     // paper's files) that is Eq. 23's bound with f_a the larger of the two, as before.
     // The whole acceleration is what the pressure leaves: near 0 in still water, which
     // keeps the step gravity allows, and large at a dam break's impacts, where ISPH's
-    // default C_f = 0.025 sets the step (docs/evidence.md, time.courant_force). A C_f of 0.025
+    // default C_f = 0.05 sets the step (docs/evidence.md, time.courant_force). A C_f of 0.025
     // on the predicted acceleration too made a still tank take 4 times the steps (2,304
     // against 578 over 2 s at dr0 = 0.01).
     // Each bound has its own coefficient (time.courant, courant_force, courant_viscous).
