@@ -38,6 +38,7 @@ add_library(wisp_core STATIC
   src/schemes/simulation.cpp
   src/pressure/pressure_poisson.cpp
   src/pressure/ppe_solver_hypre.cpp
+  src/pressure/frozen_row_layout.cpp
   src/pressure/ppe_solver_eigen.cpp
   src/ranks/decomposition.cpp
   src/ranks/rank_team.cpp

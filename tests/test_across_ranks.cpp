@@ -157,6 +157,42 @@ TEST_CASE("case A on P ranks: WCSPH's probes bit for bit over 200 steps, ISPH's 
     }
 }
 
+// BoomerAMG's hierarchy serves later steps on P ranks as on one (isph.amg_reuse_steps): the
+// rows go to the layout frozen at the set-up and their pressure comes back
+// (src/pressure/frozen_row_layout.hpp). Run step by step, so that each solve's report is
+// seen: set-ups as rare as on one rank, and the same pressures to what the tolerance allows.
+TEST_CASE("ISPH with BoomerAMG on P ranks reuses its hierarchy across steps, and solves the same systems") {
+    const int steps = 40;
+    const Settings s = test::load("dambreak_wet.toml", {"domain.dr0=0.01", "method.scheme=isph", "isph.preconditioner=boomeramg",
+                                                        "isph.tol=1e-8"});
+    int setups[2] = {0, 0}, reused_iterations[2] = {0, 0};
+    std::vector<double> probes[2];
+    for (int together = 0; together < 2; ++together) {
+        Simulation sim(s, together ? all_ranks() : RankTeam::single());
+        for (int k = 1; k <= steps; ++k) {
+            sim.world().settings.time.max_steps = k;
+            sim.run(nullptr, false);
+            const SolveReport r = sim.scheme().last_solve();
+            CHECK(r.converged);
+            setups[together] += r.set_up;
+            if (!r.set_up) reused_iterations[together] += r.iterations;
+        }
+        evaluate_probes(sim.world(), probes[together]);
+    }
+    MESSAGE("BoomerAMG set-ups in " << steps << " solves: " << setups[0] << " on one rank, " << setups[1]
+                                    << " on these ranks; iterations of the reused solves " << reused_iterations[0] << ", "
+                                    << reused_iterations[1]);
+    CHECK(setups[1] < steps / 2);   // before the frozen layout: one a solve
+    CHECK(setups[1] <= 2 * setups[0] + 1);
+    CHECK(reused_iterations[1] <= 2 * reused_iterations[0] + steps);   // the reused hierarchy still fits its rows
+    double worst = 0.0;
+    CHECK(probes[0].size() == probes[1].size());
+    for (std::size_t k = 0; k < std::min(probes[0].size(), probes[1].size()); ++k)
+        worst = std::max(worst, std::fabs(probes[0][k] - probes[1][k]) / std::max(std::fabs(probes[0][k]), 1.0));
+    MESSAGE("probes' largest relative difference " << worst);
+    CHECK(worst < 1e-5);   // solves to 1e-8; a row put in the wrong place would move them by O(1)
+}
+
 TEST_CASE("a run that diverges on P ranks stops on every rank with the one-rank message") {
     // The column thrown at the floor far faster than the sound speed allows.
     const Settings s = test::load("dambreak_wet.toml", {"domain.dr0=0.02", "domain.initial_velocity_gradient=[[0.0, 0.0], [0.0, -400.0]]"});

@@ -24,6 +24,9 @@ struct LinearSystem {
     // Several ranks (rank_team.hpp): these are this rank's rows, first_row .. first_row +
     // rows() - 1 of global_rows, their columns in the global numbering. One rank: 0, rows().
     int first_row = 0, global_rows = 0;
+    // Several ranks: the particle id of every global row (every rank holds every particle),
+    // by which a layout frozen at a BoomerAMG set-up finds each row again (frozen_row_layout.hpp).
+    std::vector<int> global_row_id;
     const RankTeam* team = nullptr;   // who solves it (null: one process alone)
     int rows() const { return static_cast<int>(rhs.size()); }
 };

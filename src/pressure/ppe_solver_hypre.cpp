@@ -9,6 +9,7 @@
 #include <cstdlib>
 
 #include "errors.hpp"
+#include "frozen_row_layout.hpp"
 #include "launch.hpp"
 #include "rank_team.hpp"
 
@@ -162,6 +163,29 @@ void HypreBicgstab::from_hypre_layout(LinearSystem& system, bool renumber) const
     }
 }
 
+// The solve with the hierarchy in use (reuse) or a fresh set-up. A reused hierarchy gets a
+// bounded try; if it fails, the set-up is redone and the solve repeated from the same
+// start, so a stale preconditioner costs time only.
+SolveReport HypreBicgstab::solve_by_policy(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, const std::vector<int>& rows,
+                                           LinearSystem& system, bool reuse) {
+    SolveReport report;
+    const long cap = reuse ? std::min<long>(max_iter_, 4L * iterations_after_setup_ + 10) : max_iter_;
+    int used = reuse ? attempt(A, b, rows, system, cap, false, report) : 0;
+    if (!reuse || !report.converged) used = attempt(A, b, rows, system, max_iter_, true, report);
+    // The policy's books: this solve's whole cost (a failed try included), and since the
+    // set-up, the iterations with the hierarchy now in use.
+    last_iterations_ = report.iterations;
+    if (report.set_up) {
+        solves_since_setup_ = 1;
+        iterations_after_setup_ = used;
+        iterations_since_setup_ = used;
+    } else {
+        ++solves_since_setup_;
+        iterations_since_setup_ += used;
+    }
+    return report;
+}
+
 SolveReport HypreBicgstab::solve(LinearSystem& system) {
     comm_ = system.team ? system.team->comm() : MPI_COMM_SELF;
     if (system.team && system.team->many()) return solve_across_ranks(system);
@@ -196,26 +220,9 @@ SolveReport HypreBicgstab::solve(LinearSystem& system) {
     HYPRE_ParVector parb;
     HYPRE_IJVectorGetObject(b, reinterpret_cast<void**>(&parb));
 
-    SolveReport report;
     const bool fresh = n != solver_rows_;
     if (fresh) create_solver(n);
-    const bool reuse = !fresh && !needs_setup();
-    // A reused hierarchy gets a bounded try; if it fails, the set-up is redone and the
-    // solve repeated from the same start, so a stale preconditioner costs time only.
-    const long cap = reuse ? std::min<long>(max_iter_, 4L * iterations_after_setup_ + 10) : max_iter_;
-    int used = reuse ? attempt(parA, parb, rows, system, cap, false, report) : 0;
-    if (!reuse || !report.converged) used = attempt(parA, parb, rows, system, max_iter_, true, report);
-    // The policy's books: this solve's whole cost (a failed try included), and since the
-    // set-up, the iterations with the hierarchy now in use.
-    last_iterations_ = report.iterations;
-    if (report.set_up) {
-        solves_since_setup_ = 1;
-        iterations_after_setup_ = used;
-        iterations_since_setup_ = used;
-    } else {
-        ++solves_since_setup_;
-        iterations_since_setup_ += used;
-    }
+    const SolveReport report = solve_by_policy(parA, parb, rows, system, !fresh && !needs_setup());
 
     HYPRE_IJVectorDestroy(b);
     // BoomerAMG's finest level points at the matrix until the next solve replaces it; no
@@ -258,20 +265,33 @@ SolveReport HypreBicgstab::solve_in_place(LinearSystem& system) {
 }
 
 // Several ranks: each enters its rows (first_row ..) with their global columns through the
-// IJ interface, which splits them into hypre's diagonal and off-diagonal blocks. The rows
-// follow the cell sort, which moves them every step, so BoomerAMG is set up at every solve
-// (isph.amg_reuse_steps serves one rank).
+// IJ interface, which splits them into hypre's diagonal and off-diagonal blocks. With
+// Jacobi, and at each BoomerAMG set-up, these are the rows as assembled (the cell sort's
+// numbering, each rank its share), with new solver objects for the ranks' new ranges; the
+// set-up freezes that layout, and until the next set-up the rows are solved in it
+// (frozen_row_layout.hpp), so that the hierarchy serves them as on one rank.
 SolveReport HypreBicgstab::solve_across_ranks(LinearSystem& system) {
-    const int n = system.rows(), first = system.first_row, last = first + n - 1;
     if (system.global_rows == 0) return {0, 0.0, true};
-    to_hypre_layout(system, false);
+    const bool keeps_hierarchy = preconditioner_ == Preconditioner::boomeramg;
+    const bool reuse = keeps_hierarchy && system.global_rows == solver_rows_ && layout_.fits(system) && !needs_setup();
+    to_hypre_layout(system, false);   // each row's diagonal first, restored below
+    if (reuse) {
+        layout_.gather(system, frozen_, comm_);
+        from_hypre_layout(system, false);
+    } else {
+        create_solver(system.global_rows);
+        if (keeps_hierarchy) layout_.freeze(system, comm_);
+    }
+    LinearSystem& solved = reuse ? frozen_ : system;
+
+    const int n = solved.rows(), first = solved.first_row, last = first + n - 1;
     std::vector<int> rows(n), diag_sizes(n), offd_sizes(n);
     row_sizes_.resize(n);
     for (int i = 0; i < n; ++i) {
         rows[i] = first + i;
-        row_sizes_[i] = system.row_start[i + 1] - system.row_start[i];
+        row_sizes_[i] = solved.row_start[i + 1] - solved.row_start[i];
         int inside = 0;
-        for (int k = system.row_start[i]; k < system.row_start[i + 1]; ++k) inside += system.col[k] >= first && system.col[k] <= last;
+        for (int k = solved.row_start[i]; k < solved.row_start[i + 1]; ++k) inside += solved.col[k] >= first && solved.col[k] <= last;
         diag_sizes[i] = inside, offd_sizes[i] = row_sizes_[i] - inside;
     }
     HYPRE_IJMatrix A;
@@ -279,20 +299,17 @@ SolveReport HypreBicgstab::solve_across_ranks(LinearSystem& system) {
     HYPRE_IJMatrixSetObjectType(A, HYPRE_PARCSR);
     HYPRE_IJMatrixSetDiagOffdSizes(A, diag_sizes.data(), offd_sizes.data());
     HYPRE_IJMatrixInitialize(A);
-    if (n > 0) HYPRE_IJMatrixSetValues(A, n, row_sizes_.data(), rows.data(), system.col.data(), system.value.data());
-    from_hypre_layout(system, false);
+    if (n > 0) HYPRE_IJMatrixSetValues(A, n, row_sizes_.data(), rows.data(), solved.col.data(), solved.value.data());
+    if (!reuse) from_hypre_layout(system, false);
     HYPRE_IJMatrixAssemble(A);
     HYPRE_ParCSRMatrix parA;
     HYPRE_IJMatrixGetObject(A, reinterpret_cast<void**>(&parA));
-    HYPRE_IJVector b = make_vector(comm_, first, n, rows, system.rhs);
+    HYPRE_IJVector b = make_vector(comm_, first, n, rows, solved.rhs);
     HYPRE_ParVector parb;
     HYPRE_IJVectorGetObject(b, reinterpret_cast<void**>(&parb));
 
-    // BiCGSTAB keeps work vectors of its first set-up's rows on each rank, and a rank's share
-    // of the rows changes from step to step: new objects every solve (on every rank alike).
-    create_solver(system.global_rows);
-    SolveReport report;
-    attempt(parA, parb, rows, system, max_iter_, true, report);
+    const SolveReport report = solve_by_policy(parA, parb, rows, solved, reuse);
+    if (reuse) layout_.return_solution(frozen_, system, comm_);
 
     HYPRE_IJVectorDestroy(b);
     HYPRE_IJMatrixDestroy(A);

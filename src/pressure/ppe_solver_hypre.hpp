@@ -1,7 +1,9 @@
 #pragma once
 // The PPE solver: BiCGSTAB of hypre (ParCSR), on one process or across the run's MPI ranks
 // (solve_across_ranks), preconditioned by Jacobi (diagonal scaling, the paper's) or
-// BoomerAMG. Convergence is ||r|| / ||b|| <= tol. What follows is the one-process path.
+// BoomerAMG. Convergence is ||r|| / ||b|| <= tol. What follows is the one-process path;
+// across ranks a hierarchy serves later steps in the layout frozen at its set-up
+// (frozen_row_layout.hpp), by the same policy.
 //
 // With Jacobi, hypre reads the assembly's arrays in place (solve_in_place). With
 // BoomerAMG the matrix goes in through hypre's IJ interface, as follows.
@@ -23,6 +25,7 @@
 
 #include <vector>
 
+#include "frozen_row_layout.hpp"
 #include "ppe_solver.hpp"
 
 namespace wisp {
@@ -53,6 +56,8 @@ private:
                 long max_iter, bool set_up, SolveReport& report);
     int run_bicgstab(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, HYPRE_ParVector x, long max_iter, bool set_up,
                      SolveReport& report);
+    SolveReport solve_by_policy(HYPRE_ParCSRMatrix A, HYPRE_ParVector b, const std::vector<int>& rows, LinearSystem& system,
+                                bool reuse);
 
     Preconditioner preconditioner_;
     double tol_;
@@ -65,6 +70,8 @@ private:
     long solves_since_setup_ = 0;
     long iterations_since_setup_ = 0;
     int last_iterations_ = 0, iterations_after_setup_ = 0;
+    FrozenRowLayout layout_;   // several ranks, BoomerAMG: the rows' layout at the last set-up
+    LinearSystem frozen_;      // this step's rows in it (reused steps)
 };
 
 }  // namespace wisp

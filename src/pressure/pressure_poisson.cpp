@@ -96,6 +96,12 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
     system.team = &w.team;
     if (system.number_rows_by_id && !w.team.many()) number_rows_by_id(ps, rows, system.stable_row);   // one rank
     else system.stable_row.clear();
+    system.global_row_id.clear();
+    if (system.number_rows_by_id && w.team.many()) {
+        system.global_row_id.resize(global_rows);
+        for (std::size_t i = 0; i < n; ++i)
+            if (row_of_[i] >= 0) system.global_row_id[row_of_[i]] = static_cast<int>(ps.id[i]);
+    }
     system.row_start.resize(rows + 1);
     anchored_.assign(rows, 0);
     system.rhs.resize(rows);
