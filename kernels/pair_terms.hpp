@@ -86,6 +86,14 @@ inline double riemann_density_dissipation(double m_j, double rho_i, double rho_j
     return rho_i * m_j / rho_j * F * r * dp * inv_Z;
 }
 
+// The same on the pressure difference less its hydrostatic part, rho0 g . r_ij (hydro =
+// rho0 g, r_ij = (dx, dz)), which would otherwise load the fluid at the surface and walls:
+// what the force pass and Verlet's continuity pass both add.
+inline double riemann_dynamic_dissipation(double m_j, double rho_i, double rho_j, double F, double r, double p_i, double p_j,
+                                          double hydro_x, double hydro_z, double dx, double dz, double inv_Z) {
+    return riemann_density_dissipation(m_j, rho_i, rho_j, F, r, p_i - p_j - hydro_x * dx - hydro_z * dz, inv_Z);
+}
+
 // Density diffusion (docs/accuracy.md): D rho_i/Dt += delta h c_s V_j psi_ij . grad_i W_ij.
 // psi_over_F is psi_ij . grad_i W_ij / F: -2 (rho_j - rho_i) for Molteni & Colagrossi, with
 // the hydrostatic part taken off the difference (Fourtakas) or (<grad rho>_i + <grad rho>_j)

@@ -46,7 +46,10 @@ class Wcsph final : public Scheme {
 
 public:
     explicit Wcsph(const Settings& s)
-        : fields_(s), c_s_(s.sound_speed), nu_(s.physics.nu),
+        : fields_(s), inv_W_dr0_(1.0 / fields_.kernel.W(s.domain.dr0)),
+          dummy_walls_(s.boundary.treatment == BoundaryTreatment::dummy), rho0_(s.physics.rho0),
+          impedance_(s.physics.rho0 * s.sound_speed), inv_cs_(1.0 / s.sound_speed), r_floor_(1e-9 * s.h()),
+          repulsive_D_(s.boundary.D), repulsive_rb2_(s.boundary.r_b * s.boundary.r_b), c_s_(s.sound_speed), nu_(s.physics.nu),
           eta2_(0.01 * s.h() * s.h()), alpha_cs_h_(s.viscosity.alpha * s.sound_speed * s.h()),
           wall_av_ratio_(s.viscosity.alpha > 0 ? s.viscosity.alpha_wall / s.viscosity.alpha : 0.0),
           no_slip_images_(s.boundary.treatment == BoundaryTreatment::mirror && s.boundary.no_slip),
@@ -54,16 +57,7 @@ public:
           courant_(s.time.courant), courant_force_(s.time.courant_force), courant_viscous_(s.time.courant_viscous),
           dt_max_(s.time.dt_max), verlet_(s.time.verlet), dual_(s.time.dual),
           density_reinit_(density_mode == DensityMode::continuity && s.time.density_reinit),
-          courant_advection_(s.time.courant_advection), u_ref_(s.wcsph.u_ref), diffusion_(s) {
-        inv_W_dr0_ = 1.0 / fields_.kernel.W(s.domain.dr0);
-        rho0_ = s.physics.rho0;
-        dummy_walls_ = s.boundary.treatment == BoundaryTreatment::dummy;
-        impedance_ = s.physics.rho0 * s.sound_speed;
-        inv_cs_ = 1.0 / s.sound_speed;
-        r_floor_ = 1e-9 * s.h();
-        repulsive_D_ = s.boundary.D;
-        repulsive_rb2_ = s.boundary.r_b * s.boundary.r_b;
-    }
+          courant_advection_(s.time.courant_advection), u_ref_(s.wcsph.u_ref), diffusion_(s) {}
 
     void prepare(World& w) override {
         if (dual_) return prepare_advection(w);
@@ -225,19 +219,23 @@ private:
     // walls' pressure is extrapolated: their density follows from it).
     void compute_forces(World& w) {
         const double t0 = omp_get_wtime();
-        // The Riemann formulation without artificial viscosity (its default): a loop without it.
-        if constexpr (riemann) {
-            if (alpha_cs_h_ == 0.0) {
-                if (w.common_mass() > 0) force_pass<true, false>(w);
-                else force_pass<false, false>(w);
-                w.times.forces += omp_get_wtime() - t0;
-                return;
-            }
+        constexpr bool artificial = viscosity_model == ViscosityModel::artificial;
+        // The Riemann formulation without artificial viscosity (its default): a loop without it
+        // (if constexpr: the other variants make no second loop).
+        if constexpr (riemann && artificial) {
+            if (alpha_cs_h_ == 0.0) force_pass_by_mass<false>(w);
+            else force_pass_by_mass<true>(w);
+        } else {
+            force_pass_by_mass<artificial>(w);
         }
-        if constexpr (repulsive_walls) force_pass<false>(w);   // massless walls: never one mass for all
-        else if (w.common_mass() > 0) force_pass<true>(w);
-        else force_pass<false>(w);
         w.times.forces += omp_get_wtime() - t0;
+    }
+
+    template <bool artificial_viscosity>
+    void force_pass_by_mass(World& w) {
+        if constexpr (repulsive_walls) force_pass<false, artificial_viscosity>(w);   // massless walls: never one mass for all
+        else if (w.common_mass() > 0) force_pass<true, artificial_viscosity>(w);
+        else force_pass<false, artificial_viscosity>(w);
     }
 
     // With uniform_mass, every particle has w.common_mass(): a constant, not gathered. Without
@@ -276,8 +274,7 @@ private:
             const double tank_length = w.extent.tank_length, impedance = impedance_, inv_impedance = 1.0 / impedance_;
             const double inv_cs = inv_cs_, r_floor = r_floor_;
             const double pi = riemann ? ps.p[i] : 0.0;
-            // Its dissipation spreads the pressure's difference less its hydrostatic part,
-            // rho0 g . r_ij, which would otherwise load the fluid at the surface and walls.
+            // Its dissipation's hydrostatic part (pair::riemann_dynamic_dissipation).
             const double hydro_x = rho0_ * gravity_x, hydro_z = rho0_ * gravity_z;
             for (std::uint32_t k0 = w.neighbours.begin(i), e = w.neighbours.end(i); k0 < e; k0 += chunk) {
                 const std::uint32_t count = std::min<std::uint32_t>(chunk, e - k0);
@@ -323,8 +320,8 @@ private:
                         const double against_wall = wall_closing_speed(uxi, uzi, xi - dx[c], zi - dz[c], tank_length);
                         const double closes = dummy_wall[c] > 0.0 ? against_wall : along_line;
                         s = pair::riemann_pressure_gradient(m_j, pi, pj[c], rhoi, rhoj[c], F[c], closes, impedance, inv_cs);
-                        dissipation = pair::riemann_density_dissipation(m_j, rhoi, rhoj[c], F[c], r,
-                                                                        pi - pj[c] - hydro_x * dx[c] - hydro_z * dz[c], inv_impedance);
+                        dissipation = pair::riemann_dynamic_dissipation(m_j, rhoi, rhoj[c], F[c], r, pi, pj[c], hydro_x, hydro_z,
+                                                                        dx[c], dz[c], inv_impedance);
                     } else {
                         s = pair::pressure_gradient(m_j, pr2i, pr2j[c], F[c]);
                     }
@@ -450,8 +447,8 @@ private:
                     tr[c] = density_rate(uniform_mass ? common_mass : mj[c], F, dux[c] * dx[c] + duz[c] * dz[c],
                                          diffusive ? diffusion_i * is_fluid[c] : 0.0, dx[c], dz[c], rhoi, rhoj[c], 0.0, 0.0);
                     if constexpr (riemann)
-                        tr[c] += pair::riemann_density_dissipation(uniform_mass ? common_mass : mj[c], rhoi, rhoj[c], F, r + r_floor,
-                                                                   pi - pj[c] - hydro_x * dx[c] - hydro_z * dz[c], inv_impedance);
+                        tr[c] += pair::riemann_dynamic_dissipation(uniform_mass ? common_mass : mj[c], rhoi, rhoj[c], F, r + r_floor,
+                                                                   pi, pj[c], hydro_x, hydro_z, dx[c], dz[c], inv_impedance);
                 }
                 for (std::uint32_t c = 0; c < count; ++c) drho += tr[c];
             }
@@ -505,7 +502,7 @@ private:
     WcsphFields<Kernel> fields_;   // density, flags and pressure: one pass for every variant
     double dt_skin_ = 0.0;         // the dt that keeps this step inside the list's skin
     double inv_W_dr0_;             // 1 / W(dr0), for the tensile correction
-    bool dummy_walls_ = true;      // set in the constructor
+    bool dummy_walls_;             // boundary.treatment = "dummy" (the Riemann formulation's walls)
     double rho0_, impedance_, inv_cs_;   // the Riemann formulation: rho0, rho0 c_s, 1 / c_s
     double r_floor_;               // 1e-9 h: added to a pair's distance where it divides
     double repulsive_D_, repulsive_rb2_;   // Eq. 25: D and r_b^2
