@@ -224,21 +224,39 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
 // (a thin jet up a mirror wall, test_walls: 2 such rows, the solve at 1e228). Such a blob
 // has free surface all round: its rows become P = 0, as surface rows are. Found by a
 // union-find over this rank's rows (one pass over the entries); on several ranks a set
-// that reaches another rank's rows counts as reaching the surface.
+// that reaches another rank's rows counts as reaching the surface. The pass runs on the
+// threads, each over its own range of rows, linking the entries inside that range (so each
+// touches only its range's links); the entries between ranges are linked after, by one
+// thread (case A at dr0 = 0.0025, 2 threads: about 1 ms a step, against 2.3 ms in one loop).
 void PressurePoisson::pin_islands(LinearSystem& system) {
     const int rows = system.rows(), first_row = system.first_row;
     island_parent_.resize(rows);
-    for (int r = 0; r < rows; ++r) island_parent_[r] = r;
     auto root = [&](int r) {
         while (island_parent_[r] != r) r = island_parent_[r] = island_parent_[island_parent_[r]];
         return r;
     };
-    for (int r = 0; r < rows; ++r)
+    const auto link_row = [&](int r, int lo, int hi, std::vector<std::pair<int, int>>& between) {
+        int a = root(r);   // kept a root: each link hangs the other set below it
         for (int e = system.row_start[r]; e < system.row_start[r + 1]; ++e) {
             const int c = system.col[e] - first_row;
             if (c < 0 || c >= rows) anchored_[r] = 1;   // another rank's row
-            else if (c != r) island_parent_[root(r)] = root(c);
+            else if (c < lo || c >= hi) between.emplace_back(r, c);
+            else if (const int b = root(c); b != a) island_parent_[b] = a;
         }
+    };
+    const int ranges = std::max(1, std::min(omp_get_max_threads(), rows / 256));
+    island_between_.resize(ranges);
+#pragma omp parallel for schedule(static, 1) num_threads(ranges)
+    for (int t = 0; t < ranges; ++t) {
+        const int lo = static_cast<int>(static_cast<long>(rows) * t / ranges);
+        const int hi = static_cast<int>(static_cast<long>(rows) * (t + 1) / ranges);
+        island_between_[t].clear();
+        for (int r = lo; r < hi; ++r) island_parent_[r] = r;
+        for (int r = lo; r < hi; ++r) link_row(r, lo, hi, island_between_[t]);
+    }
+    for (const auto& between : island_between_)
+        for (const auto& [r, c] : between)
+            if (const int a = root(r), b = root(c); a != b) island_parent_[b] = a;
     for (int r = 0; r < rows; ++r)   // a set is anchored if any of its rows is
         if (anchored_[r]) anchored_[root(r)] = 1;
     for (int r = 0; r < rows; ++r) {

@@ -65,6 +65,7 @@ private:
     std::vector<int> row_of_;      // particle index -> row (-1: dummy or spilled)
     std::vector<char> anchored_;   // per local row: a Dirichlet row, or one with a Dirichlet neighbour
     std::vector<int> island_parent_;   // pin_islands' union-find
+    std::vector<std::vector<std::pair<int, int>>> island_between_;   // its entries between the threads' ranges
     long pinned_rows_ = 0;
     std::vector<int> row_of_id_;   // particle id -> its row in the numbering by id (-1: none)
     std::vector<std::size_t> block_offset_, block_count_;   // each block's place in the CSR arrays, and its entries
