@@ -5,7 +5,7 @@ against its surge-front error from Martin & Moyce (1952) Table 2 over 0.8 <= T <
 
     /usr/bin/python3 perf/study_front.py [--wisp build/wisp] [--n 24,40,60] [--threads 2]
                                          [--schemes wcsph,isph-dv,isph-di] [--keep DIR]
-                                         [--set KEY=VALUE ...]
+                                         [--set KEY=VALUE ...] [--compare KEY=VALUE ...]
 
 --n lists the resolutions as particles across the column (dr0 = a / n, a = 0.146 m).
 Prints one row per run: scheme, n, dr0, fluid particles, steps, wall s, mean dt, the
@@ -14,8 +14,11 @@ at the same n. Then, with two or more resolutions, self-convergence: each run's 
 relative difference from the finest run of the same scheme over the same times, with the
 observed order between successive resolutions (the experiment is slowed by its gate and
 friction, so its error alone cannot show convergence). --set gives every run a case-file
-key beyond the scheme's own (e.g. --set boundary.wall_pressure=extrapolated). Needs Debian's python3-h5py and
-python3-numpy.
+key beyond the scheme's own (e.g. --set boundary.wall_pressure=extrapolated). --compare
+runs each (scheme, n) a second time with its keys added (after --set) and prints the two
+runs' steps and wall times and the RMS relative difference of their fronts over the same
+times (e.g. --schemes isph-di --n 40,80 --compare time.courant=0.25: how far a larger step
+moves ISPH's front). Needs Debian's python3-h5py and python3-numpy.
 """
 import argparse
 import os
@@ -45,8 +48,8 @@ def martin_moyce():
     return T[keep], Z[keep]
 
 
-def run(wisp, n, scheme, threads, outdir, extra_sets):
-    out = os.path.join(outdir, f"dry_{scheme}_{n}.h5")
+def run(wisp, n, scheme, threads, outdir, extra_sets, tag=""):
+    out = os.path.join(outdir, f"dry_{scheme}_{n}{tag}.h5")
     sets = [f"domain.dr0={A / n!r}", "time.t_end=0.22", "output.every=0"] + SCHEMES[scheme] + extra_sets
     cmd, done = run_case(wisp, "dambreak_dry.toml", out, sets, threads)
     if done.returncode != 0:
@@ -79,6 +82,23 @@ def self_convergence(fronts, resolutions, schemes):
             last = (n, diff)
 
 
+def compare(args, base, resolutions, schemes, outdir):
+    """Each (scheme, n) again with --compare's keys: steps, wall s and the fronts' RMS
+    difference at 35 times over 0.8 <= T <= 2.5 (not only the data's)."""
+    T = np.linspace(0.8, 2.5, 35)
+    print(f"# with {' '.join('--set ' + k for k in args.compare)} against without: RMS relative front difference "
+          f"at {len(T)} times over 0.8 <= T <= 2.5")
+    print(f"{'scheme':8} {'n':>3} {'steps':>6} {'steps':>6} {'wall s':>8} {'wall s':>8} {'diff':>8}")
+    for n in resolutions:
+        for scheme in schemes:
+            r = run(args.wisp, n, scheme, args.threads, outdir, args.set + args.compare, "_compared")
+            ours, other = front_at(base[scheme, n], T), front_at(r, T)
+            diff = np.sqrt(np.mean(((other - ours) / ours) ** 2))
+            a, b = base[scheme, n].summary, r.summary
+            print(f"{scheme:8} {n:3d} {int(a['steps']):6d} {int(b['steps']):6d} {a['wall_s']:8.2f} {b['wall_s']:8.2f} "
+                  f"{100 * diff:7.2f}%", flush=True)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     add_common_arguments(ap)
@@ -86,7 +106,12 @@ def main():
     ap.add_argument("--schemes", default="wcsph,isph-dv,isph-di")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="a case-file key for every run (as wisp run --set); repeat for more")
+    ap.add_argument("--compare", action="append", default=[], metavar="KEY=VALUE",
+                    help="run each (scheme, n) again with this key too and print how far its front moves; repeat for more")
     args = ap.parse_args()
+    for k in args.set + args.compare:
+        if "=" not in k:
+            ap.error(f"{k!r}: expected KEY=VALUE")
     schemes = args.schemes.split(",")
     for s in schemes:
         if s not in SCHEMES:
@@ -98,12 +123,13 @@ def main():
     print(f"{'scheme':8} {'n':>3} {'dr0':>9} {'fluid':>6} {'steps':>6} {'wall s':>8} {'mean dt':>9} "
           f"{'max err':>8} {'rms err':>8} {'x WCSPH':>8}")
     resolutions = [int(v) for v in args.n.split(",")]
-    fronts = {}
+    fronts, base = {}, {}
     for n in resolutions:
         wcsph_wall = None
         for scheme in schemes:
             r = run(args.wisp, n, scheme, args.threads, outdir, args.set)
             fronts[scheme, n] = front_at(r, T_ref)
+            base[scheme, n] = r
             s = r.summary
             worst, rms = front_errors(r, T_ref, Z_ref)
             if scheme == "wcsph":
@@ -113,6 +139,8 @@ def main():
                   f"{s['mean_dt']:9.3g} {100 * worst:7.1f}% {100 * rms:7.1f}% {speed}", flush=True)
     if len(resolutions) > 1:
         self_convergence(fronts, resolutions, schemes)
+    if args.compare:
+        compare(args, base, resolutions, schemes, outdir)
 
 
 if __name__ == "__main__":

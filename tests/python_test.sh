@@ -94,4 +94,8 @@ $py "$src/tests/xdmf_check.py" "$dir/short.xdmf" "$dir/short.h5"
 # The run-time-against-error study on its coarsest setting: one row per scheme.
 $py "$src/perf/study_front.py" --wisp "$wisp" --n 12 --schemes wcsph,isph-dv --keep "$dir/study" > "$dir/study.txt"
 [ "$(grep -c '^wcsph \|^isph-dv ' "$dir/study.txt")" -eq 2 ] || { echo "study rows missing:"; cat "$dir/study.txt"; exit 1; }
+# Its --compare: the same run again with one key more, the fronts' difference a row.
+$py "$src/perf/study_front.py" --wisp "$wisp" --n 12 --schemes wcsph --compare time.courant=0.3 --keep "$dir/study" > "$dir/compare.txt"
+[ "$(grep -c '^wcsph ' "$dir/compare.txt")" -eq 2 ] && grep -q "^# with --set time.courant=0.3" "$dir/compare.txt" \
+    || { echo "study --compare rows missing:"; cat "$dir/compare.txt"; exit 1; }
 echo "python: reader, command, plots, xdmf and study ok"
