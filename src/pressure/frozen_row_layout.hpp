@@ -10,9 +10,10 @@
 // steps after it every row goes, renumbered with its columns, to the rank whose frozen
 // range holds it (MPI_Alltoallv), the solve runs there, and each row's pressure comes back
 // to the rank that assembled it. The rows that move are those whose particles crossed a
-// share's edge since the set-up; the rest are copied on their own rank.
+// share's edge since the set-up; the rest are renumbered in a copy on their own rank.
 #include <mpi.h>
 
+#include <utility>
 #include <vector>
 
 #include "csr_matrix.hpp"
@@ -41,8 +42,10 @@ private:
     std::vector<int> row_of_id_;   // particle id -> its row at the set-up (-1: none)
     std::vector<int> first_row_;   // each rank's first row then; global_rows last
     int global_rows_ = -1;
-    // gather's bookkeeping, for return_solution: the local rows in the order sent, and the
-    // counts and offsets of rows sent to and received from each rank.
+    // gather's bookkeeping, for return_solution: the local rows that stay and their frozen
+    // local row, the local rows in the order sent, and the counts and offsets of rows sent
+    // to and received from each other rank (none to itself).
+    std::vector<std::pair<int, int>> staying_;
     std::vector<int> sent_order_, send_rows_, send_at_, recv_rows_, recv_at_, received_row_;
     std::vector<int> to_frozen_;   // this step's global row -> its frozen row
 };
