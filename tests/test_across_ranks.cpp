@@ -9,6 +9,7 @@
 #include <mpi.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -19,6 +20,7 @@
 #include "errors.hpp"
 #include "key_walk.hpp"
 #include "probes.hpp"
+#include "pressure_poisson.hpp"
 #include "simulation.hpp"
 #include "test_support.hpp"
 
@@ -191,6 +193,32 @@ TEST_CASE("ISPH with BoomerAMG on P ranks reuses its hierarchy across steps, and
         worst = std::max(worst, std::fabs(probes[0][k] - probes[1][k]) / std::max(std::fabs(probes[0][k]), 1.0));
     MESSAGE("probes' largest relative difference " << worst);
     CHECK(worst < 1e-5);   // solves to 1e-8; a row put in the wrong place would move them by O(1)
+}
+
+// PPE rows that reach no free-surface row are set to P = 0 (PressurePoisson::pin_islands);
+// a set that spans ranks must be found whole, as on one rank. The still tank with every
+// surface flag taken away is one such set, across every rank; one surface particle at its
+// top anchors all of it, through the other ranks' rows.
+TEST_CASE("PPE rows cut off from the free surface: the same rows set to P = 0 on P ranks as on one") {
+    const Settings s = test::load("hydrostatic.toml", {"method.scheme=isph", "method.density=summation"});
+    for (int together = 0; together < 2; ++together) {
+        CAPTURE(together);
+        World w(s, together ? all_ranks() : RankTeam::single());
+        PairFactors pair_F;
+        test::perturb_and_prepare(w, pair_F);
+        std::fill(w.ps.surface.begin(), w.ps.surface.end(), 0);
+        LinearSystem system;
+        PressurePoisson none, one;
+        none.assemble(w, pair_F, s.physics.rho0, 0.01 * s.h() * s.h(), 1e-3, nullptr, system);
+        CHECK(w.team.sum(static_cast<std::size_t>(none.pinned_rows())) == static_cast<std::size_t>(system.global_rows));
+        std::size_t top = 0;   // the highest fluid particle (every rank holds every particle)
+        while (w.ps.kind[top] != fluid) ++top;
+        for (std::size_t i = top; i < w.ps.size(); ++i)
+            if (w.ps.kind[i] == fluid && w.ps.z[i] > w.ps.z[top]) top = i;
+        w.ps.surface[top] = 1;
+        one.assemble(w, pair_F, s.physics.rho0, 0.01 * s.h() * s.h(), 1e-3, nullptr, system);
+        CHECK(w.team.sum(static_cast<std::size_t>(one.pinned_rows())) == 0);
+    }
 }
 
 TEST_CASE("a run that diverges on P ranks stops on every rank with the one-rank message") {

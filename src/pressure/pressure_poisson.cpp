@@ -1,13 +1,16 @@
 #include "pressure_poisson.hpp"
 
+#include <mpi.h>
 #include <omp.h>
 
 #include <algorithm>
 #include <limits>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 
 #include "kernel_correction.hpp"
+#include "rank_team.hpp"
 
 namespace wisp {
 
@@ -223,11 +226,66 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
 // as surface) has only Neumann rows: the system is singular there, and BiCGSTAB diverges
 // (a thin jet up a mirror wall, test_walls: 2 such rows, the solve at 1e228). Such a blob
 // has free surface all round: its rows become P = 0, as surface rows are. Found by a
-// union-find over this rank's rows (one pass over the entries); on several ranks a set
-// that reaches another rank's rows counts as reaching the surface. The pass runs on the
+// union-find over this rank's rows (one pass over the entries); on several ranks the sets
+// joined through other ranks' rows are then found together (anchor_across_ranks), so the
+// same rows are pinned on any number of ranks. The pass runs on the
 // threads, each over its own range of rows, linking the entries inside that range (so each
 // touches only its range's links); the entries between ranges are linked after, by one
 // thread (case A at dr0 = 0.0025, 2 threads: about 1 ms a step, against 2.3 ms in one loop).
+namespace {
+// Every rank's `mine`, in rank order, on every rank.
+std::vector<int> gather_ints(const std::vector<int>& mine, MPI_Comm comm) {
+    int ranks = 1;
+    MPI_Comm_size(comm, &ranks);
+    std::vector<int> counts(ranks), at(ranks, 0);
+    const int count = static_cast<int>(mine.size());
+    MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+    for (int r = 1; r < ranks; ++r) at[r] = at[r - 1] + counts[r - 1];
+    std::vector<int> all(at.back() + counts.back());
+    MPI_Allgatherv(mine.data(), count, MPI_INT, all.data(), counts.data(), at.data(), MPI_INT, comm);
+    return all;
+}
+}  // namespace
+
+// Several ranks: the sets of each rank's rows (named by their root's global row) that
+// entries between ranks join, found on every rank alike from two gathers: every entry between
+// ranks, then each end's set and whether that set is anchored. A set joined to an anchored
+// one is anchored; this rank's roots take that.
+template <typename Root>
+void PressurePoisson::anchor_across_ranks(const LinearSystem& system, const std::vector<std::pair<int, int>>& across, Root& root) {
+    const MPI_Comm comm = system.team->comm();
+    const int first_row = system.first_row, rows = system.rows();
+    std::vector<int> mine;
+    for (const auto& [r, g] : across) mine.push_back(first_row + r), mine.push_back(g);
+    const std::vector<int> edges = gather_ints(mine, comm);
+    std::vector<int> ends;   // (global row, its set, anchored) for this rank's rows at an entry's end
+    for (const int g : edges)
+        if (g >= first_row && g < first_row + rows) {
+            const int set = root(g - first_row);
+            ends.insert(ends.end(), {g, first_row + set, anchored_[set]});
+        }
+    const std::vector<int> all_ends = gather_ints(ends, comm);
+    std::unordered_map<int, int> node_of_set, set_of_row;
+    std::vector<int> parent;
+    std::vector<char> anchored;
+    for (std::size_t k = 0; k < all_ends.size(); k += 3) {
+        set_of_row[all_ends[k]] = all_ends[k + 1];
+        const auto [it, fresh] = node_of_set.try_emplace(all_ends[k + 1], static_cast<int>(parent.size()));
+        if (fresh) parent.push_back(it->second), anchored.push_back(0);
+        anchored[it->second] |= static_cast<char>(all_ends[k + 2]);
+    }
+    const auto find = [&](int v) {
+        while (parent[v] != v) v = parent[v] = parent[parent[v]];
+        return v;
+    };
+    for (std::size_t k = 0; k < edges.size(); k += 2) {
+        const int a = find(node_of_set[set_of_row[edges[k]]]), b = find(node_of_set[set_of_row[edges[k + 1]]]);
+        if (a != b) parent[b] = a, anchored[a] |= anchored[b];
+    }
+    for (const auto& [set, node] : node_of_set)
+        if (set >= first_row && set < first_row + rows && anchored[find(node)]) anchored_[set - first_row] = 1;
+}
+
 void PressurePoisson::pin_islands(LinearSystem& system) {
     const int rows = system.rows(), first_row = system.first_row;
     island_parent_.resize(rows);
@@ -235,12 +293,12 @@ void PressurePoisson::pin_islands(LinearSystem& system) {
         while (island_parent_[r] != r) r = island_parent_[r] = island_parent_[island_parent_[r]];
         return r;
     };
+    // Entries to another rank's row (column c + first_row) go with those between ranges.
     const auto link_row = [&](int r, int lo, int hi, std::vector<std::pair<int, int>>& between) {
         int a = root(r);   // kept a root: each link hangs the other set below it
         for (int e = system.row_start[r]; e < system.row_start[r + 1]; ++e) {
             const int c = system.col[e] - first_row;
-            if (c < 0 || c >= rows) anchored_[r] = 1;   // another rank's row
-            else if (c < lo || c >= hi) between.emplace_back(r, c);
+            if (c < lo || c >= hi) between.emplace_back(r, c);
             else if (const int b = root(c); b != a) island_parent_[b] = a;
         }
     };
@@ -254,11 +312,15 @@ void PressurePoisson::pin_islands(LinearSystem& system) {
         for (int r = lo; r < hi; ++r) island_parent_[r] = r;
         for (int r = lo; r < hi; ++r) link_row(r, lo, hi, island_between_[t]);
     }
+    std::vector<std::pair<int, int>> across;   // (local row, global row of another rank)
     for (const auto& between : island_between_)
-        for (const auto& [r, c] : between)
-            if (const int a = root(r), b = root(c); a != b) island_parent_[b] = a;
+        for (const auto& [r, c] : between) {
+            if (c < 0 || c >= rows) across.emplace_back(r, c + first_row);
+            else if (const int a = root(r), b = root(c); a != b) island_parent_[b] = a;
+        }
     for (int r = 0; r < rows; ++r)   // a set is anchored if any of its rows is
         if (anchored_[r]) anchored_[root(r)] = 1;
+    if (system.team && system.team->many()) anchor_across_ranks(system, across, root);
     for (int r = 0; r < rows; ++r) {
         if (anchored_[root(r)]) continue;
         for (int e = system.row_start[r]; e < system.row_start[r + 1]; ++e)

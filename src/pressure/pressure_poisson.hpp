@@ -60,6 +60,8 @@ public:
 
 private:
     void pin_islands(LinearSystem& system);
+    template <typename Root>
+    void anchor_across_ranks(const LinearSystem& system, const std::vector<std::pair<int, int>>& across, Root& root);
     void number_rows_by_id(const ParticleStore& ps, int rows, std::vector<int>& stable_row);
 
     std::vector<int> row_of_;      // particle index -> row (-1: dummy or spilled)
