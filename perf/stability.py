@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Stability stress map: the paper's case A (cases/dambreak_wet.toml) at dr0 = 0.01 m to
-t = 1 s, over a grid of
+"""Stability stress map: the paper's case A (cases/dambreak_wet.toml) at dr0 = 0.01 m (or
+--dr0) to t = 1 s, over a grid of
 
   scheme       wcsph, isph
   viscosity    laminar, artificial alpha = 0.01, artificial alpha = 0.1 (the walls' alpha the same)
@@ -27,10 +27,11 @@ tank, column, bed and probes, no method key), every key at the engine's default 
   ISPH option  the defaults; isph.pressure_gradient = "difference"; isph.negative_pressure
                = "walls" (the walls' tension clamped only); both
 
-(90 runs; --schemes isph --options defaults: ISPH's 18 at its defaults). Each run is classified, in this order, by stated criteria over its frames (every
-0.1 s), twice: strictly (one pair, one particle) and tolerantly (at most 0.1 % of the
-fluid particles at any frame, --tolerated 0.001; at dr0 = 0.01 case A has 820 fluid
-particles, so 0.1 % tolerates none: one pair is 0.24 %):
+(90 runs; --schemes isph --options defaults: ISPH's 18 at its defaults). Each run is
+classified, in this order, by stated criteria over its frames (every 0.1 s), twice:
+strictly (one pair, one particle) and tolerantly (at most 0.1 % of the fluid particles at
+any frame, --tolerated 0.001; at dr0 = 0.01 case A has 820 fluid particles, so 0.1 %
+tolerates none: one pair is 0.24 %; at --dr0 0.005, 3,280, so three):
 
   diverged     the run stopped: a non-finite value or a particle through a wall (and when)
   clumped      strict: the smallest distance between two fluid particles fell below 0.3 dr0;
@@ -39,7 +40,7 @@ particles, so 0.1 % tolerates none: one pair is 0.24 %):
                passed 10 %; tolerant: more than 0.1 % of those particles passed it
   stable       none of these
 
-    perf/stability.py --out DIR [--grid paper|defaults] [--quick] [--schemes wcsph,isph]
+    perf/stability.py --out DIR [--grid paper|defaults] [--quick] [--dr0 0.01] [--schemes wcsph,isph]
                       [--options defaults,...] [--set KEY=VALUE ...] [--wisp build/wisp] [--threads 2]
 
 --set adds a case key to every run of the grid (for example --set time.courant_force=0.05
@@ -60,7 +61,7 @@ from study import (Runner, arguments, pyplot, run_columns, save_figure, table,  
                    write_csv)
 from wisp_reader import FLUID  # noqa: E402
 
-DR0, RHO0 = 0.01, 1000.0
+DR0, RHO0 = 0.01, 1000.0   # DR0: the grid's resolution (--dr0)
 CLASSES = ["stable", "compressed", "clumped", "diverged"]
 VISCOSITY = {"laminar": ["viscosity.model=laminar"],
              "art0.01": ["viscosity.model=artificial", "viscosity.alpha=0.01", "viscosity.alpha_wall=0.01"],
@@ -101,7 +102,7 @@ def nearest_distances(x, z):
     return d[:, 1]
 
 
-def classify(result, tolerated=TOLERATED):
+def classify(result, tolerated=TOLERATED, dr0=DR0):
     """(class, when, class by the tolerant criterion, its when, smallest pair distance / dr0,
     largest density deviation)."""
     closest, deviation = np.inf, 0.0
@@ -110,7 +111,7 @@ def classify(result, tolerated=TOLERATED):
         f = result.frame(k)
         fluid = f["kind"] == FLUID
         inner = fluid & (f["surface"] == 0)
-        near = nearest_distances(f["x"][fluid], f["z"][fluid]) / DR0
+        near = nearest_distances(f["x"][fluid], f["z"][fluid]) / dr0
         dev = np.abs(f["rho"][inner] / RHO0 - 1) if inner.any() else np.zeros(1)
         closest, deviation = min(closest, float(near.min(initial=np.inf))), max(deviation, float(dev.max()))
         if near.size and near.min() < 0.3:
@@ -133,7 +134,7 @@ def classify(result, tolerated=TOLERATED):
     return (*verdict(first_bad), *verdict(first_bad_tolerant), closest, deviation)
 
 
-def draw_map(rows, scheme, out, key="class"):
+def draw_map(rows, scheme, out, key="class", dr0=DR0):
     plt = pyplot()
     from matplotlib.colors import ListedColormap
     mine = [r for r in rows if r["scheme"] == scheme]
@@ -150,7 +151,7 @@ def draw_map(rows, scheme, out, key="class"):
     handles = [plt.Rectangle((0, 0), 1, 1, color=colours(k)) for k in range(4)]
     ax.legend(handles, CLASSES, loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=7)
     criterion = "" if key == "class" else ", tolerant criterion"
-    ax.set_title(f"{scheme}: case A, dr0 = {DR0} m, t = 1 s{criterion}", fontsize=9)
+    ax.set_title(f"{scheme}: case A, dr0 = {dr0} m, t = 1 s{criterion}", fontsize=9)
     return save_figure(fig, out, f"stability_{scheme}" + ("" if key == "class" else "_tolerant"))
 
 
@@ -174,9 +175,9 @@ def counts(rows, key):
     return ", ".join(f"{c} {sum(r[key] == c for r in rows)}" for c in CLASSES)
 
 
-def report(rows, out, quick, plots, grid_name, tolerated, extra_sets):
+def report(rows, out, quick, plots, grid_name, tolerated, extra_sets, dr0=DR0):
     lines = ["# Stability stress map" + (" (--quick: a corner of the grid, 0.3 s)" if quick else ""), "",
-             f"Case A at dr0 = 0.01 m, grid `{grid_name}`"
+             f"Case A at dr0 = {dr0:g} m, grid `{grid_name}`"
              + (f", with {', '.join('`' + s + '`' for s in extra_sets)} on every run" if extra_sets else "")
              + ". Every number comes from the runs in `runs/`, made or "
              "read by this invocation of `perf/stability.py`; `results.csv` has one row per run. Criteria, in "
@@ -214,12 +215,12 @@ def report(rows, out, quick, plots, grid_name, tolerated, extra_sets):
         f.write("\n".join(lines) + "\n")
 
 
-def planned_runs(grid_name, quick, extra_sets=(), schemes=("wcsph", "isph"), options=tuple(ISPH_OPTION)):
+def planned_runs(grid_name, quick, extra_sets=(), schemes=("wcsph", "isph"), options=tuple(ISPH_OPTION), dr0=DR0):
     """(name, case file, row fields, --set keys) of every run of the grid: `extra_sets` (--set)
     first, so that the grid's own keys win, and named in each run's name."""
     t_end = 0.3 if quick else 1.0
-    common = [f"domain.dr0={DR0}", f"time.t_end={t_end}", "output.every=0.1"]
-    suffix = "".join("_" + "".join(ch if ch.isalnum() or ch in ".-" else "-" for ch in s) for s in extra_sets)
+    common = [f"domain.dr0={dr0}", f"time.t_end={t_end}", "output.every=0.1"]
+    suffix = ("" if dr0 == DR0 else f"_dr0-{dr0:g}") + "".join("_" + "".join(ch if ch.isalnum() or ch in ".-" else "-" for ch in s) for s in extra_sets)
     if grid_name == "defaults":
         cells = [c for c in defaults_grid() if c[0] in schemes and c[4] in options]
         if quick:
@@ -255,6 +256,9 @@ def main():
                         help="--grid defaults: ISPH's options to map, comma-separated (default all four)")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="a case key for every run (repeatable; part of each run's name)")
+    parser.add_argument("--dr0", type=float, default=DR0,
+                        help="the grid's resolution in m (default 0.01: 820 fluid particles, so 0.1 %% tolerates none; "
+                             "0.005: 3,280, three)")
     args = parser.parse_args()
     schemes, options = args.schemes.split(","), args.options.split(",")
     for bad in [s for s in schemes if s not in ("wcsph", "isph")] + [o for o in options if o not in ISPH_OPTION]:
@@ -262,20 +266,20 @@ def main():
     for s in args.set:
         if "=" not in s:
             parser.error(f"--set {s!r}: expected KEY=VALUE")
-    runs = list(planned_runs(args.grid, args.quick, args.set, schemes, options))
+    runs = list(planned_runs(args.grid, args.quick, args.set, schemes, options, args.dr0))
     runner = Runner(args, "stability", len(runs))
     rows = []
     for name, case, fields, sets in runs:
         result = runner.run(name, case, sets)
-        cls, when, cls_tolerant, when_tolerant, closest, deviation = classify(result, args.tolerated)
+        cls, when, cls_tolerant, when_tolerant, closest, deviation = classify(result, args.tolerated, args.dr0)
         row = {"name": name, **fields, "class": cls, "when": when, "class_tolerant": cls_tolerant,
                "when_tolerant": when_tolerant, "closest_dr0": closest, "max_density_deviation": deviation}
         row.update(run_columns(result))
         row["threads"] = args.threads
         rows.append(row)
     write_csv(os.path.join(args.out, "results.csv"), rows)
-    plots = [draw_map(rows, s, args.out, key) for s in schemes for key in ("class", "class_tolerant")]
-    report(rows, args.out, args.quick, plots, args.grid, args.tolerated, args.set)
+    plots = [draw_map(rows, s, args.out, key, args.dr0) for s in schemes for key in ("class", "class_tolerant")]
+    report(rows, args.out, args.quick, plots, args.grid, args.tolerated, args.set, args.dr0)
     print(f"stability: {len(rows)} runs; {counts(rows, 'class')}; tolerant: {counts(rows, 'class_tolerant')}; "
           f"{os.path.join(args.out, 'report.md')}")
 
