@@ -691,7 +691,7 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     // Eq. 23 applies one C_t to its three bounds; each may have its own (by default courant's,
     // but ISPH's force bound on the whole acceleration: 0.05, measured on perf/stability.py's
     // grid of case A, where 12 of 18 runs complete against 6 with courant's, for 1 % more
-    // steps on the dry dam break (its front within 0.4 %), 3 % more on Buchner's and 12 % more
+    // steps on the dry dam break (its front within 0.4 %), 3-7 % more on Buchner's and 12 % more
     // on case A; 0.025 completes the same 12 at 40 % more on case A and moved Buchner's
     // impact and back-wave beyond their spread; docs/evidence.md, time.courant_force).
     const double default_courant_force = s.method.scheme == SchemeKind::isph ? 0.05 : s.time.courant;

@@ -38,7 +38,8 @@ double median(std::vector<double> values) {
 
 // ISPH's still tank: the deep particles' RMS error (% of rho0 g H) as the median of 11
 // instants over 0.75-1 s, since one instant meets the one-step kicks of surface flags that
-// flip (0.4-3.4 % frame to frame with mirror walls, docs/evidence.md, "Long runs").
+// flip (with mirror walls 0.4-1.5 % frame to frame at the default C_f, up to 3.4 % at
+// others; docs/tests.md, row still_tank.isph_mirror).
 // Returns the median and the last run's summary (at t = 1 s).
 std::pair<double, RunSummary> isph_settled_rms(Simulation& sim) {
     World& w = sim.world();

@@ -119,8 +119,9 @@ TEST_CASE("a particle through a side wall below the corner region stops the run,
 // a surface neighbour and carried no density error. At h = 1.5 dr0 the bed's particle in the
 // far wall's corner (id 87) then sank into the wall at rest, from t = 0, and went through
 // the floor at t = 0.27 s. A row beside a wall now carries its compression beyond the band.
-// Run at the step it was found with (time.courant_force = 0.1): ISPH's later default of
-// 0.025 holds that particle up too, and would hide the DI change's absence.
+// Run at the step it was found with (time.courant_force = 0.1): a tighter force bound (0.025,
+// ISPH's default for a day; today's 0.05 not tried) held that particle up too, and would
+// hide the DI change's absence.
 TEST_CASE("ISPH: the wet bed's particle in the far corner stays out of the walls (case A, dr0 = 0.01, h = 1.5 dr0)") {
     Simulation sim(test::load("dambreak.toml", {"method.scheme=isph", "method.h_factor=1.5", "time.courant=0.1",
                                                 "time.courant_force=0.1", "viscosity.alpha_wall=0.0", "domain.dr0=0.01",

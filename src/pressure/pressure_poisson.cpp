@@ -221,17 +221,6 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
     pin_islands(system);
 }
 
-// A set of rows that reach no free-surface particle through the matrix (a blob of a few
-// particles cut off from the fluid, dense enough with its mirror images not to be flagged
-// as surface) has only Neumann rows: the system is singular there, and BiCGSTAB diverges
-// (a thin jet up a mirror wall, test_walls: 2 such rows, the solve at 1e228). Such a blob
-// has free surface all round: its rows become P = 0, as surface rows are. Found by a
-// union-find over this rank's rows (one pass over the entries); on several ranks the sets
-// joined through other ranks' rows are then found together (anchor_across_ranks), so the
-// same rows are pinned on any number of ranks. The pass runs on the
-// threads, each over its own range of rows, linking the entries inside that range (so each
-// touches only its range's links); the entries between ranges are linked after, by one
-// thread (case A at dr0 = 0.0025, 2 threads: about 1 ms a step, against 2.3 ms in one loop).
 namespace {
 // Every rank's `mine`, in rank order, on every rank.
 std::vector<int> gather_ints(const std::vector<int>& mine, MPI_Comm comm) {
@@ -286,6 +275,17 @@ void PressurePoisson::anchor_across_ranks(const LinearSystem& system, const std:
         if (set >= first_row && set < first_row + rows && anchored[find(node)]) anchored_[set - first_row] = 1;
 }
 
+// A set of rows that reach no free-surface particle through the matrix (a blob of a few
+// particles cut off from the fluid, dense enough with its mirror images not to be flagged
+// as surface) has only Neumann rows: the system is singular there, and BiCGSTAB diverges
+// (a thin jet up a mirror wall, test_walls: 2 such rows, the solve at 1e228). Such a blob
+// has free surface all round: its rows become P = 0, as surface rows are. Found by a
+// union-find over this rank's rows (one pass over the entries); on several ranks the sets
+// joined through other ranks' rows are then found together (anchor_across_ranks), so the
+// same rows are pinned on any number of ranks. The pass runs on the
+// threads, each over its own range of rows, linking the entries inside that range (so each
+// touches only its range's links); the entries between ranges are linked after, by one
+// thread (case A at dr0 = 0.0025, 2 threads: 0.2-0.5 ms a step, against 2.3-2.6 ms in one loop).
 void PressurePoisson::pin_islands(LinearSystem& system) {
     const int rows = system.rows(), first_row = system.first_row;
     island_parent_.resize(rows);
