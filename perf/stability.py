@@ -60,6 +60,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from study import (Runner, arguments, pyplot, run_columns, save_figure, table,  # noqa: E402
                    write_csv)
 from wisp_reader import FLUID  # noqa: E402
+from wisp_runs import key_value  # noqa: E402
 
 DR0, RHO0 = 0.01, 1000.0   # DR0: the grid's resolution (--dr0)
 CLASSES = ["stable", "compressed", "clumped", "diverged"]
@@ -254,7 +255,7 @@ def main():
     parser.add_argument("--schemes", default="wcsph,isph", help="the schemes to map, comma-separated (default both)")
     parser.add_argument("--options", default=",".join(ISPH_OPTION),
                         help="--grid defaults: ISPH's options to map, comma-separated (default all four)")
-    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", type=key_value,
                         help="a case key for every run (repeatable; part of each run's name)")
     parser.add_argument("--dr0", type=float, default=DR0,
                         help="the grid's resolution in m (default 0.01: 820 fluid particles, so 0.1 %% tolerates none; "
@@ -263,9 +264,6 @@ def main():
     schemes, options = args.schemes.split(","), args.options.split(",")
     for bad in [s for s in schemes if s not in ("wcsph", "isph")] + [o for o in options if o not in ISPH_OPTION]:
         parser.error(f"unknown scheme or option {bad!r} (schemes: wcsph, isph; options: {', '.join(ISPH_OPTION)})")
-    for s in args.set:
-        if "=" not in s:
-            parser.error(f"--set {s!r}: expected KEY=VALUE")
     runs = list(planned_runs(args.grid, args.quick, args.set, schemes, options, args.dr0))
     runner = Runner(args, "stability", len(runs))
     rows = []

@@ -1,5 +1,6 @@
 """What the study scripts of perf/ share: their common options, their output folder, and
 one `wisp run` of a case with --set overrides."""
+import argparse
 import os
 import subprocess
 import tempfile
@@ -12,6 +13,13 @@ def add_common_arguments(ap):
     ap.add_argument("--wisp", default=os.path.join(ROOT, "build", "wisp"))
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--keep", help="keep the result files in this directory")
+
+
+def key_value(text):
+    """An argparse type for --set-like options: KEY=VALUE, kept as written."""
+    if "=" not in text:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected KEY=VALUE")
+    return text
 
 
 def output_dir(args, prefix):

@@ -273,7 +273,7 @@ SolveReport HypreBicgstab::solve_in_place(LinearSystem& system) {
 SolveReport HypreBicgstab::solve_across_ranks(LinearSystem& system) {
     if (system.global_rows == 0) return {0, 0.0, true};
     const bool keeps_hierarchy = preconditioner_ == Preconditioner::boomeramg;
-    const bool reuse = keeps_hierarchy && system.global_rows == solver_rows_ && layout_.fits(system) && !needs_setup();
+    const bool reuse = keeps_hierarchy && layout_.fits(system) && !needs_setup();   // fits: the rows frozen with the solver
     to_hypre_layout(system, false);   // each row's diagonal first, restored below
     if (reuse) {
         layout_.gather(system, frozen_, comm_);

@@ -1,6 +1,5 @@
 #include "pressure_poisson.hpp"
 
-#include <mpi.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -221,39 +220,23 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
     pin_islands(system);
 }
 
-namespace {
-// Every rank's `mine`, in rank order, on every rank.
-std::vector<int> gather_ints(const std::vector<int>& mine, MPI_Comm comm) {
-    int ranks = 1;
-    MPI_Comm_size(comm, &ranks);
-    std::vector<int> counts(ranks), at(ranks, 0);
-    const int count = static_cast<int>(mine.size());
-    MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-    for (int r = 1; r < ranks; ++r) at[r] = at[r - 1] + counts[r - 1];
-    std::vector<int> all(at.back() + counts.back());
-    MPI_Allgatherv(mine.data(), count, MPI_INT, all.data(), counts.data(), at.data(), MPI_INT, comm);
-    return all;
-}
-}  // namespace
-
 // Several ranks: the sets of each rank's rows (named by their root's global row) that
 // entries between ranks join, found on every rank alike from two gathers: every entry between
 // ranks, then each end's set and whether that set is anchored. A set joined to an anchored
 // one is anchored; this rank's roots take that.
 template <typename Root>
 void PressurePoisson::anchor_across_ranks(const LinearSystem& system, const std::vector<std::pair<int, int>>& across, Root& root) {
-    const MPI_Comm comm = system.team->comm();
     const int first_row = system.first_row, rows = system.rows();
     std::vector<int> mine;
     for (const auto& [r, g] : across) mine.push_back(first_row + r), mine.push_back(g);
-    const std::vector<int> edges = gather_ints(mine, comm);
+    const std::vector<int> edges = system.team->gather(mine);
     std::vector<int> ends;   // (global row, its set, anchored) for this rank's rows at an entry's end
     for (const int g : edges)
         if (g >= first_row && g < first_row + rows) {
             const int set = root(g - first_row);
             ends.insert(ends.end(), {g, first_row + set, anchored_[set]});
         }
-    const std::vector<int> all_ends = gather_ints(ends, comm);
+    const std::vector<int> all_ends = system.team->gather(ends);
     std::unordered_map<int, int> node_of_set, set_of_row;
     std::vector<int> parent;
     std::vector<char> anchored;

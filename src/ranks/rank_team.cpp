@@ -54,6 +54,17 @@ std::uint32_t RankTeam::min(std::uint32_t v) const {
     return result;
 }
 
+std::vector<int> RankTeam::gather(const std::vector<int>& mine) const {
+    if (!many()) return mine;
+    std::vector<int> counts(size_), at(size_, 0);
+    const int count = static_cast<int>(mine.size());
+    MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
+    std::exclusive_scan(counts.begin(), counts.end(), at.begin(), 0);
+    std::vector<int> all(at.back() + counts.back());
+    MPI_Allgatherv(mine.data(), count, MPI_INT, all.data(), counts.data(), at.data(), MPI_INT, comm_);
+    return all;
+}
+
 std::size_t RankTeam::sum(std::size_t v) const {
     if (!many()) return v;
     unsigned long long in = v, result = 0;

@@ -41,6 +41,8 @@ public:
     double max(double v) const;
     std::uint32_t min(std::uint32_t v) const;
     std::size_t sum(std::size_t v) const;
+    // Every rank's `mine`, joined in rank order, on every rank (MPI_Allgatherv); `mine` on one rank.
+    std::vector<int> gather(const std::vector<int>& mine) const;
 
     double bytes_received = 0.0;     // by share(), summed over the run (World::share times it)
 
