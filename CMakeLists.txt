@@ -32,6 +32,7 @@ add_library(wisp_core STATIC
   src/particles/scene_setup.cpp
   src/particles/world.cpp
   src/walls/mirror_walls.cpp
+  src/walls/solid_walls.cpp
   src/schemes/scheme_dispatch.cpp
   src/schemes/dispatch_wcsph_cubic.cpp
   src/schemes/dispatch_wcsph_wendland.cpp

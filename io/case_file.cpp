@@ -16,6 +16,7 @@
 #include <tuple>
 
 #include "case_keys.hpp"
+#include "solid_walls.hpp"
 #include "toml_parser.hpp"
 
 #include "errors.hpp"
@@ -258,6 +259,61 @@ void read_probes(KeyReader& r, const toml::table& root, Settings& s) {
     }
 }
 
+// [[walls]] (src/walls/solid_walls.hpp): each a name and one of polygon (closed) or polyline
+// (open), vertices [[x, z], ...] in m inside the tank. The dummy and repulsive treatments lay
+// their particles in them; mirror walls are the tank's planes only, and the Riemann
+// formulation's wall term needs a wall normal that only the tank's walls give yet.
+void read_walls(KeyReader& r, const toml::table& root, Settings& s) {
+    r.mark("walls");
+    const toml::node* n = root.get("walls");
+    if (!n) return;
+    const toml::array* a = n->as_array();
+    if (!a) r.fail("walls", "expected an array of tables ([[walls]])");
+    if (!s.has_walls())
+        r.fail("walls", "needs a tank: boundary.treatment = \"none\" has none (obstacles in an open domain are not built)");
+    if (s.boundary.treatment == BoundaryTreatment::mirror)
+        r.fail("walls", "not with boundary.treatment = \"mirror\": mirror walls are the tank's planes (use \"dummy\")");
+    if (s.wcsph.riemann)
+        r.fail("walls", "not with wcsph.formulation = \"riemann\": its wall term needs a wall normal, which only the tank's "
+                        "walls give yet");
+    const double tol = 1e-9 * std::max(s.domain.tank_length, s.domain.tank_height);
+    for (std::size_t i = 0; i < a->size(); ++i) {
+        const std::string where = "walls[" + std::to_string(i) + "]";
+        const toml::table* t = (*a)[i].as_table();
+        if (!t) r.fail(where, "expected a table");
+        for (const auto& [k, v] : *t) {
+            const std::string_view key = k.str();
+            if (key != "name" && key != "polygon" && key != "polyline")
+                r.fail(where + "." + std::string(key), "unknown key (a wall has name, and polygon or polyline)");
+        }
+        WallShape w;
+        w.name = where;
+        if (t->contains("name")) {
+            const auto name = (*t)["name"].value<std::string>();
+            if (!name || name->empty()) r.fail(where + ".name", "expected a non-empty string");
+            w.name = *name;
+        }
+        if (t->contains("polygon") == t->contains("polyline"))
+            r.fail(where, "expected one of polygon (a closed solid) or polyline (a plate on its right), [[x, z], ...] in m");
+        w.closed = t->contains("polygon");
+        const std::string key = where + (w.closed ? ".polygon" : ".polyline");
+        const toml::array* vertices = (*t)[w.closed ? "polygon" : "polyline"].as_array();
+        if (!vertices) r.fail(key, "expected vertices [[x, z], ...] in m");
+        for (const toml::node& v : *vertices) {
+            const toml::array* xz = v.as_array();
+            if (!xz || xz->size() != 2 || !(*xz)[0].is_number() || !(*xz)[1].is_number())
+                r.fail(key, "expected vertices [[x, z], ...] in m, got " + repr(v));
+            w.x.push_back(*(*xz)[0].value<double>()), w.z.push_back(*(*xz)[1].value<double>());
+            const double x = w.x.back(), z = w.z.back();
+            if (x < -tol || x > s.domain.tank_length + tol || z < -tol || z > s.domain.tank_height + tol)
+                r.fail(key, "the vertex " + repr(v) + " lies outside the tank [0, " + repr(toml::value<double>(s.domain.tank_length)) +
+                                "] x [0, " + repr(toml::value<double>(s.domain.tank_height)) + "]");
+        }
+        if (const std::string problem = shape_problem(w); !problem.empty()) r.fail(key, problem);
+        s.walls.push_back(std::move(w));
+    }
+}
+
 // A list of number arrays of `width` each (rectangles, circles), or none.
 std::vector<std::vector<double>> read_shapes(KeyReader& r, const toml::table& root, const std::string& name, std::size_t width,
                                              const std::string& form) {
@@ -432,6 +488,15 @@ ParticleEstimate estimate_particles(const Settings& s) {
     const double lines = s.dummy_layers + 1.0, perimeter = (s.domain.tank_length + 2.0 * s.domain.tank_height) / dr0;
     e.walls = s.has_walls() ? lines * (perimeter + 2.0 * lines) : 0.0;
     e.wall_lines = s.has_walls() && s.boundary.treatment != BoundaryTreatment::mirror ? perimeter + 2.0 : 0.0;
+    for (const WallShape& w : s.walls) {   // a polygon's outline, or both faces of a plate
+        double length = 0;
+        for (std::size_t a = 0; a + (w.closed ? 0 : 1) < w.x.size(); ++a) {
+            const std::size_t b = (a + 1) % w.x.size();
+            length += std::hypot(w.x[b] - w.x[a], w.z[b] - w.z[a]);
+        }
+        const double faces = (w.closed ? 1.0 : 2.0) * length / dr0;
+        e.walls += lines * faces, e.wall_lines += faces;
+    }
     return e;
 }
 
@@ -759,6 +824,7 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
         r.fail("domain.initial_pressure", "\"hydrostatic\" needs method.density = \"continuity\": density summation "
                                           "recomputes the density from the positions, so a start pressure would be lost");
     read_probes(r, root, s);
+    read_walls(r, root, s);
     s.domain.max_particles = r.number_at_least("domain.max_particles", s.domain.max_particles, 1.0, false);
     check_probe_positions(r, s);
     r.reject_unknown(root, "");
@@ -912,6 +978,11 @@ std::string settings_to_toml(const Settings& s) {
             os << "kind = \"pressure\"\nposition = [" << num(p.x) << ", " << num(p.z) << "]\nmin_fill = " << num(p.min_fill) << "\n";
         if (p.kind == ProbeKind::height) os << "kind = \"height\"\nposition = [" << num(p.x) << "]\n";
         if (p.kind == ProbeKind::front) os << "kind = \"front\"\n";
+    }
+    for (const WallShape& w : s.walls) {
+        os << "\n[[walls]]\nname = " << str(w.name) << "\n" << (w.closed ? "polygon" : "polyline") << " = [";
+        for (std::size_t k = 0; k < w.x.size(); ++k) os << (k ? ", " : "") << "[" << num(w.x[k]) << ", " << num(w.z[k]) << "]";
+        os << "]\n";
     }
     return os.str();
 }

@@ -93,7 +93,9 @@ const std::vector<CaseKey>& case_key_table() {
         {"output.fields", "list of strings", "[\"x\", \"z\", \"ux\", \"uz\", \"rho\", \"p\", \"kind\", \"id\", \"surface\"]",
          "those nine, with x, z and id"},
         {"probes", "[[probes]] tables of name, kind, position, min_fill", "none",
-         "kind \"pressure\" [x, z], \"front\", \"height\" [x]; min_fill 0 to 1, default 0.5"}};
+         "kind \"pressure\" [x, z], \"front\", \"height\" [x]; min_fill 0 to 1, default 0.5"},
+        {"walls", "[[walls]] tables of name, and polygon or polyline [[x, z], ...] in m", "none",
+         "vertices inside the tank; dummy or repulsive walls; not with wcsph.formulation = \"riemann\""}};
     return table;
 }
 

@@ -11,15 +11,17 @@ namespace wisp {
 namespace {
 // sum W(r - r_s) dr0^2 over the lattice sites r_s = ((i + 1/2) dr0, (k + 1/2) dr0) that fluid
 // can take: inside the tank's walls (above the floor, between the side walls), anywhere in
-// an open domain.
+// an open domain; outside the [[walls]].
 template <class Kernel>
-double reachable_fill(const Settings& s, const Kernel& kernel, double x, double z) {
+double reachable_fill(const World& w, const Kernel& kernel, double x, double z) {
+    const Settings& s = w.settings;
     const double dr0 = s.domain.dr0, reach = kernel.support();
     double sum = 0.0;
     for (long i = static_cast<long>(std::floor((x - reach) / dr0)); (i + 0.5) * dr0 <= x + reach; ++i)
         for (long k = static_cast<long>(std::floor((z - reach) / dr0)); (k + 0.5) * dr0 <= z + reach; ++k) {
             const double xs = (i + 0.5) * dr0, zs = (k + 0.5) * dr0;
             if (s.has_walls() && (xs < 0.0 || xs > s.domain.tank_length || zs < 0.0)) continue;
+            if (!w.solids.empty() && w.solids.contains(xs, zs)) continue;
             sum += kernel.W(std::hypot(x - xs, z - zs));
         }
     return sum * dr0 * dr0;
@@ -37,7 +39,7 @@ double shepard_pressure(const World& w, const Kernel& kernel, double x, double z
             weights += wv;
         }
     });
-    const bool filled = weights > 0.0 && weights >= min_fill * reachable_fill(w.settings, kernel, x, z);
+    const bool filled = weights > 0.0 && weights >= min_fill * reachable_fill(w, kernel, x, z);
     return filled ? weighted / weights : 0.0;
 }
 }  // namespace

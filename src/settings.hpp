@@ -32,6 +32,15 @@ struct Circle {
     double xc, zc, radius;
 };
 
+// A [[walls]] entry: a solid obstacle inside the tank (src/walls/solid_walls.hpp). closed: a
+// polygon, the solid its inside; open: a polyline, the solid a plate on its right (walking
+// from the first vertex to the last), 2 (layers + 1) dr0 thick, a wall on each face.
+struct WallShape {
+    std::string name;              // for messages (default "walls[k]")
+    std::vector<double> x, z;      // m, the vertices in order
+    bool closed = true;
+};
+
 struct ProbeSpec {
     std::string name;
     ProbeKind kind;
@@ -169,6 +178,7 @@ struct Settings {
     } output;
 
     std::vector<ProbeSpec> probes;
+    std::vector<WallShape> walls;   // [[walls]]: obstacles beside the tank's own walls
 
     // isph.preconditioner = "auto" picks BoomerAMG below this tolerance or from this many PPE
     // rows (io/case_file.cpp, resolve_preconditioner: the measurements behind them).

@@ -125,6 +125,8 @@ inline const std::vector<KeyValue>& walked_keys() {
         {"time.courant_advection", "0.05", {"time.integrator=verlet", "time.stepping=dual", "method.density=continuity"}},
         {"time.skin", "0.6", {"time.integrator=verlet", "time.stepping=dual"}},
         {"time.density_reinit", "\"none\"", {"time.integrator=verlet", "time.stepping=dual"}},
+        // A wedge in the tank's right-hand corner, under the fluid.
+        {"walls", "[{polygon = [[0.1, 0.0], [0.18, 0.0], [0.18, 0.08]]}]", {}},
     };
     return keys;
 }

@@ -55,14 +55,15 @@ TEST_CASE("every key of the engine is walked or said why not, and the reader rea
     const std::set<std::string> all(case_keys().begin(), case_keys().end());
     CHECK(covered == all);
     // Every key that `wisp check` prints is a key of the list.
-    const Settings s = load_case_text(tank_case, "walk.toml", {"method.scheme=isph", "isph.preconditioner=boomeramg"});
+    const Settings s = load_case_text(tank_case, "walk.toml", {"method.scheme=isph", "isph.preconditioner=boomeramg",
+                                                               "walls=[{polygon = [[0.1, 0.0], [0.18, 0.0], [0.18, 0.08]]}]"});
     std::istringstream toml(settings_to_toml(s));
     std::string section, line;
     while (std::getline(toml, line)) {
         if (line.empty() || line[0] == '#') continue;
-        if (line == "[[probes]]") { section = "probes"; continue; }
+        if (line == "[[probes]]" || line == "[[walls]]") { section = line.substr(2, line.size() - 4); continue; }
         if (line[0] == '[') { section = line.substr(1, line.size() - 2); continue; }
-        if (section == "probes") continue;
+        if (section == "probes" || section == "walls") continue;
         const std::string key = section + "." + line.substr(0, line.find(" ="));
         CHECK_MESSAGE(is_case_key(key), key << " is printed by wisp check but is not in io/case_keys.cpp");
     }
@@ -174,7 +175,7 @@ TEST_CASE("every row of docs/tests.md's table of figures is reported by a test")
     std::string sources;
     for (const char* name : {"test_hydrostatic", "test_dambreak_dry", "test_isph_ppe", "test_tensile", "test_repulsive",
                              "test_elliptical_drop", "test_kernel_correction", "test_across_ranks", "test_verlet",
-                             "test_dual_stepping", "test_riemann"}) {
+                             "test_dual_stepping", "test_riemann", "test_obstacles"}) {
         std::ifstream in(std::string(WISP_SOURCE_DIR) + "/tests/" + name + ".cpp");
         sources += std::string(std::istreambuf_iterator<char>(in), {});
     }

@@ -30,28 +30,15 @@ double fluid_mass(const ParticleStore& ps) {
     return m;
 }
 
-double median(std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    const std::size_t n = values.size();
-    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
 // ISPH's still tank: the deep particles' RMS error (% of rho0 g H) as the median of 11
-// instants over 0.75-1 s, since one instant meets the one-step kicks of surface flags that
-// flip (with mirror walls 0.4-1.5 % frame to frame at the default C_f, up to 3.4 % at
-// others; docs/tests.md, row still_tank.isph_mirror).
-// Returns the median and the last run's summary (at t = 1 s).
+// instants over 0.75-1 s (test::run_to_settled_instants; with mirror walls 0.4-1.5 % frame
+// to frame at the default C_f, up to 3.4 % at others; docs/tests.md, row
+// still_tank.isph_mirror). Returns the median and the last run's summary (at t = 1 s).
 std::pair<double, RunSummary> isph_settled_rms(Simulation& sim) {
     World& w = sim.world();
     std::vector<double> rms;
-    RunSummary r;
-    for (int k = 0; k <= 10; ++k) {
-        w.settings.time.t_end = 0.75 + 0.025 * k;
-        r = sim.run(nullptr, false);
-        CHECK(r.status == "completed");
-        rms.push_back(100 * test::hydrostatic_profile(w.ps, w.settings).rms);
-    }
-    return {median(rms), r};
+    const RunSummary r = test::run_to_settled_instants(sim, [&] { rms.push_back(100 * test::hydrostatic_profile(w.ps, w.settings).rms); });
+    return {test::median(rms), r};
 }
 }  // namespace
 
@@ -256,8 +243,8 @@ TEST_CASE("still water from P = 0, 2 s: ISPH settles to rho0 g (H - z); WCSPH's 
         Simulation sim(test::load("hydrostatic.toml", overrides));
         sim.run(nullptr, false);
         const auto [rms, u] = settled_samples(sim, 1.775, 0.025);
-        test::figure(converged ? "still_water_from_rest.isph_converged_rms" : "still_water_from_rest.isph_rms", median(rms));
-        test::figure(converged ? "still_water_from_rest.isph_converged_speed" : "still_water_from_rest.isph_speed", median(u));
+        test::figure(converged ? "still_water_from_rest.isph_converged_rms" : "still_water_from_rest.isph_rms", test::median(rms));
+        test::figure(converged ? "still_water_from_rest.isph_converged_speed" : "still_water_from_rest.isph_speed", test::median(u));
     }
     {
         Simulation sim(test::load("hydrostatic.toml", {"domain.initial_pressure=zero", "physics.gravity_ramp=0.5", "time.t_end=1.75"}));

@@ -1,5 +1,8 @@
 #pragma once
 // Shared helpers of the tests: lattices, and cases loaded from the project's cases/.
+#include <doctest/doctest.h>
+
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -10,6 +13,7 @@
 #include "density_pass.hpp"
 #include "kernel_correction.hpp"
 #include "kernel_cubic.hpp"
+#include "simulation.hpp"
 #include "world.hpp"
 
 namespace wisp::test {
@@ -81,6 +85,27 @@ inline Profile hydrostatic_profile(const ParticleStore& ps, const Settings& s) {
         ++r.count;
     }
     r.rms = std::sqrt(sum2 / r.count) / (rho0 * g * H);
+    return r;
+}
+
+inline double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// ISPH's still water, settled: one instant meets the one-step kicks of surface flags that
+// flip, so its figures are medians over instants. Runs `sim` to t = 0.75, 0.775, ..., 1 s
+// (11 instants), calls measure() at each, and returns the last run's summary.
+template <class Measure>
+RunSummary run_to_settled_instants(Simulation& sim, Measure&& measure) {
+    RunSummary r;
+    for (int k = 0; k <= 10; ++k) {
+        sim.world().settings.time.t_end = 0.75 + 0.025 * k;
+        r = sim.run(nullptr, false);
+        CHECK(r.status == "completed");
+        measure();
+    }
     return r;
 }
 

@@ -4,7 +4,11 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <string>
+#include <vector>
 
+#include "errors.hpp"
+#include "solid_walls.hpp"
 #include "tait_equation.hpp"
 
 namespace wisp {
@@ -91,31 +95,103 @@ void set_hydrostatic(const Settings& s, double tank_length, ParticleStore& ps) {
     }
 }
 
+// The lattice points (i + 1/2, k + 1/2) dr0 that fluid can take: in a tank, those between its
+// side walls and above its floor; and outside every [[walls]] solid. With solids, held as a
+// mask over the box the wall loop reads (the loop's box widened by `reach`).
+class OpenLattice {
+public:
+    OpenLattice(const Settings& s, const SolidWalls& solids, long nx, long nz, long reach)
+        : nx_(nx), tank_(s.has_walls()), solids_(!solids.empty()) {
+        if (!solids_) return;
+        const long margin = s.dummy_layers + 1 + reach;
+        i0_ = -margin, k0_ = -margin, width_ = nx + 2 * margin, height_ = nz + 2 * margin;
+        mask_.assign(static_cast<std::size_t>(width_ * height_), 0);
+        const double dr0 = s.domain.dr0;
+#pragma omp parallel for schedule(static)
+        for (long k = 0; k < height_; ++k)
+            for (long i = 0; i < width_; ++i)
+                mask_[k * width_ + i] = in_tank(i + i0_, k + k0_) && !solids.contains((i + i0_ + 0.5) * dr0, (k + k0_ + 0.5) * dr0);
+    }
+
+    bool open(long i, long k) const {
+        if (!solids_) return in_tank(i, k);
+        i -= i0_, k -= k0_;
+        return i >= 0 && i < width_ && k >= 0 && k < height_ && mask_[k * width_ + i];
+    }
+
+    // The Chebyshev lattice distance from (i, k) to the nearest open point; reach + 1 if it
+    // is farther than reach.
+    long distance(long i, long k, long reach) const {
+        for (long d = 1; d <= reach; ++d)
+            for (long a = -d; a <= d; ++a)
+                if (open(i + a, k - d) || open(i + a, k + d) || open(i - d, k + a) || open(i + d, k + a)) return d;
+        return reach + 1;
+    }
+
+private:
+    bool in_tank(long i, long k) const { return !tank_ || (i >= 0 && i < nx_ && k >= 0); }
+
+    long nx_;
+    bool tank_, solids_;
+    long i0_ = 0, k0_ = 0, width_ = 0, height_ = 0;
+    std::vector<std::uint8_t> mask_;
+};
+
 // Calls add(x, z, kind) for every particle of the scene, in the order of their ids.
-// Fluid: lattice points (i + 1/2, k + 1/2) dr0 strictly inside a fluid rectangle or circle,
-// row by row. Walls: the same lattice continued outside the tank (left, right, floor) of
-// nx x nz cells; the first line outside is the wall line, `layers` lines of dummies lie
-// behind it. The level of a point is its lattice distance from the tank interior
-// (Chebyshev, so corners fill). Mirror walls have no particles of their own: their images
-// are made each step (mirror_walls.hpp).
+// Fluid: lattice points (i + 1/2, k + 1/2) dr0 strictly inside a fluid rectangle or circle
+// and open (OpenLattice), row by row. Walls: the same lattice continued outside the tank
+// (left, right, floor) of nx x nz cells and into the [[walls]] solids: a point that is not
+// open and lies within `layers` + 1 of an open one, by the Chebyshev lattice distance d, is
+// the wall line's (d = 1) or one of the dummies behind it (d = 2 .. layers + 1). Every
+// lattice point is one particle or none, so no face, corner or join of solids leaves a gap
+// or a doubled particle; in a tank without [[walls]] d is the tank's level (its distance
+// from the interior, corners filled) plus one. Mirror walls have no particles of their own:
+// their images are made each step (mirror_walls.hpp).
 template <class Add>
-void for_each_scene_particle(const Settings& s, long nx, long nz, Add&& add) {
+void for_each_scene_particle(const Settings& s, const SolidWalls& solids, const OpenLattice& lattice_open, long nx, long nz,
+                             Add&& add) {
     const double dr0 = s.domain.dr0;
+    const long layers = s.dummy_layers, reach = layers + 1;
     const LatticeRange lattice = fluid_lattice(s);
     for (long k = lattice.k0; k < lattice.k1; ++k)
         for (long i = lattice.i0; i < lattice.i1; ++i) {
             const double x = (i + 0.5) * dr0, z = (k + 0.5) * dr0;
-            if (inside_fluid(s, x, z)) add(x, z, fluid);
+            if (inside_fluid(s, x, z) && (solids.empty() || lattice_open.open(i, k))) add(x, z, fluid);
         }
-    const long layers = s.dummy_layers;
     const bool mirror = s.boundary.treatment == BoundaryTreatment::mirror;
     for (long k = -(layers + 1); k < nz && !mirror && s.has_walls(); ++k)
         for (long i = -(layers + 1); i < nx + layers + 1; ++i) {
-            const long out_x = i < 0 ? -i - 1 : (i >= nx ? i - nx : -1);
-            const long out_z = k < 0 ? -k - 1 : -1;
-            const long level = std::max(out_x, out_z);
-            if (level >= 0) add((i + 0.5) * dr0, (k + 0.5) * dr0, level == 0 ? wall : dummy);   // level < 0: inside the tank
+            if (lattice_open.open(i, k)) continue;
+            const long d = lattice_open.distance(i, k, reach);
+            if (d <= reach) add((i + 0.5) * dr0, (k + 0.5) * dr0, d == 1 ? wall : dummy);
         }
+}
+
+// A fluid rectangle or disk wholly inside the [[walls]] is refused: it would make nothing.
+void check_fluid_kept(const Settings& s, const SolidWalls& solids) {
+    const double dr0 = s.domain.dr0;
+    const auto kept = [&](double x0, double z0, double x1, double z1, auto&& in_shape) {
+        for (long k = std::lround(std::floor(z0 / dr0)); (k + 0.5) * dr0 < z1; ++k)
+            for (long i = std::lround(std::floor(x0 / dr0)); (i + 0.5) * dr0 < x1; ++i) {
+                const double x = (i + 0.5) * dr0, z = (k + 0.5) * dr0;
+                if (in_shape(x, z) && !solids.contains(x, z)) return true;
+            }
+        return false;
+    };
+    for (std::size_t n = 0; n < s.domain.fluid.size(); ++n) {
+        const Rect& r = s.domain.fluid[n];
+        if (!kept(r.x0, r.z0, r.x0 + r.width, r.z0 + r.height, [&](double x, double z) {
+                return x > r.x0 && x < r.x0 + r.width && z > r.z0 && z < r.z0 + r.height;
+            }))
+            throw InputError(s.source_file + ": key 'domain.fluid[" + std::to_string(n) + "]': every particle of it lies inside [[walls]]");
+    }
+    for (std::size_t n = 0; n < s.domain.circles.size(); ++n) {
+        const Circle& c = s.domain.circles[n];
+        if (!kept(c.xc - c.radius, c.zc - c.radius, c.xc + c.radius, c.zc + c.radius, [&](double x, double z) {
+                return (x - c.xc) * (x - c.xc) + (z - c.zc) * (z - c.zc) < c.radius * c.radius;
+            }))
+            throw InputError(s.source_file + ": key 'domain.circles[" + std::to_string(n) + "]': every particle of it lies inside [[walls]]");
+    }
 }
 
 }  // namespace
@@ -128,13 +204,16 @@ SceneExtent build_scene(const Settings& s, ParticleStore& ps) {
     e.tank_length = nx * dr0;
     e.tank_height = nz * dr0;
     const double mass = s.physics.rho0 * dr0 * dr0;
+    const SolidWalls solids = solid_walls(s);
+    if (!solids.empty()) check_fluid_kept(s, solids);
+    const OpenLattice lattice_open(s, solids, nx, nz, s.dummy_layers + 1);
     ps = ParticleStore{};
     // Counted first, so that the store is allocated once at its size: grown by push_back,
     // its fields held half as much again, resident, from the freed buffers of each growth.
     std::size_t count = 0;
-    for_each_scene_particle(s, nx, nz, [&](double, double, Kind) { ++count; });
+    for_each_scene_particle(s, solids, lattice_open, nx, nz, [&](double, double, Kind) { ++count; });
     ps.for_each_state_field([count](auto& field) { field.reserve(count); });
-    for_each_scene_particle(s, nx, nz, [&](double x, double z, Kind kind) {
+    for_each_scene_particle(s, solids, lattice_open, nx, nz, [&](double x, double z, Kind kind) {
         // Repulsive walls (Eq. 25) act by their force alone: massless, they add nothing
         // to the density, pressure or viscous sums of the fluid.
         const bool massless = kind != fluid && s.boundary.treatment == BoundaryTreatment::repulsive;

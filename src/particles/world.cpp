@@ -16,6 +16,7 @@ namespace wisp {
 World::World(const Settings& s, RankTeam ranks) : settings(s), team(std::move(ranks)) {
     grid.set_ranks(team.size(), team.rank());
     extent = build_scene(settings, ps);
+    solids = solid_walls(settings);
     if (s.method.scheme == SchemeKind::wcsph && s.time.verlet) ps.carries_rates = true, ps.use(ps.drho);
     fluid_count = static_cast<std::size_t>(std::count(ps.kind.begin(), ps.kind.end(), fluid));
     persistent_count = ps.size();
@@ -74,7 +75,11 @@ World::WallSide World::wall_side(std::uint32_t i) const {
     const auto past = [&](double d) { return x < -d || x > length + d || z < -d; };
     const double half = 0.5 * settings.domain.dr0;
     if (mirror_walls) return past(half) ? WallSide::through : past(0.0) ? WallSide::in_wall : WallSide::inside;
-    return past(thickness) ? WallSide::through : past(half) ? WallSide::in_wall : WallSide::inside;
+    if (past(thickness)) return WallSide::through;
+    if (past(half)) return WallSide::in_wall;
+    if (solids.empty()) return WallSide::inside;
+    const double depth = solids.depth(x, z);
+    return depth > solids.layer_depth() ? WallSide::through : depth > half ? WallSide::in_wall : WallSide::inside;
 }
 
 void World::spill_over_walls() {

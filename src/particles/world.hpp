@@ -13,6 +13,7 @@
 #include "rank_team.hpp"
 #include "scene_setup.hpp"
 #include "settings.hpp"
+#include "solid_walls.hpp"
 #include "time_step.hpp"
 
 namespace wisp {
@@ -35,6 +36,7 @@ struct World {
     RankTeam team;   // the ranks that run the case (one by default)
     ParticleStore ps;
     SceneExtent extent{};
+    SolidWalls solids;   // the case's [[walls]] (none in most cases)
     CellGrid grid;
     NeighbourList neighbours;
     std::vector<std::uint8_t> reorder_bytes;   // reorder()'s scratch for the byte fields
@@ -136,6 +138,9 @@ struct World {
     //    image would lie inside the fluid.
     //  - in_wall: short of that, but past the line of the first wall particles (dr0 / 2
     //    outside the tank), or past a mirror wall's plane: the walls push it back.
+    //  - in a [[walls]] solid (SolidWalls::depth): through deeper than its wall line and
+    //    dummies (T), in_wall deeper than dr0 / 2. A plate is 2 T thick, so a particle in it
+    //    is at most in_wall.
     //  - inside: everything else, a splash above the tank included.
     enum class WallSide { inside, in_wall, over, through };
     WallSide wall_side(std::uint32_t i) const;

@@ -1,0 +1,56 @@
+#pragma once
+// The case's [[walls]] as solids (docs/guide.md, "Obstacles: [[walls]]"): where a point lies
+// inside one, and how deep. The scene lays its wall and dummy particles on the lattice points
+// inside them (src/particles/scene_setup.cpp); the health check and the probes ask them where
+// fluid cannot be.
+//  - a polygon (closed): its inside (even-odd rule);
+//  - a polyline (open): a plate laid on its right, walking from the first vertex to the last,
+//    2 T thick: the strips 2 T wide on the right of its segments, joined at each vertex by
+//    the wedge they leave open there. T = (layers + 1) dr0, so that each face carries a wall
+//    line and the dummies that fill 2h behind it.
+#include <string>
+#include <vector>
+
+#include "settings.hpp"
+
+namespace wisp {
+
+class SolidWalls {
+public:
+    SolidWalls() = default;
+    SolidWalls(const std::vector<WallShape>& shapes, double layer_depth);
+
+    bool empty() const { return shapes_.empty(); }
+    std::size_t size() const { return shapes_.size(); }
+    // The first shape whose solid holds (x, z), or -1.
+    int shape_at(double x, double z) const;
+    bool contains(double x, double z) const { return shape_at(x, z) >= 0; }
+    // For a point inside a solid: its distance to that solid's nearest face (m); 0 outside.
+    double depth(double x, double z) const;
+    // T: the depth of a face's wall line and dummies.
+    double layer_depth() const { return layer_depth_; }
+
+private:
+    struct Shape {
+        std::vector<double> x, z;
+        bool closed = true;
+        double xmin = 0, xmax = 0, zmin = 0, zmax = 0;   // the solid's bounding box
+    };
+    bool inside(const Shape& s, double x, double z) const;
+    double depth_in(const Shape& s, double x, double z) const;
+
+    std::vector<Shape> shapes_;
+    double layer_depth_ = 0.0;
+};
+
+// The case's [[walls]], each face T = (boundary layers + 1) dr0 deep.
+inline SolidWalls solid_walls(const Settings& s) { return SolidWalls(s.walls, (s.dummy_layers + 1) * s.domain.dr0); }
+
+// The shortest distance from (x, z) to the segment (ax, az)-(bx, bz).
+double distance_to_segment(double x, double z, double ax, double az, double bx, double bz);
+
+// The first problem of a [[walls]] shape's vertices ("" if none): too few, a zero-length
+// edge, edges that cross (a polygon must be simple), a polygon of no area.
+std::string shape_problem(const WallShape& w);
+
+}  // namespace wisp
