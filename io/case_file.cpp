@@ -259,6 +259,27 @@ void read_probes(KeyReader& r, const toml::table& root, Settings& s) {
     }
 }
 
+// Vertices [[x, z], ...] in m, each inside the tank where there is one (`key` names the list in
+// messages).
+std::pair<std::vector<double>, std::vector<double>> read_vertices(const KeyReader& r, const Settings& s, const toml::node& n,
+                                                                  const std::string& key) {
+    const toml::array* vertices = n.as_array();
+    if (!vertices) r.fail(key, "expected vertices [[x, z], ...] in m");
+    std::vector<double> xs, zs;
+    const double tol = 1e-9 * std::max(s.domain.tank_length, s.domain.tank_height);
+    for (const toml::node& v : *vertices) {
+        const toml::array* xz = v.as_array();
+        if (!xz || xz->size() != 2 || !(*xz)[0].is_number() || !(*xz)[1].is_number())
+            r.fail(key, "expected vertices [[x, z], ...] in m, got " + repr(v));
+        const double x = *(*xz)[0].value<double>(), z = *(*xz)[1].value<double>();
+        if (s.has_walls() && (x < -tol || x > s.domain.tank_length + tol || z < -tol || z > s.domain.tank_height + tol))
+            r.fail(key, "the vertex " + repr(v) + " lies outside the tank [0, " + repr(toml::value<double>(s.domain.tank_length)) +
+                            "] x [0, " + repr(toml::value<double>(s.domain.tank_height)) + "]");
+        xs.push_back(x), zs.push_back(z);
+    }
+    return {xs, zs};
+}
+
 // [[walls]] (src/walls/solid_walls.hpp): each a name and one of polygon (closed) or polyline
 // (open), vertices [[x, z], ...] in m inside the tank. The dummy and repulsive treatments lay
 // their particles in them; mirror walls are the tank's planes only, and the Riemann
@@ -276,7 +297,6 @@ void read_walls(KeyReader& r, const toml::table& root, Settings& s) {
     if (s.wcsph.riemann)
         r.fail("walls", "not with wcsph.formulation = \"riemann\": its wall term needs a wall normal, which only the tank's "
                         "walls give yet");
-    const double tol = 1e-9 * std::max(s.domain.tank_length, s.domain.tank_height);
     for (std::size_t i = 0; i < a->size(); ++i) {
         const std::string where = "walls[" + std::to_string(i) + "]";
         const toml::table* t = (*a)[i].as_table();
@@ -297,18 +317,7 @@ void read_walls(KeyReader& r, const toml::table& root, Settings& s) {
             r.fail(where, "expected one of polygon (a closed solid) or polyline (a plate on its right), [[x, z], ...] in m");
         w.closed = t->contains("polygon");
         const std::string key = where + (w.closed ? ".polygon" : ".polyline");
-        const toml::array* vertices = (*t)[w.closed ? "polygon" : "polyline"].as_array();
-        if (!vertices) r.fail(key, "expected vertices [[x, z], ...] in m");
-        for (const toml::node& v : *vertices) {
-            const toml::array* xz = v.as_array();
-            if (!xz || xz->size() != 2 || !(*xz)[0].is_number() || !(*xz)[1].is_number())
-                r.fail(key, "expected vertices [[x, z], ...] in m, got " + repr(v));
-            w.x.push_back(*(*xz)[0].value<double>()), w.z.push_back(*(*xz)[1].value<double>());
-            const double x = w.x.back(), z = w.z.back();
-            if (x < -tol || x > s.domain.tank_length + tol || z < -tol || z > s.domain.tank_height + tol)
-                r.fail(key, "the vertex " + repr(v) + " lies outside the tank [0, " + repr(toml::value<double>(s.domain.tank_length)) +
-                                "] x [0, " + repr(toml::value<double>(s.domain.tank_height)) + "]");
-        }
+        std::tie(w.x, w.z) = read_vertices(r, s, *(*t)[w.closed ? "polygon" : "polyline"].node(), key);
         if (const std::string problem = shape_problem(w); !problem.empty()) r.fail(key, problem);
         s.walls.push_back(std::move(w));
     }
@@ -338,6 +347,22 @@ std::vector<std::vector<double>> read_shapes(KeyReader& r, const toml::table& ro
     return out;
 }
 
+// domain.fluid_polygons: fluid polygons [[[x, z], ...], ...] beside the rectangles and disks.
+void read_fluid_polygons(KeyReader& r, const toml::table& root, Settings& s) {
+    r.mark("domain.fluid_polygons");
+    const toml::node* n = root["domain"]["fluid_polygons"].node();
+    if (!n) return;
+    const toml::array* list = n->as_array();
+    if (!list) r.fail("domain.fluid_polygons", "expected a list of polygons [[[x, z], ...], ...] in m");
+    for (std::size_t i = 0; i < list->size(); ++i) {
+        WallShape f;
+        f.name = "domain.fluid_polygons[" + std::to_string(i) + "]";
+        std::tie(f.x, f.z) = read_vertices(r, s, (*list)[i], f.name);
+        if (const std::string problem = shape_problem(f); !problem.empty()) r.fail(f.name, problem);
+        s.domain.fluid_polygons.push_back(std::move(f));
+    }
+}
+
 // domain.tank (none without walls), dr0, the fluid's rectangles and circles, and the
 // initial velocity gradient.
 void read_domain(KeyReader& r, const toml::table& root, Settings& s) {
@@ -352,8 +377,10 @@ void read_domain(KeyReader& r, const toml::table& root, Settings& s) {
 
     const auto rects = read_shapes(r, root, "fluid", 4, "[[x0, z0, width, height], ...]");
     const auto circles = read_shapes(r, root, "circles", 3, "[[x_centre, z_centre, radius], ...]");
-    if (rects.empty() && circles.empty())
-        r.fail("domain.fluid", "required: a list of rectangles [[x0, z0, width, height], ...] (or domain.circles)");
+    read_fluid_polygons(r, root, s);
+    if (rects.empty() && circles.empty() && s.domain.fluid_polygons.empty())
+        r.fail("domain.fluid", "required: a list of rectangles [[x0, z0, width, height], ...] (or domain.circles, "
+                               "domain.fluid_polygons)");
     const double tol = 1e-9 * std::max(s.domain.tank_length, s.domain.tank_height);
     const auto outside_tank = [&](double x0, double z0, double x1, double z1) {
         return walls && (x0 < -tol || z0 < -tol || x1 > s.domain.tank_length + tol || z1 > s.domain.tank_height + tol);
@@ -485,6 +512,11 @@ ParticleEstimate estimate_particles(const Settings& s) {
     ParticleEstimate e;
     for (const Rect& f : s.domain.fluid) e.fluid += f.width * f.height / cell;
     for (const Circle& c : s.domain.circles) e.fluid += 3.141592653589793 * c.radius * c.radius / cell;
+    for (const WallShape& f : s.domain.fluid_polygons) {   // the shoelace area
+        double area2 = 0;
+        for (std::size_t a = 0, b = f.x.size() - 1; a < f.x.size(); b = a++) area2 += f.x[b] * f.z[a] - f.x[a] * f.z[b];
+        e.fluid += 0.5 * std::fabs(area2) / cell;
+    }
     const double lines = s.dummy_layers + 1.0, perimeter = (s.domain.tank_length + 2.0 * s.domain.tank_height) / dr0;
     e.walls = s.has_walls() ? lines * (perimeter + 2.0 * lines) : 0.0;
     e.wall_lines = s.has_walls() && s.boundary.treatment != BoundaryTreatment::mirror ? perimeter + 2.0 : 0.0;
@@ -537,6 +569,7 @@ void resolve_derived(Settings& s) {
     double top = 0.0;
     for (const Rect& f : s.domain.fluid) top = std::max(top, f.z0 + f.height);
     for (const Circle& c : s.domain.circles) top = std::max(top, c.zc + c.radius);
+    for (const WallShape& f : s.domain.fluid_polygons) top = std::max(top, *std::max_element(f.z.begin(), f.z.end()));
     const double g = std::hypot(s.physics.gx, s.physics.gz);
     if (s.wcsph.u_ref <= 0.0) s.wcsph.u_ref = std::sqrt(2.0 * g * top);
     s.sound_speed = s.wcsph.c_s > 0.0 ? s.wcsph.c_s : s.wcsph.c_factor * s.wcsph.u_ref;
@@ -815,8 +848,8 @@ Settings settings_from(toml::table root, const std::string& path, const std::vec
     }
 
     if (s.domain.hydrostatic_start && (!s.has_walls() || !s.domain.circles.empty()))
-        r.fail("domain.initial_pressure", "\"hydrostatic\" needs a tank and rectangles of fluid (its depth is measured "
-                                          "from the top of the rectangle above each particle)");
+        r.fail("domain.initial_pressure", "\"hydrostatic\" needs a tank and rectangles or polygons of fluid (its depth is "
+                                          "measured from the top of the fluid shapes above each particle)");
     if (s.domain.hydrostatic_start && s.physics.gravity_ramp > 0)
         r.fail("physics.gravity_ramp", "a ramp starts without gravity, so it needs domain.initial_pressure = \"zero\" "
                                        "(the hydrostatic start already carries the full weight)");
@@ -902,6 +935,13 @@ std::string settings_to_toml(const Settings& s) {
     for (std::size_t k = 0; k < s.domain.circles.size(); ++k) {
         const Circle& c = s.domain.circles[k];
         os << (k ? ", " : "") << "[" << num(c.xc) << ", " << num(c.zc) << ", " << num(c.radius) << "]";
+    }
+    os << "]\nfluid_polygons = [";
+    for (std::size_t k = 0; k < s.domain.fluid_polygons.size(); ++k) {
+        const WallShape& f = s.domain.fluid_polygons[k];
+        os << (k ? ", " : "") << "[";
+        for (std::size_t v = 0; v < f.x.size(); ++v) os << (v ? ", " : "") << "[" << num(f.x[v]) << ", " << num(f.z[v]) << "]";
+        os << "]";
     }
     os << "]\ninitial_velocity_gradient = [[" << num(s.domain.gxx) << ", " << num(s.domain.gxz) << "], [" << num(s.domain.gzx)
        << ", " << num(s.domain.gzz) << "]]";

@@ -60,6 +60,7 @@ struct Settings {
         double tank_length = 0.0, tank_height = 0.0;   // m; the tank's inner walls are x = 0, x = L, z = 0 (0: no tank)
         std::vector<Rect> fluid;                       // m
         std::vector<Circle> circles;                   // m, fluid disks beside the rectangles
+        std::vector<WallShape> fluid_polygons;         // m, fluid polygons beside them (closed, named by their key)
         // Initial velocity u = G r (domain.initial_velocity_gradient = [[Gxx, Gxz], [Gzx, Gzz]]), 1/s.
         double gxx = 0.0, gxz = 0.0, gzx = 0.0, gzz = 0.0;
         double dr0 = 0.0;                              // m, initial particle spacing

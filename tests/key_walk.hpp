@@ -57,6 +57,7 @@ inline const std::vector<KeyValue>& walked_keys() {
         {"domain.tank", "[0.2, 0.4]", {}},
         {"domain.fluid", "[[0.0, 0.0, 0.12, 0.3]]", {}},
         {"domain.circles", "[[0.1, 0.35, 0.03]]", {}},
+        {"domain.fluid_polygons", "[[[0.16, 0.0], [0.18, 0.0], [0.18, 0.05]]]", {}},
         {"domain.initial_velocity_gradient", "[[2.0, 0.0], [0.0, -2.0]]", {}},
         {"domain.dr0", "0.025", {}},
         {"domain.initial_pressure", "\"hydrostatic\"", {}},

@@ -30,8 +30,11 @@ namespace {
 
 // The key's value as `wisp check` prints it ("" where it prints no such line).
 std::string resolved_value(const Settings& s, const std::string& key) {
+    const std::size_t dot = key.find('.');
+    if (dot == std::string::npos) return "";   // an array of tables ([[probes]], [[walls]]) has no one line
     std::istringstream toml(settings_to_toml(s));
-    const std::string section = "[" + key.substr(0, key.find('.')) + "]", name = key.substr(key.find('.') + 1) + " = ";
+    std::string section = "[", name = key.substr(dot + 1);
+    section.append(key, 0, dot).append("]"), name.append(" = ");
     std::string current, line;
     while (std::getline(toml, line)) {
         if (!line.empty() && line[0] == '[') current = line;
@@ -175,7 +178,7 @@ TEST_CASE("every row of docs/tests.md's table of figures is reported by a test")
     std::string sources;
     for (const char* name : {"test_hydrostatic", "test_dambreak_dry", "test_isph_ppe", "test_tensile", "test_repulsive",
                              "test_elliptical_drop", "test_kernel_correction", "test_across_ranks", "test_verlet",
-                             "test_dual_stepping", "test_riemann", "test_obstacles"}) {
+                             "test_dual_stepping", "test_riemann", "test_obstacles", "test_sloshing"}) {
         std::ifstream in(std::string(WISP_SOURCE_DIR) + "/tests/" + name + ".cpp");
         sources += std::string(std::istreambuf_iterator<char>(in), {});
     }

@@ -196,3 +196,31 @@ TEST_CASE("still water over a slope and around a submerged block, 1 s from the h
         CHECK(r.fluid_in_walls == 0);
     }
 }
+
+// cases/dambreak_obstacle.toml (Koshizuka, Tamako & Oka 1995): the surge strikes the block at
+// about 0.13 s and is thrown over it. At a / 20 to 1 s by both schemes, no particle goes
+// through a wall or stays in one (deeper than dr0 / 2), and water lands beyond the block (perf: docs/guide.md,
+// "Obstacles, slopes and plates", has the three resolutions).
+TEST_CASE("a dam break against a block, both schemes to 1 s: nothing through a wall, water beyond the block") {
+    for (const bool isph : {false, true}) {
+        CAPTURE(isph);
+        Simulation sim(test::load("dambreak_obstacle.toml", {isph ? "method.scheme=isph" : "method.scheme=wcsph",
+                                                             "domain.dr0=0.0073", "output.every=0"}));
+        const RunSummary r = sim.run(nullptr, false);
+        CHECK(r.status == "completed");
+        CHECK(r.t == 1.0);
+        CHECK(r.fluid_outside == 0);
+        CHECK(r.fluid_in_walls == 0);
+        const ParticleStore& ps = sim.world().ps;
+        std::size_t beyond = 0, inside = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i) {
+            if (ps.kind[i] != fluid) continue;
+            beyond += ps.x[i] > 0.316;
+            inside += sim.world().solids.contains(ps.x[i], ps.z[i]);
+        }
+        MESSAGE(std::string(isph ? "ISPH" : "WCSPH") << ": " << beyond << " fluid particles beyond the block at 1 s, " << inside
+                                                      << " inside it, " << r.spilled << " spilled, " << r.steps << " steps");
+        CHECK(beyond > 100);
+        CHECK(inside <= 2);   // within dr0 / 2 of a face, where the wall pushes it back (measured 0 and 1)
+    }
+}

@@ -20,6 +20,8 @@ bool inside_fluid(const Settings& s, double x, double z) {
         if (x > r.x0 && x < r.x0 + r.width && z > r.z0 && z < r.z0 + r.height) return true;
     for (const Circle& c : s.domain.circles)
         if ((x - c.xc) * (x - c.xc) + (z - c.zc) * (z - c.zc) < c.radius * c.radius) return true;
+    for (const WallShape& f : s.domain.fluid_polygons)
+        if (inside_polygon(f.x, f.z, x, z)) return true;
     return false;
 }
 
@@ -37,6 +39,9 @@ LatticeRange fluid_lattice(const Settings& s) {
     for (const Circle& c : s.domain.circles)
         xmin = std::min(xmin, c.xc - c.radius), xmax = std::max(xmax, c.xc + c.radius), zmin = std::min(zmin, c.zc - c.radius),
         zmax = std::max(zmax, c.zc + c.radius);
+    for (const WallShape& f : s.domain.fluid_polygons)
+        for (std::size_t k = 0; k < f.x.size(); ++k)
+            xmin = std::min(xmin, f.x[k]), xmax = std::max(xmax, f.x[k]), zmin = std::min(zmin, f.z[k]), zmax = std::max(zmax, f.z[k]);
     const double dr0 = s.domain.dr0;
     return {std::lround(std::floor(xmin / dr0)) - 1, std::lround(std::ceil(xmax / dr0)) + 1,
             std::lround(std::floor(zmin / dr0)) - 1, std::lround(std::ceil(zmax / dr0)) + 1};
@@ -74,11 +79,12 @@ void anchor_dummies(ParticleStore& ps) {
     }
 }
 
-// Height of the fluid column above x: the highest top of the rectangles over x.
+// Height of the fluid column above x: the highest top of the rectangles and polygons over x.
 double column_top(const Settings& s, double x) {
     double top = 0.0;
     for (const Rect& r : s.domain.fluid)
         if (x >= r.x0 && x <= r.x0 + r.width) top = std::max(top, r.z0 + r.height);
+    for (const WallShape& f : s.domain.fluid_polygons) top = std::max(top, polygon_top(f.x, f.z, x));
     return top;
 }
 
@@ -184,6 +190,12 @@ void check_fluid_kept(const Settings& s, const SolidWalls& solids) {
                 return x > r.x0 && x < r.x0 + r.width && z > r.z0 && z < r.z0 + r.height;
             }))
             throw InputError(s.source_file + ": key 'domain.fluid[" + std::to_string(n) + "]': every particle of it lies inside [[walls]]");
+    }
+    for (const WallShape& f : s.domain.fluid_polygons) {
+        const auto [x0, x1] = std::minmax_element(f.x.begin(), f.x.end());
+        const auto [z0, z1] = std::minmax_element(f.z.begin(), f.z.end());
+        if (!kept(*x0, *z0, *x1, *z1, [&](double x, double z) { return inside_polygon(f.x, f.z, x, z); }))
+            throw InputError(s.source_file + ": key '" + f.name + "': every particle of it lies inside [[walls]]");
     }
     for (std::size_t n = 0; n < s.domain.circles.size(); ++n) {
         const Circle& c = s.domain.circles[n];

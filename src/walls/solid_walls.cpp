@@ -22,6 +22,24 @@ bool segments_cross(double ax, double az, double bx, double bz, double cx, doubl
 }
 }  // namespace
 
+bool inside_polygon(const std::vector<double>& x, const std::vector<double>& z, double px, double pz) {
+    bool in = false;   // count the edges a ray to +x crosses
+    const std::size_t n = x.size();
+    for (std::size_t a = 0, b = n - 1; a < n; b = a++)
+        if ((z[a] > pz) != (z[b] > pz) && px < x[b] + (x[a] - x[b]) * (pz - z[b]) / (z[a] - z[b])) in = !in;
+    return in;
+}
+
+double polygon_top(const std::vector<double>& x, const std::vector<double>& z, double px) {
+    double top = -std::numeric_limits<double>::infinity();
+    const std::size_t n = x.size();
+    for (std::size_t a = 0, b = n - 1; a < n; b = a++) {
+        if (std::min(x[a], x[b]) > px || std::max(x[a], x[b]) < px) continue;
+        top = std::max(top, x[a] == x[b] ? std::max(z[a], z[b]) : z[b] + (z[a] - z[b]) * (px - x[b]) / (x[a] - x[b]));
+    }
+    return top;
+}
+
 double distance_to_segment(double x, double z, double ax, double az, double bx, double bz) {
     const double ex = bx - ax, ez = bz - az, len2 = ex * ex + ez * ez;
     const double t = len2 > 0 ? std::clamp(((x - ax) * ex + (z - az) * ez) / len2, 0.0, 1.0) : 0.0;
@@ -65,12 +83,7 @@ SolidWalls::SolidWalls(const std::vector<WallShape>& shapes, double layer_depth)
 bool SolidWalls::inside(const Shape& s, double x, double z) const {
     if (x < s.xmin || x > s.xmax || z < s.zmin || z > s.zmax) return false;
     const std::size_t n = s.x.size();
-    if (s.closed) {   // even-odd: count the edges a ray to +x crosses
-        bool in = false;
-        for (std::size_t a = 0, b = n - 1; a < n; b = a++)
-            if ((s.z[a] > z) != (s.z[b] > z) && x < s.x[b] + (s.x[a] - s.x[b]) * (z - s.z[b]) / (s.z[a] - s.z[b])) in = !in;
-        return in;
-    }
+    if (s.closed) return inside_polygon(s.x, s.z, x, z);
     const double width = 2.0 * layer_depth_;
     for (std::size_t a = 0; a + 1 < n; ++a) {   // the strip right of segment a
         const double ex = s.x[a + 1] - s.x[a], ez = s.z[a + 1] - s.z[a], len = std::hypot(ex, ez);

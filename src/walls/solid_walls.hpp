@@ -46,6 +46,12 @@ private:
 // The case's [[walls]], each face T = (boundary layers + 1) dr0 deep.
 inline SolidWalls solid_walls(const Settings& s) { return SolidWalls(s.walls, (s.dummy_layers + 1) * s.domain.dr0); }
 
+// Whether (px, pz) lies inside the polygon of vertices (x, z) (even-odd rule).
+bool inside_polygon(const std::vector<double>& x, const std::vector<double>& z, double px, double pz);
+
+// The highest z of the polygon's outline above x (its edges that span x), or -infinity.
+double polygon_top(const std::vector<double>& x, const std::vector<double>& z, double px);
+
 // The shortest distance from (x, z) to the segment (ax, az)-(bx, bz).
 double distance_to_segment(double x, double z, double ax, double az, double bx, double bz);
 
