@@ -280,6 +280,46 @@ std::pair<std::vector<double>, std::vector<double>> read_vertices(const KeyReade
     return {xs, zs};
 }
 
+// A [[walls]] entry's motion (src/walls/wall_motion.hpp): "none" (the default), "translate"
+// with velocity = [ux, uz] in m/s, or "sinusoid" with amplitude = [ax, az] in m and period in
+// s; each from start (s, default 0). A key of the other law is refused.
+WallMotion read_wall_motion(const KeyReader& r, const toml::table& t, const std::string& where) {
+    WallMotion m;
+    const auto pair_of = [&](const char* name, const char* unit) -> std::pair<double, double> {
+        const toml::array* a = t[name].as_array();
+        if (!a || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
+            r.fail(where + "." + name, std::string("expected [x, z] in ") + unit);
+        return {*(*a)[0].value<double>(), *(*a)[1].value<double>()};
+    };
+    const std::string law = t.contains("motion") ? t["motion"].value<std::string>().value_or("?") : "none";
+    if (law == "none") {
+        for (const char* key : {"velocity", "amplitude", "period", "start"})
+            if (t.contains(key)) r.fail(where + "." + key, "applies only with motion = \"translate\" or \"sinusoid\"");
+        return m;
+    }
+    if (law != "translate" && law != "sinusoid")
+        r.fail(where + ".motion", "expected one of \"none\", \"translate\", \"sinusoid\"");
+    if (t.contains("start")) {
+        const auto start = t["start"].value<double>();
+        if (!start || !(*start >= 0)) r.fail(where + ".start", "expected a number of s >= 0");
+        m.start = *start;
+    }
+    if (law == "translate") {
+        for (const char* key : {"amplitude", "period"})
+            if (t.contains(key)) r.fail(where + "." + key, "applies only with motion = \"sinusoid\"");
+        m.law = WallMotion::Law::translate;
+        std::tie(m.vx, m.vz) = pair_of("velocity", "m/s");
+        return m;
+    }
+    if (t.contains("velocity")) r.fail(where + ".velocity", "applies only with motion = \"translate\"");
+    m.law = WallMotion::Law::sinusoid;
+    std::tie(m.amp_x, m.amp_z) = pair_of("amplitude", "m");
+    const auto period = t["period"].value<double>();
+    if (!period || !(*period > 0)) r.fail(where + ".period", "expected a number of s > 0");
+    m.period = *period;
+    return m;
+}
+
 // [[walls]] (src/walls/solid_walls.hpp): each a name and one of polygon (closed) or polyline
 // (open), vertices [[x, z], ...] in m inside the tank. The dummy and repulsive treatments lay
 // their particles in them; mirror walls are the tank's planes only, and the Riemann
@@ -303,8 +343,10 @@ void read_walls(KeyReader& r, const toml::table& root, Settings& s) {
         if (!t) r.fail(where, "expected a table");
         for (const auto& [k, v] : *t) {
             const std::string_view key = k.str();
-            if (key != "name" && key != "polygon" && key != "polyline")
-                r.fail(where + "." + std::string(key), "unknown key (a wall has name, and polygon or polyline)");
+            if (key != "name" && key != "polygon" && key != "polyline" && key != "motion" && key != "velocity" && key != "start" &&
+                key != "amplitude" && key != "period")
+                r.fail(where + "." + std::string(key), "unknown key (a wall has name, polygon or polyline, and motion with "
+                                                       "velocity, amplitude, period, start)");
         }
         WallShape w;
         w.name = where;
@@ -319,6 +361,7 @@ void read_walls(KeyReader& r, const toml::table& root, Settings& s) {
         const std::string key = where + (w.closed ? ".polygon" : ".polyline");
         std::tie(w.x, w.z) = read_vertices(r, s, *(*t)[w.closed ? "polygon" : "polyline"].node(), key);
         if (const std::string problem = shape_problem(w); !problem.empty()) r.fail(key, problem);
+        w.motion = read_wall_motion(r, *t, where);
         s.walls.push_back(std::move(w));
     }
 }
@@ -1023,6 +1066,12 @@ std::string settings_to_toml(const Settings& s) {
         os << "\n[[walls]]\nname = " << str(w.name) << "\n" << (w.closed ? "polygon" : "polyline") << " = [";
         for (std::size_t k = 0; k < w.x.size(); ++k) os << (k ? ", " : "") << "[" << num(w.x[k]) << ", " << num(w.z[k]) << "]";
         os << "]\n";
+        const WallMotion& m = w.motion;
+        if (m.law == WallMotion::Law::translate)
+            os << "motion = \"translate\"\nvelocity = [" << num(m.vx) << ", " << num(m.vz) << "]\nstart = " << num(m.start) << "\n";
+        if (m.law == WallMotion::Law::sinusoid)
+            os << "motion = \"sinusoid\"\namplitude = [" << num(m.amp_x) << ", " << num(m.amp_z) << "]\nperiod = " << num(m.period)
+               << "\nstart = " << num(m.start) << "\n";
     }
     return os.str();
 }

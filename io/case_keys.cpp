@@ -95,8 +95,9 @@ const std::vector<CaseKey>& case_key_table() {
          "those nine, with x, z and id"},
         {"probes", "[[probes]] tables of name, kind, position, min_fill", "none",
          "kind \"pressure\" [x, z], \"front\", \"height\" [x]; min_fill 0 to 1, default 0.5"},
-        {"walls", "[[walls]] tables of name, and polygon or polyline [[x, z], ...] in m", "none",
-         "vertices inside the tank; dummy or repulsive walls; not with wcsph.formulation = \"riemann\""}};
+        {"walls", "[[walls]] tables of name, polygon or polyline [[x, z], ...] in m, and motion", "none",
+         "vertices inside the tank; dummy or repulsive walls; not with wcsph.formulation = \"riemann\"; motion \"none\", "
+         "\"translate\" (velocity [ux, uz] m/s), \"sinusoid\" (amplitude [ax, az] m, period s), from start s"}};
     return table;
 }
 

@@ -4,7 +4,7 @@
 resolutions, each run's period against T = 2 pi / omega, omega^2 = g k tanh(k H), k = pi / L.
 
     /usr/bin/python3 perf/sloshing.py [--wisp build/wisp] [--n 40,80,160] [--schemes wcsph,isph]
-                                      [--t-end 1.5] [--threads 2] [--keep DIR] [--set KEY=VALUE ...]
+                                      [--t-end 3] [--threads 2] [--keep DIR] [--set KEY=VALUE ...]
 
 --n lists the resolutions as particles across the tank (dr0 = L / n). The period is read from
 the fluid's centre of mass x_c (every frame, 0.01 s apart): the tilt is mostly the first mode,
@@ -65,7 +65,7 @@ def main():
     add_common_arguments(ap)
     ap.add_argument("--n", default="40,80,160", help="particles across the tank, comma-separated")
     ap.add_argument("--schemes", default="wcsph,isph")
-    ap.add_argument("--t-end", type=float, default=1.5, help="s of flow (1.5: two periods)")
+    ap.add_argument("--t-end", type=float, default=3.0, help="s of flow (3: four periods)")
     ap.add_argument("--every", type=float, default=0.01, help="s between frames, where x_c is read")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", type=key_value,
                     help="a case-file key for every run (as wisp run --set); repeat for more")

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "wall_motion.hpp"
+
 namespace wisp {
 
 enum class SchemeKind { wcsph, isph };
@@ -37,8 +39,9 @@ struct Circle {
 // from the first vertex to the last), 2 (layers + 1) dr0 thick, a wall on each face.
 struct WallShape {
     std::string name;              // for messages (default "walls[k]")
-    std::vector<double> x, z;      // m, the vertices in order
+    std::vector<double> x, z;      // m, the vertices in order (at t = 0)
     bool closed = true;
+    WallMotion motion;             // a prescribed motion (src/walls/wall_motion.hpp), or none
 };
 
 struct ProbeSpec {

@@ -10,7 +10,7 @@ target_link_libraries(wisp_test_main PRIVATE wisp_core)
 # Each file is one doctest executable, registered with CTest.
 set(WISP_TESTS test_kernels test_operators test_neighbours test_threads test_case_file test_case_keys test_ranks
                test_output test_hydrostatic test_dambreak_dry test_isph_ppe test_kernel_correction test_effective_viscosity test_tensile test_repulsive
-               test_density_diffusion test_elliptical_drop test_free_surface test_shifting test_walls test_verlet test_dual_stepping test_riemann test_obstacles test_sloshing)
+               test_density_diffusion test_elliptical_drop test_free_surface test_shifting test_walls test_verlet test_dual_stepping test_riemann test_obstacles test_sloshing test_moving_walls)
 foreach(name ${WISP_TESTS})
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${DOCTEST_INCLUDE_DIR})

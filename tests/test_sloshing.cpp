@@ -4,7 +4,9 @@
 // at the first mode's period; the period is twice the mean time between its crossings of
 // L / 2, by linear interpolation between samples 0.01 s apart, against linear theory's
 // 2 pi / sqrt(g k tanh(k H)), k = pi / L (0.7474 s). Both schemes at dr0 = L / 80, to 1.5 s
-// (two periods). Figures and bounds: docs/tests.md.
+// (two periods), by the defaults, whose symmetric pressure gradient (Eq. 15) at h = 1.2 dr0
+// makes the lattice stiff against shear and the period short (docs/accuracy.md, "Sloshing's
+// first mode"), and ISPH with the difference gradient. Figures and bounds: docs/tests.md.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -32,9 +34,14 @@ double fluid_centre_x(const ParticleStore& ps) {
 TEST_CASE("sloshing from a tilted free surface: the first mode's period against linear theory") {
     const double L = 0.4, H = 0.2, g = 9.81, k = M_PI / L;
     const double theory = 2 * M_PI / std::sqrt(g * k * std::tanh(k * H));
-    for (const bool isph : {false, true}) {
-        CAPTURE(isph);
-        Simulation sim(test::load("sloshing.toml", {isph ? "method.scheme=isph" : "method.scheme=wcsph"}));
+    struct Variant {
+        const char* figure;
+        std::vector<std::string> set;
+    };
+    for (const Variant& v : {Variant{"sloshing.wcsph_period", {"method.scheme=wcsph"}}, Variant{"sloshing.isph_period", {"method.scheme=isph"}},
+                             Variant{"sloshing.isph_difference_period", {"method.scheme=isph", "isph.pressure_gradient=difference"}}}) {
+        CAPTURE(v.figure);
+        Simulation sim(test::load("sloshing.toml", v.set));
         std::vector<double> t, d;
         for (int n = 0; n <= 150; ++n) {
             if (n > 0) {
@@ -49,8 +56,8 @@ TEST_CASE("sloshing from a tilted free surface: the first mode's period against 
         REQUIRE(crossings.size() >= 3);
         const double period = 2 * (crossings.back() - crossings.front()) / (crossings.size() - 1);
         const double error = 100 * (period - theory) / theory;
-        MESSAGE(std::string(isph ? "ISPH" : "WCSPH") << ": period " << period << " s against " << theory << " s, " << error
-                                                      << " %, from " << crossings.size() << " crossings");
-        test::figure(isph ? "sloshing.isph_period" : "sloshing.wcsph_period", error);
+        MESSAGE(v.figure << ": period " << period << " s against " << theory << " s, " << error << " %, from " << crossings.size()
+                         << " crossings");
+        test::figure(v.figure, error);
     }
 }

@@ -62,9 +62,10 @@ void push(ParticleStore& ps, double x, double z, Kind kind, double mass, double 
     ps.anchor.push_back(id);
 }
 
-// Each dummy particle takes its pressure from the nearest wall particle; walls do not
-// move, so the pairing is found once here (ties go to the smaller id).
-void anchor_dummies(ParticleStore& ps) {
+// Each dummy particle takes its pressure from the nearest wall particle of its body (a
+// moving [[walls]] shape, or the rest: body[i], -1); the walls move rigidly, so the pairing
+// is found once here (ties go to the smaller id).
+void anchor_dummies(ParticleStore& ps, const std::vector<int>& body) {
     std::vector<std::uint32_t> walls;
     for (std::uint32_t i = 0; i < ps.size(); ++i)
         if (ps.kind[i] == wall) walls.push_back(i);
@@ -73,6 +74,7 @@ void anchor_dummies(ParticleStore& ps) {
         if (ps.kind[i] != dummy) continue;
         double best = std::numeric_limits<double>::infinity();
         for (std::uint32_t w : walls) {
+            if (body[w] != body[i]) continue;
             const double d = std::hypot(ps.x[i] - ps.x[w], ps.z[i] - ps.z[w]);
             if (d < best - 1e-12 * d) best = d, ps.anchor[i] = ps.id[w];
         }
@@ -103,44 +105,68 @@ void set_hydrostatic(const Settings& s, double tank_length, ParticleStore& ps) {
 
 // The lattice points (i + 1/2, k + 1/2) dr0 that fluid can take: in a tank, those between its
 // side walls and above its floor; and outside every [[walls]] solid. With solids, held as a
-// mask over the box the wall loop reads (the loop's box widened by `reach`).
+// mask over the box the wall loop reads (the loop's box widened by `reach`). A moving shape
+// leaves where it stands at the start, so the walls at rest take its points for open (its
+// floor beneath it is a floor), and its own particles are laid against its own outline.
 class OpenLattice {
 public:
     OpenLattice(const Settings& s, const SolidWalls& solids, long nx, long nz, long reach)
-        : nx_(nx), tank_(s.has_walls()), solids_(!solids.empty()) {
+        : nx_(nx), dr0_(s.domain.dr0), tank_(s.has_walls()), solids_(!solids.empty()), shapes_(solids) {
         if (!solids_) return;
         const long margin = s.dummy_layers + 1 + reach;
         i0_ = -margin, k0_ = -margin, width_ = nx + 2 * margin, height_ = nz + 2 * margin;
         mask_.assign(static_cast<std::size_t>(width_ * height_), 0);
-        const double dr0 = s.domain.dr0;
+        moving_.assign(mask_.size(), -1);
 #pragma omp parallel for schedule(static)
         for (long k = 0; k < height_; ++k)
-            for (long i = 0; i < width_; ++i)
-                mask_[k * width_ + i] = in_tank(i + i0_, k + k0_) && !solids.contains((i + i0_ + 0.5) * dr0, (k + k0_ + 0.5) * dr0);
+            for (long i = 0; i < width_; ++i) {
+                const std::size_t at = k * width_ + i;
+                const int shape = solids.shape_at(centre(i + i0_), centre(k + k0_));
+                const bool moves = shape >= 0 && s.walls[shape].motion.moves();
+                const bool tank = in_tank(i + i0_, k + k0_);
+                mask_[at] = (tank && shape < 0 ? open_bit : 0) | (tank && (shape < 0 || moves) ? open_at_rest_bit : 0);
+                if (moves) moving_[at] = static_cast<std::int16_t>(shape);
+            }
     }
 
-    bool open(long i, long k) const {
-        if (!solids_) return in_tank(i, k);
-        i -= i0_, k -= k0_;
-        return i >= 0 && i < width_ && k >= 0 && k < height_ && mask_[k * width_ + i];
-    }
+    bool open(long i, long k) const { return solids_ ? bits(i, k) & open_bit : in_tank(i, k); }
 
-    // The Chebyshev lattice distance from (i, k) to the nearest open point; reach + 1 if it
-    // is farther than reach.
+    // The Chebyshev lattice distance from (i, k) to the nearest point open to the particle
+    // there: outside its own shape for a moving shape's, else open to the walls at rest;
+    // reach + 1 if it is farther than reach.
     long distance(long i, long k, long reach) const {
+        const int shape = solids_ ? moving_shape(i, k) : -1;
+        const auto open_to_it = [&](long a, long b) {
+            if (shape >= 0) return !shapes_.in_shape(shape, centre(a), centre(b));
+            return solids_ ? (bits(a, b) & open_at_rest_bit) != 0 : in_tank(a, b);
+        };
         for (long d = 1; d <= reach; ++d)
             for (long a = -d; a <= d; ++a)
-                if (open(i + a, k - d) || open(i + a, k + d) || open(i - d, k + a) || open(i + d, k + a)) return d;
+                if (open_to_it(i + a, k - d) || open_to_it(i + a, k + d) || open_to_it(i - d, k + a) || open_to_it(i + d, k + a))
+                    return d;
         return reach + 1;
     }
 
 private:
+    static constexpr std::uint8_t open_bit = 1, open_at_rest_bit = 2;
     bool in_tank(long i, long k) const { return !tank_ || (i >= 0 && i < nx_ && k >= 0); }
+    double centre(long i) const { return (i + 0.5) * dr0_; }
+    std::uint8_t bits(long i, long k) const {
+        i -= i0_, k -= k0_;
+        return i >= 0 && i < width_ && k >= 0 && k < height_ ? mask_[k * width_ + i] : 0;
+    }
+    int moving_shape(long i, long k) const {
+        i -= i0_, k -= k0_;
+        return i >= 0 && i < width_ && k >= 0 && k < height_ ? moving_[k * width_ + i] : -1;
+    }
 
     long nx_;
+    double dr0_;
     bool tank_, solids_;
+    const SolidWalls& shapes_;
     long i0_ = 0, k0_ = 0, width_ = 0, height_ = 0;
     std::vector<std::uint8_t> mask_;
+    std::vector<std::int16_t> moving_;   // the moving shape each point lies in, or -1
 };
 
 // Calls add(x, z, kind) for every particle of the scene, in the order of their ids.
@@ -208,6 +234,17 @@ void check_fluid_kept(const Settings& s, const SolidWalls& solids) {
 
 }  // namespace
 
+std::vector<int> moving_body(const Settings& s, const SolidWalls& solids, const ParticleStore& ps) {
+    std::vector<int> body(ps.size(), -1);
+    if (std::none_of(s.walls.begin(), s.walls.end(), [](const WallShape& w) { return w.motion.moves(); })) return body;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] == fluid) continue;
+        const int k = solids.shape_at(ps.x[i], ps.z[i]);
+        if (k >= 0 && s.walls[k].motion.moves()) body[i] = k;
+    }
+    return body;
+}
+
 SceneExtent build_scene(const Settings& s, ParticleStore& ps) {
     const double dr0 = s.domain.dr0;
     const long nx = std::lround(s.domain.tank_length / dr0);
@@ -234,7 +271,7 @@ SceneExtent build_scene(const Settings& s, ParticleStore& ps) {
         ps.ux.back() = s.domain.gxx * x + s.domain.gxz * z;   // u = G r (domain.initial_velocity_gradient)
         ps.uz.back() = s.domain.gzx * x + s.domain.gzz * z;
     });
-    anchor_dummies(ps);
+    anchor_dummies(ps, moving_body(s, solids, ps));
     if (s.domain.hydrostatic_start) set_hydrostatic(s, e.tank_length, ps);
     ps.resize(ps.x.size());
     ps.rebuild_index_of_id();

@@ -3,6 +3,9 @@
 // and the fixed-dummy-particle walls (docs/method.md section 9, Shao & Lo 2003).
 #include "particle_store.hpp"
 #include "settings.hpp"
+#include "solid_walls.hpp"
+
+#include <vector>
 
 namespace wisp {
 
@@ -14,5 +17,9 @@ struct SceneExtent {
 
 // Fills `ps` (resized) and returns the extent. Fluid ids come first (0 .. fluid-1).
 SceneExtent build_scene(const Settings& s, ParticleStore& ps);
+
+// For each particle of a scene just built (in id order), the moving [[walls]] shape it
+// belongs to, or -1 (fluid, the tank's walls, shapes at rest).
+std::vector<int> moving_body(const Settings& s, const SolidWalls& solids, const ParticleStore& ps);
 
 }  // namespace wisp

@@ -17,6 +17,11 @@ World::World(const Settings& s, RankTeam ranks) : settings(s), team(std::move(ra
     grid.set_ranks(team.size(), team.rank());
     extent = build_scene(settings, ps);
     solids = solid_walls(settings);
+    const std::vector<int> body = moving_body(settings, solids, ps);   // the store is in id order here
+    for (std::uint32_t i = 0; i < ps.size(); ++i)
+        if (body[i] >= 0) moving.ids.push_back(ps.id[i]), moving.shape.push_back(body[i]), moving.x0.push_back(ps.x[i]), moving.z0.push_back(ps.z[i]);
+    if (!moving.empty()) moving.shape_of_id = body, moving.ax.assign(settings.walls.size(), 0.0), moving.az = moving.ax;
+    place_walls(0.0);
     if (s.method.scheme == SchemeKind::wcsph && s.time.verlet) ps.carries_rates = true, ps.use(ps.drho);
     fluid_count = static_cast<std::size_t>(std::count(ps.kind.begin(), ps.kind.end(), fluid));
     persistent_count = ps.size();
@@ -26,6 +31,26 @@ World::World(const Settings& s, RankTeam ranks) : settings(s), team(std::move(ra
     const double fall_height = s.has_walls() ? s.domain.tank_height : extent.zmax - extent.zmin;
     speed_limit = g > 0 ? 10.0 * std::sqrt(2.0 * g * fall_height) : std::numeric_limits<double>::infinity();
     configure_grid(extent.xmin, extent.zmin, extent.xmax, extent.zmax);
+}
+
+void World::place_walls(double time) {
+    if (moving.empty()) return;
+    moving.speed = 0.0;
+    for (std::size_t k = 0; k < settings.walls.size(); ++k) {
+        const WallMotion& m = settings.walls[k].motion;
+        if (!m.moves()) continue;
+        const WallMotion::Vec d = m.displacement(time), v = m.velocity(time), a = m.acceleration(time);
+        solids.place(k, d.x, d.z);
+        moving.speed = std::max(moving.speed, std::hypot(v.x, v.z));
+        moving.ax[k] = a.x, moving.az[k] = a.z;
+    }
+    for (std::size_t n = 0; n < moving.ids.size(); ++n) {
+        const WallMotion& m = settings.walls[moving.shape[n]].motion;
+        const WallMotion::Vec d = m.displacement(time), v = m.velocity(time);
+        const std::uint32_t i = ps.index_of_id[moving.ids[n]];
+        ps.x[i] = moving.x0[n] + d.x, ps.z[i] = moving.z0[n] + d.z;
+        ps.ux[i] = v.x, ps.uz[i] = v.z;
+    }
 }
 
 void World::configure_grid(double xmin, double zmin, double xmax, double zmax) {
@@ -66,7 +91,7 @@ void World::sort() {
     times.neighbours += omp_get_wtime() - t0;
 }
 
-World::WallSide World::wall_side(std::uint32_t i) const {
+World::WallSide World::tank_side(std::uint32_t i) const {
     if (!settings.has_walls()) return WallSide::inside;
     const double x = ps.x[i], z = ps.z[i], length = extent.tank_length;
     const double thickness = extent.xmax - length;   // wall particles, or the room for images
@@ -75,17 +100,20 @@ World::WallSide World::wall_side(std::uint32_t i) const {
     const auto past = [&](double d) { return x < -d || x > length + d || z < -d; };
     const double half = 0.5 * settings.domain.dr0;
     if (mirror_walls) return past(half) ? WallSide::through : past(0.0) ? WallSide::in_wall : WallSide::inside;
-    if (past(thickness)) return WallSide::through;
-    if (past(half)) return WallSide::in_wall;
-    if (solids.empty()) return WallSide::inside;
-    const double depth = solids.depth(x, z);
+    return past(thickness) ? WallSide::through : past(half) ? WallSide::in_wall : WallSide::inside;
+}
+
+World::WallSide World::wall_side(std::uint32_t i) const {
+    const WallSide side = tank_side(i);
+    if (side != WallSide::inside || solids.empty()) return side;
+    const double depth = solids.depth(ps.x[i], ps.z[i]), half = 0.5 * settings.domain.dr0;
     return depth > solids.layer_depth() ? WallSide::through : depth > half ? WallSide::in_wall : WallSide::inside;
 }
 
 void World::spill_over_walls() {
     if (!settings.has_walls()) return;
     for (std::size_t i = 0; i < ps.size(); ++i) {   // serial: cheap beside a step, and rarely true
-        if (ps.kind[i] != fluid || wall_side(static_cast<std::uint32_t>(i)) != WallSide::over) continue;
+        if (ps.kind[i] != fluid || tank_side(static_cast<std::uint32_t>(i)) != WallSide::over) continue;   // [[walls]] have no top
         ps.kind[i] = spilled;
         ps.mass[i] = 0.0;
         ps.ux[i] = ps.uz[i] = ps.p[i] = 0.0;
@@ -121,15 +149,21 @@ std::size_t World::count_fluid(WallSide where) const {
 
 void World::check_health(bool walls_may_leak) const {
     constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-    const std::uint32_t bad = team.min(reduce_particles(grid, none, [](std::uint32_t a, std::uint32_t b) { return std::min(a, b); },
-                                               [&](std::uint32_t i) {
-        if (ps.kind[i] != fluid) return none;
-        const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]) && std::isfinite(ps.ux[i]) &&
-                            std::isfinite(ps.uz[i]) && std::isfinite(ps.p[i]);
-        const bool inside = walls_may_leak || wall_side(i) != WallSide::through;
-        const bool plausible = ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i] <= speed_limit * speed_limit;
-        return finite && inside && plausible ? none : ps.id[i];
-    }));
+    // The lowest id of a sick fluid particle, where `side` says where a particle stands: the
+    // tank's walls alone in a case without [[walls]], chosen here once.
+    const auto lowest_sick = [&](auto&& side) {
+        return team.min(reduce_particles(grid, none, [](std::uint32_t a, std::uint32_t b) { return std::min(a, b); },
+                                         [&](std::uint32_t i) {
+            if (ps.kind[i] != fluid) return none;
+            const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.z[i]) && std::isfinite(ps.ux[i]) &&
+                                std::isfinite(ps.uz[i]) && std::isfinite(ps.p[i]);
+            const bool inside = walls_may_leak || side(i) != WallSide::through;
+            const bool plausible = ps.ux[i] * ps.ux[i] + ps.uz[i] * ps.uz[i] <= speed_limit * speed_limit;
+            return finite && inside && plausible ? none : ps.id[i];
+        }));
+    };
+    const std::uint32_t bad = solids.empty() ? lowest_sick([this](std::uint32_t i) { return tank_side(i); })
+                                             : lowest_sick([this](std::uint32_t i) { return wall_side(i); });
     if (bad == none) return;
     const std::uint32_t i = ps.index_of_id[bad];
     const bool finite = std::isfinite(ps.x[i] + ps.z[i] + ps.ux[i] + ps.uz[i] + ps.p[i]);

@@ -3,6 +3,7 @@
 // the clock, and where the step's time went.
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -36,7 +37,25 @@ struct World {
     RankTeam team;   // the ranks that run the case (one by default)
     ParticleStore ps;
     SceneExtent extent{};
-    SolidWalls solids;   // the case's [[walls]] (none in most cases)
+    SolidWalls solids;   // the case's [[walls]] (none in most cases), where they are now
+
+    // The [[walls]] that move (src/walls/wall_motion.hpp): each of their wall and dummy
+    // particles by id, the shape it belongs to and where it starts.
+    struct MovingWalls {
+        std::vector<std::uint32_t> ids;
+        std::vector<int> shape;
+        std::vector<double> x0, z0;
+        std::vector<int> shape_of_id;          // every particle's moving shape, or -1 (empty where none moves)
+        std::vector<double> ax, az;            // each shape's acceleration, at the time they were last placed
+        double speed = 0.0;                    // the largest of their speeds, then
+        bool empty() const { return ids.empty(); }
+    } moving;
+    // Puts the moving walls' particles (and their solids) where their laws have them at
+    // `time`, at their velocity then. The schemes call it at each stage's time.
+    void place_walls(double time);
+    // The largest speed of a fluid particle or a moving wall: what a neighbour list's skin
+    // must allow for.
+    double max_speed() const { return std::max(max_fluid_norm(ps.ux, ps.uz), moving.speed); }
     CellGrid grid;
     NeighbourList neighbours;
     std::vector<std::uint8_t> reorder_bytes;   // reorder()'s scratch for the byte fields
@@ -144,6 +163,7 @@ struct World {
     //  - inside: everything else, a splash above the tank included.
     enum class WallSide { inside, in_wall, over, through };
     WallSide wall_side(std::uint32_t i) const;
+    WallSide tank_side(std::uint32_t i) const;   // the same against the tank's walls alone
 
     // A fluid particle over a side wall has left the tank: it becomes `spilled` (massless,
     // at rest, counted in spilled_count) and the run goes on.

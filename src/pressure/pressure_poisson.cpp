@@ -156,15 +156,14 @@ void PressurePoisson::assemble(const World& w, const PairFactors& pair_F, double
             double diagonal = 0.0, divergence = 0.0;
             double qx = 0.0, qz = 0.0;
             if constexpr (consistent) std::tie(qx, qz) = surface_consistency(w, pair_F, i, coefficient, rho0, eta2);
-            const bool moving = ps.kind[i] == fluid;
-            const double uxi = moving ? ps.ux[i] : 0.0, uzi = moving ? ps.uz[i] : 0.0;
+            const double uxi = ps.ux[i], uzi = ps.uz[i];   // a wall's: 0, or a moving wall's velocity
             for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
                 std::uint32_t j = nbr[k];
                 if (ps.kind[j] == spilled) continue;
                 const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j], r2 = dx * dx + dz * dz;
                 const double F = pair_F[k];
-                // Eq. 16: V_j (u*_j - u*_i) . grad W; wall and dummy particles hold u = 0,
-                // mirror images their fluid particle's mirrored u*.
+                // Eq. 16: V_j (u*_j - u*_i) . grad W; wall and dummy particles hold u = 0 (a
+                // moving wall's velocity), mirror images their fluid particle's mirrored u*.
                 const double uxj = ps.ux[j], uzj = ps.uz[j];
                 if constexpr (kernel_corrected) {   // grad W = F L_i r_ij
                     const double gx = ps.L_xx[i] * dx + ps.L_xz[i] * dz, gz = ps.L_zx[i] * dx + ps.L_zz[i] * dz;

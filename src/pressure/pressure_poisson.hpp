@@ -25,7 +25,7 @@
 // Adami et al. 2012) would count the fluid's weight twice: measured on the still tank from
 // P = 0 (dr0 = 0.005, 2 s), 2.9 times the hydrostatic pressure at the floor against 0.98
 // with the copy. ISPH therefore keeps the copy (case_file.cpp says so).
-// Wall particles have u* = 0; their rows carry the divergence the fluid brings them.
+// Wall particles have u* = 0 (a moving wall's: its velocity); their rows carry the divergence the fluid brings them.
 // With mirror walls there are no wall rows: the images are dummies anchored to fluid
 // particles, and fold into those particles' columns.
 #include <cstdint>

@@ -143,6 +143,7 @@ public:
             w.times.density += omp_get_wtime() - t_shift;
             t0 += omp_get_wtime() - t_shift;
         }
+        w.place_walls(w.t + dt);
         w.end_step(dt, repulsive_walls);
         w.times.integration += omp_get_wtime() - t0;
         return dt;

@@ -65,6 +65,7 @@ Simulation::Simulation(const Settings& s, RankTeam ranks)
 
 void Simulation::resume_from(const std::string& path, int frame) {
     restore_frame(path, frame, world_);
+    world_.place_walls(world_.t);
     resumed_ = true;
 }
 

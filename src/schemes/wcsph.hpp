@@ -68,7 +68,7 @@ public:
         const double dt_bound = courant_ * fields_.kernel.h / c_s_;
         w.sort();
         use_fields(w);
-        const double u_max = w.max_fluid_norm(w.ps.ux, w.ps.uz);
+        const double u_max = w.max_speed();
         const double skin = std::min(1.05 * dt_bound * u_max + 1e-9 * fields_.kernel.h, w.max_skin());
         dt_skin_ = u_max > 0 ? skin / (1.05 * u_max) : std::numeric_limits<double>::infinity();
         if (verlet_) {
@@ -115,7 +115,7 @@ private:
         // The largest speed, an exact maximum the sort does not change: taken before it, except
         // where the list is due already (a run's first sort: the grid has no blocks to reduce over).
         const bool due_already = list_due_;
-        double u_max = due_already ? 0.0 : w.max_fluid_norm(w.ps.ux, w.ps.uz);
+        double u_max = due_already ? 0.0 : w.max_speed();
         if (!due_already) {
             drift_bound_ += 0.5 * w.last_dt * (u_max_last_ + u_max);
             const double next_drift = 1.05 * u_max * courant_ * (h / c_s_);   // at the velocity bound
@@ -124,7 +124,7 @@ private:
         if (list_due_) {
             w.sort();
             use_fields(w);
-            if (due_already) u_max = w.max_fluid_norm(w.ps.ux, w.ps.uz);
+            if (due_already) u_max = w.max_speed();
             w.find_neighbours(w.max_skin(), nullptr);
             list_due_ = false;
             fresh_list_ = true;
@@ -149,6 +149,7 @@ private:
         const double dt = step.dt;
         w.last_step = step;
         wcsph_integrator::predict<density_mode>(w, dt, fixed_walls());
+        w.place_walls(w.t + 0.5 * dt);
         w.refresh_images();
         w.times.integration += omp_get_wtime() - t0;
 
@@ -157,6 +158,7 @@ private:
 
         const double t1 = omp_get_wtime();
         wcsph_integrator::correct<density_mode>(w, dt, fixed_walls());
+        w.place_walls(w.t + dt);
         w.end_step(dt, repulsive_walls);
         w.times.integration += omp_get_wtime() - t1;
         return dt;
@@ -180,6 +182,7 @@ private:
             wcsph_integrator::leap_density<density_mode>(w, rate_, 0.5 * (w.last_dt + dt), fixed_walls());
         }
         wcsph_integrator::drift(w, 0.5 * dt);
+        w.place_walls(w.t + 0.5 * dt);
         wcsph_integrator::half_kick(w, dt);
         w.refresh_images();
         w.times.integration += omp_get_wtime() - t0;
@@ -197,6 +200,7 @@ private:
         carry_rates(w);
         wcsph_integrator::kick(w, dt);
         wcsph_integrator::drift(w, 0.5 * dt);
+        w.place_walls(w.t + dt);
         w.end_step(dt, repulsive_walls);
         w.times.integration += omp_get_wtime() - t0;
         return dt;

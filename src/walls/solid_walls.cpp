@@ -81,6 +81,7 @@ SolidWalls::SolidWalls(const std::vector<WallShape>& shapes, double layer_depth)
 }
 
 bool SolidWalls::inside(const Shape& s, double x, double z) const {
+    x -= s.dx, z -= s.dz;
     if (x < s.xmin || x > s.xmax || z < s.zmin || z > s.zmax) return false;
     const std::size_t n = s.x.size();
     if (s.closed) return inside_polygon(s.x, s.z, x, z);
@@ -105,6 +106,7 @@ int SolidWalls::shape_at(double x, double z) const {
 }
 
 double SolidWalls::depth_in(const Shape& s, double x, double z) const {
+    x -= s.dx, z -= s.dz;
     const std::size_t n = s.x.size();
     double d = std::numeric_limits<double>::infinity();
     for (std::size_t a = 0; a + (s.closed ? 0 : 1) < n; ++a) {

@@ -25,16 +25,20 @@ public:
     // The first shape whose solid holds (x, z), or -1.
     int shape_at(double x, double z) const;
     bool contains(double x, double z) const { return shape_at(x, z) >= 0; }
+    bool in_shape(std::size_t k, double x, double z) const { return inside(shapes_[k], x, z); }
     // For a point inside a solid: its distance to that solid's nearest face (m); 0 outside.
     double depth(double x, double z) const;
     // T: the depth of a face's wall line and dummies.
     double layer_depth() const { return layer_depth_; }
+    // Shape k moved by (dx, dz) from where the case file puts it (a moving wall).
+    void place(std::size_t k, double dx, double dz) { shapes_[k].dx = dx, shapes_[k].dz = dz; }
 
 private:
     struct Shape {
         std::vector<double> x, z;
         bool closed = true;
-        double xmin = 0, xmax = 0, zmin = 0, zmax = 0;   // the solid's bounding box
+        double xmin = 0, xmax = 0, zmin = 0, zmax = 0;   // the solid's bounding box, where the case file puts it
+        double dx = 0, dz = 0;                           // how far it has moved from there
     };
     bool inside(const Shape& s, double x, double z) const;
     double depth_in(const Shape& s, double x, double z) const;
