@@ -242,12 +242,19 @@ ProbeKind parse_probe(KeyReader& r, const toml::table& t, std::size_t index, Pro
     r.fail(where + ".kind", "expected \"pressure\", \"front\" or \"height\", got \"" + *kind + "\"");
 }
 
-void read_probes(KeyReader& r, const toml::table& root, Settings& s) {
-    r.mark("probes");
-    const toml::node* n = root.get("probes");
-    if (!n) return;
+// [[name]]: the case's array of tables, or null where it has none.
+const toml::array* tables_of(KeyReader& r, const toml::table& root, const std::string& name) {
+    r.mark(name);
+    const toml::node* n = root.get(name);
+    if (!n) return nullptr;
     const toml::array* a = n->as_array();
-    if (!a) r.fail("probes", "expected an array of tables ([[probes]])");
+    if (!a) r.fail(name, "expected an array of tables ([[" + name + "]])");
+    return a;
+}
+
+void read_probes(KeyReader& r, const toml::table& root, Settings& s) {
+    const toml::array* a = tables_of(r, root, "probes");
+    if (!a) return;
     std::set<std::string> names;
     for (std::size_t i = 0; i < a->size(); ++i) {
         const toml::table* t = (*a)[i].as_table();
@@ -325,11 +332,8 @@ WallMotion read_wall_motion(const KeyReader& r, const toml::table& t, const std:
 // their particles in them; mirror walls are the tank's planes only, and the Riemann
 // formulation's wall term needs a wall normal that only the tank's walls give yet.
 void read_walls(KeyReader& r, const toml::table& root, Settings& s) {
-    r.mark("walls");
-    const toml::node* n = root.get("walls");
-    if (!n) return;
-    const toml::array* a = n->as_array();
-    if (!a) r.fail("walls", "expected an array of tables ([[walls]])");
+    const toml::array* a = tables_of(r, root, "walls");
+    if (!a) return;
     if (!s.has_walls())
         r.fail("walls", "needs a tank: boundary.treatment = \"none\" has none (obstacles in an open domain are not built)");
     if (s.boundary.treatment == BoundaryTreatment::mirror)

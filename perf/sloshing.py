@@ -27,7 +27,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "io", "python"))
 from wisp_reader import FLUID, Result  # noqa: E402
-from wisp_runs import add_common_arguments, key_value, output_dir, run_case  # noqa: E402
+from wisp_runs import add_common_arguments, add_set_argument, chosen_schemes, output_dir, run_case  # noqa: E402
 
 L, H, G = 0.4, 0.2, 9.81
 SCHEMES = {"wcsph": ["method.scheme=wcsph"], "isph": ["method.scheme=isph"]}
@@ -67,13 +67,9 @@ def main():
     ap.add_argument("--schemes", default="wcsph,isph")
     ap.add_argument("--t-end", type=float, default=3.0, help="s of flow (3: four periods)")
     ap.add_argument("--every", type=float, default=0.01, help="s between frames, where x_c is read")
-    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", type=key_value,
-                    help="a case-file key for every run (as wisp run --set); repeat for more")
+    add_set_argument(ap)
     args = ap.parse_args()
-    schemes = args.schemes.split(",")
-    for s in schemes:
-        if s not in SCHEMES:
-            ap.error(f"unknown scheme {s!r}; expected some of {', '.join(SCHEMES)}")
+    schemes = chosen_schemes(ap, args.schemes, SCHEMES)
     outdir = output_dir(args, "wisp_sloshing_")
     T0 = linear_period()
     print(f"# sloshing to t = {args.t_end} s; linear theory's first-mode period {T0:.5f} s; {args.threads} threads")

@@ -30,7 +30,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "io", "python"))
 from wisp_reader import Result  # noqa: E402
-from wisp_runs import add_common_arguments, key_value, output_dir, run_case  # noqa: E402
+from wisp_runs import add_common_arguments, add_set_argument, chosen_schemes, key_value, output_dir, run_case  # noqa: E402
 
 A = 0.146  # column width, m
 SCHEMES = {
@@ -104,15 +104,11 @@ def main():
     add_common_arguments(ap)
     ap.add_argument("--n", default="24,40,60", help="particles across the column, comma-separated")
     ap.add_argument("--schemes", default="wcsph,isph-dv,isph-di")
-    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", type=key_value,
-                    help="a case-file key for every run (as wisp run --set); repeat for more")
+    add_set_argument(ap)
     ap.add_argument("--compare", action="append", default=[], metavar="KEY=VALUE", type=key_value,
                     help="run each (scheme, n) again with this key too and print how far its front moves; repeat for more")
     args = ap.parse_args()
-    schemes = args.schemes.split(",")
-    for s in schemes:
-        if s not in SCHEMES:
-            ap.error(f"unknown scheme {s!r}; expected some of {', '.join(SCHEMES)}")
+    schemes = chosen_schemes(ap, args.schemes, SCHEMES)
     T_ref, Z_ref = martin_moyce()
     outdir = output_dir(args, "wisp_study_")
     print(f"# dry dam break to T = 2.5, front against Martin & Moyce Table 2 at {len(T_ref)} times, "

@@ -22,6 +22,21 @@ def key_value(text):
     return text
 
 
+def add_set_argument(ap):
+    """--set KEY=VALUE, repeatable: a case-file key for every run."""
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", type=key_value,
+                    help="a case-file key for every run (as wisp run --set); repeat for more")
+
+
+def chosen_schemes(ap, text, known):
+    """The comma-separated --schemes, each one of `known` (else a usage error)."""
+    schemes = text.split(",")
+    for s in schemes:
+        if s not in known:
+            ap.error(f"unknown scheme {s!r}; expected some of {', '.join(known)}")
+    return schemes
+
+
 def output_dir(args, prefix):
     """The --keep folder, or a fresh temporary one."""
     outdir = args.keep or tempfile.mkdtemp(prefix=prefix)

@@ -2,7 +2,7 @@
 # Restarts (wisp run --restart, docs/design.md "Restart"):
 #  - 2N steps in one run and N + N with a restart give the same particles bit for bit, and
 #    the same series and probes, for WCSPH and ISPH with dummy and mirror walls, and for
-#    ISPH with BoomerAMG set up every solve;
+#    ISPH with BoomerAMG set up every solve, and for a lifted gate;
 #  - from an earlier frame into a copy (--out), the same again, the original untouched;
 #  - every refusal is exit 2 with one line naming the file, frame or key, and writes nothing.
 source "$(dirname "$0")/shell_test_lib.sh" "$@"
@@ -61,6 +61,16 @@ for integrator in predictor_corrector verlet; do
     "$wisp" run "$case" "${r[@]}" --set time.t_end=0.1 --out half_r.h5 >/dev/null || fail "half Riemann run $integrator"
     "$wisp" run --restart half_r.h5 --set time.t_end=0.2 --quiet >/dev/null || fail "Riemann restart $integrator"
     same_results full_r.h5 half_r.h5
+done
+
+# A moving wall: the restart places the gate where its law has it at the frame's time, at its
+# velocity then. Bit for bit too, by both schemes.
+for scheme in wcsph isph; do
+    g=(--set method.scheme=$scheme --set domain.dr0=0.01 --set output.every=0.05 --quiet)
+    "$wisp" run "$src/cases/dambreak_gate.toml" "${g[@]}" --set time.t_end=0.2 --out full_g.h5 >/dev/null || fail "full gate run $scheme"
+    "$wisp" run "$src/cases/dambreak_gate.toml" "${g[@]}" --set time.t_end=0.1 --out half_g.h5 >/dev/null || fail "half gate run $scheme"
+    "$wisp" run --restart half_g.h5 --set time.t_end=0.2 --quiet >/dev/null || fail "gate restart $scheme"
+    same_results full_g.h5 half_g.h5
 done
 
 # BoomerAMG set up every solve restarts bit for bit as well (with reuse, to the solver's
