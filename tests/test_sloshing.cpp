@@ -35,7 +35,7 @@ TEST_CASE("sloshing from a tilted free surface: the first mode's period against 
     const double L = 0.4, H = 0.2, g = 9.81, k = M_PI / L;
     const double theory = 2 * M_PI / std::sqrt(g * k * std::tanh(k * H));
     struct Variant {
-        const char* figure;
+        std::string figure;
         std::vector<std::string> set;
     };
     for (const Variant& v : {Variant{"sloshing.wcsph_period", {"method.scheme=wcsph"}}, Variant{"sloshing.isph_period", {"method.scheme=isph"}},

@@ -1,5 +1,5 @@
 #pragma once
-// The case's [[walls]] as solids (docs/guide.md, "Obstacles: [[walls]]"): where a point lies
+// The case's [[walls]] as solids (docs/guide.md, "Obstacles, slopes and plates"): where a point lies
 // inside one, and how deep. The scene lays its wall and dummy particles on the lattice points
 // inside them (src/particles/scene_setup.cpp); the health check and the probes ask them where
 // fluid cannot be.
