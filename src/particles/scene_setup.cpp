@@ -116,7 +116,8 @@ public:
         const long margin = s.dummy_layers + 1 + reach;
         i0_ = -margin, k0_ = -margin, width_ = nx + 2 * margin, height_ = nz + 2 * margin;
         mask_.assign(static_cast<std::size_t>(width_ * height_), 0);
-        moving_.assign(mask_.size(), -1);
+        if (std::any_of(s.walls.begin(), s.walls.end(), [](const WallShape& w) { return w.motion.moves(); }))
+            moving_.assign(mask_.size(), -1);
 #pragma omp parallel for schedule(static)
         for (long k = 0; k < height_; ++k)
             for (long i = 0; i < width_; ++i) {
@@ -157,7 +158,7 @@ private:
     }
     int moving_shape(long i, long k) const {
         i -= i0_, k -= k0_;
-        return i >= 0 && i < width_ && k >= 0 && k < height_ ? moving_[k * width_ + i] : -1;
+        return !moving_.empty() && i >= 0 && i < width_ && k >= 0 && k < height_ ? moving_[k * width_ + i] : -1;
     }
 
     long nx_;
@@ -166,7 +167,7 @@ private:
     const SolidWalls& shapes_;
     long i0_ = 0, k0_ = 0, width_ = 0, height_ = 0;
     std::vector<std::uint8_t> mask_;
-    std::vector<std::int16_t> moving_;   // the moving shape each point lies in, or -1
+    std::vector<std::int16_t> moving_;   // the moving shape each point lies in, or -1 (empty where none moves)
 };
 
 // Calls add(x, z, kind) for every particle of the scene, in the order of their ids.
