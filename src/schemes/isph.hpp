@@ -319,7 +319,8 @@ private:
     // Each bound has its own coefficient (time.courant, courant_force, courant_viscous).
     TimeStep time_step(const World& w, double dt_cap) const {
         const ParticleStore& ps = w.ps;
-        const double u_max = w.max_fluid_norm(ps.ux, ps.uz), a_max = w.max_fluid_norm(ps.ax, ps.az);
+        // The velocity bound: the fluid's speed, or a moving wall's where that is larger.
+        const double u_max = w.max_speed(), a_max = w.max_fluid_norm(ps.ax, ps.az);
         const double h = kernel_.h;
         TimeStepBounds b;
         if (u_max > 0) b.velocity = courant_ * (h / u_max);   // the coefficient last, as Eq. 23 has it
