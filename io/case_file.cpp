@@ -559,21 +559,12 @@ ParticleEstimate estimate_particles(const Settings& s) {
     ParticleEstimate e;
     for (const Rect& f : s.domain.fluid) e.fluid += f.width * f.height / cell;
     for (const Circle& c : s.domain.circles) e.fluid += 3.141592653589793 * c.radius * c.radius / cell;
-    for (const WallShape& f : s.domain.fluid_polygons) {   // the shoelace area
-        double area2 = 0;
-        for (std::size_t a = 0, b = f.x.size() - 1; a < f.x.size(); b = a++) area2 += f.x[b] * f.z[a] - f.x[a] * f.z[b];
-        e.fluid += 0.5 * std::fabs(area2) / cell;
-    }
+    for (const WallShape& f : s.domain.fluid_polygons) e.fluid += polygon_area(f.x, f.z) / cell;
     const double lines = s.dummy_layers + 1.0, perimeter = (s.domain.tank_length + 2.0 * s.domain.tank_height) / dr0;
     e.walls = s.has_walls() ? lines * (perimeter + 2.0 * lines) : 0.0;
     e.wall_lines = s.has_walls() && s.boundary.treatment != BoundaryTreatment::mirror ? perimeter + 2.0 : 0.0;
     for (const WallShape& w : s.walls) {   // a polygon's outline, or both faces of a plate
-        double length = 0;
-        for (std::size_t a = 0; a + (w.closed ? 0 : 1) < w.x.size(); ++a) {
-            const std::size_t b = (a + 1) % w.x.size();
-            length += std::hypot(w.x[b] - w.x[a], w.z[b] - w.z[a]);
-        }
-        const double faces = (w.closed ? 1.0 : 2.0) * length / dr0;
+        const double faces = (w.closed ? 1.0 : 2.0) * outline_length(w) / dr0;
         e.walls += lines * faces, e.wall_lines += faces;
     }
     return e;
@@ -966,6 +957,11 @@ std::string auto_preconditioner_choice(const Settings& s) {
 
 std::string settings_to_toml(const Settings& s) {
     std::ostringstream os;
+    const auto vertices = [&os](const WallShape& shape) {   // [[x, z], ...]
+        os << "[";
+        for (std::size_t v = 0; v < shape.x.size(); ++v) os << (v ? ", " : "") << "[" << num(shape.x[v]) << ", " << num(shape.z[v]) << "]";
+        os << "]";
+    };
     const char* scheme = s.method.scheme == SchemeKind::wcsph ? "wcsph" : "isph";
     const char* kernel = s.method.kernel == KernelKind::cubic ? "cubic" : "wendland";
     const char* density = s.method.density == DensityMode::summation ? "summation" : "continuity";
@@ -984,12 +980,7 @@ std::string settings_to_toml(const Settings& s) {
         os << (k ? ", " : "") << "[" << num(c.xc) << ", " << num(c.zc) << ", " << num(c.radius) << "]";
     }
     os << "]\nfluid_polygons = [";
-    for (std::size_t k = 0; k < s.domain.fluid_polygons.size(); ++k) {
-        const WallShape& f = s.domain.fluid_polygons[k];
-        os << (k ? ", " : "") << "[";
-        for (std::size_t v = 0; v < f.x.size(); ++v) os << (v ? ", " : "") << "[" << num(f.x[v]) << ", " << num(f.z[v]) << "]";
-        os << "]";
-    }
+    for (std::size_t k = 0; k < s.domain.fluid_polygons.size(); ++k) os << (k ? ", " : ""), vertices(s.domain.fluid_polygons[k]);
     os << "]\ninitial_velocity_gradient = [[" << num(s.domain.gxx) << ", " << num(s.domain.gxz) << "], [" << num(s.domain.gzx)
        << ", " << num(s.domain.gzz) << "]]";
     os << "\ndr0 = " << num(s.domain.dr0) << "\ninitial_pressure = \"" << (s.domain.hydrostatic_start ? "hydrostatic" : "zero")
@@ -1067,9 +1058,9 @@ std::string settings_to_toml(const Settings& s) {
         if (p.kind == ProbeKind::front) os << "kind = \"front\"\n";
     }
     for (const WallShape& w : s.walls) {
-        os << "\n[[walls]]\nname = " << str(w.name) << "\n" << (w.closed ? "polygon" : "polyline") << " = [";
-        for (std::size_t k = 0; k < w.x.size(); ++k) os << (k ? ", " : "") << "[" << num(w.x[k]) << ", " << num(w.z[k]) << "]";
-        os << "]\n";
+        os << "\n[[walls]]\nname = " << str(w.name) << "\n" << (w.closed ? "polygon" : "polyline") << " = ";
+        vertices(w);
+        os << "\n";
         const WallMotion& m = w.motion;
         if (m.law == WallMotion::Law::translate)
             os << "motion = \"translate\"\nvelocity = [" << num(m.vx) << ", " << num(m.vz) << "]\nstart = " << num(m.start) << "\n";

@@ -20,7 +20,11 @@ World::World(const Settings& s, RankTeam ranks) : settings(s), team(std::move(ra
     const std::vector<int> body = moving_body(settings, solids, ps);   // the store is in id order here
     for (std::uint32_t i = 0; i < ps.size(); ++i)
         if (body[i] >= 0) moving.ids.push_back(ps.id[i]), moving.shape.push_back(body[i]), moving.x0.push_back(ps.x[i]), moving.z0.push_back(ps.z[i]);
-    if (!moving.empty()) moving.shape_of_id = body, moving.ax.assign(settings.walls.size(), 0.0), moving.az = moving.ax;
+    if (!moving.empty()) {
+        moving.shape_of_id = body;
+        moving.shift.resize(settings.walls.size()), moving.velocity.resize(settings.walls.size());
+        moving.acceleration.resize(settings.walls.size());
+    }
     place_walls(0.0);
     if (s.method.scheme == SchemeKind::wcsph && s.time.verlet) ps.carries_rates = true, ps.use(ps.drho);
     fluid_count = static_cast<std::size_t>(std::count(ps.kind.begin(), ps.kind.end(), fluid));
@@ -39,14 +43,13 @@ void World::place_walls(double time) {
     for (std::size_t k = 0; k < settings.walls.size(); ++k) {
         const WallMotion& m = settings.walls[k].motion;
         if (!m.moves()) continue;
-        const WallMotion::Vec d = m.displacement(time), v = m.velocity(time), a = m.acceleration(time);
+        const WallMotion::Vec d = m.displacement(time), v = m.velocity(time);
+        moving.shift[k] = d, moving.velocity[k] = v, moving.acceleration[k] = m.acceleration(time);
         solids.place(k, d.x, d.z);
         moving.speed = std::max(moving.speed, std::hypot(v.x, v.z));
-        moving.ax[k] = a.x, moving.az[k] = a.z;
     }
     for (std::size_t n = 0; n < moving.ids.size(); ++n) {
-        const WallMotion& m = settings.walls[moving.shape[n]].motion;
-        const WallMotion::Vec d = m.displacement(time), v = m.velocity(time);
+        const WallMotion::Vec d = moving.shift[moving.shape[n]], v = moving.velocity[moving.shape[n]];
         const std::uint32_t i = ps.index_of_id[moving.ids[n]];
         ps.x[i] = moving.x0[n] + d.x, ps.z[i] = moving.z0[n] + d.z;
         ps.ux[i] = v.x, ps.uz[i] = v.z;

@@ -46,7 +46,8 @@ struct World {
         std::vector<int> shape;
         std::vector<double> x0, z0;
         std::vector<int> shape_of_id;          // every particle's moving shape, or -1 (empty where none moves)
-        std::vector<double> ax, az;            // each shape's acceleration, at the time they were last placed
+        // Each shape's displacement, velocity and acceleration at the time they were last placed.
+        std::vector<WallMotion::Vec> shift, velocity, acceleration;
         double speed = 0.0;                    // the largest of their speeds, then
         bool empty() const { return ids.empty(); }
     } moving;

@@ -30,6 +30,22 @@ bool inside_polygon(const std::vector<double>& x, const std::vector<double>& z, 
     return in;
 }
 
+double polygon_area(const std::vector<double>& x, const std::vector<double>& z) {
+    const std::size_t n = x.size();
+    double area2 = 0;
+    for (std::size_t a = 0; a < n; ++a) area2 += x[a] * z[(a + 1) % n] - x[(a + 1) % n] * z[a];
+    return 0.5 * std::fabs(area2);
+}
+
+double outline_length(const WallShape& w) {
+    double length = 0;
+    for (std::size_t a = 0; a < edge_count(w); ++a) {
+        const std::size_t b = (a + 1) % w.x.size();
+        length += std::hypot(w.x[b] - w.x[a], w.z[b] - w.z[a]);
+    }
+    return length;
+}
+
 double polygon_top(const std::vector<double>& x, const std::vector<double>& z, double px) {
     double top = -std::numeric_limits<double>::infinity();
     const std::size_t n = x.size();
@@ -61,11 +77,7 @@ std::string shape_problem(const WallShape& w) {
             if (segments_cross(w.x[a], w.z[a], w.x[b], w.z[b], w.x[c], w.z[c], w.x[d], w.z[d]))
                 return "edges " + std::to_string(e) + " and " + std::to_string(f) + " cross (the outline must not cross itself)";
         }
-    if (w.closed) {
-        double area2 = 0;
-        for (std::size_t a = 0; a < n; ++a) area2 += w.x[a] * w.z[(a + 1) % n] - w.x[(a + 1) % n] * w.z[a];
-        if (area2 == 0) return "the polygon has no area";
-    }
+    if (w.closed && polygon_area(w.x, w.z) == 0) return "the polygon has no area";
     return "";
 }
 

@@ -53,6 +53,12 @@ inline SolidWalls solid_walls(const Settings& s) { return SolidWalls(s.walls, (s
 // Whether (px, pz) lies inside the polygon of vertices (x, z) (even-odd rule).
 bool inside_polygon(const std::vector<double>& x, const std::vector<double>& z, double px, double pz);
 
+// The area of the polygon of vertices (x, z) (the shoelace formula; 0 for no area).
+double polygon_area(const std::vector<double>& x, const std::vector<double>& z);
+
+// The length of a shape's outline: all its edges for a polygon, its segments for a polyline.
+double outline_length(const WallShape& w);
+
 // The highest z of the polygon's outline above x (its edges that span x), or -infinity.
 double polygon_top(const std::vector<double>& x, const std::vector<double>& z, double px);
 

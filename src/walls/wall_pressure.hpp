@@ -29,7 +29,7 @@ void extrapolate_wall_pressure(World& w, const Kernel& kernel, const TaitEquatio
         double sum_W = 0.0, sum_pW = 0.0;
         double gx = gx_rest, gz = gz_rest;
         if (moving)
-            if (const int k = w.moving.shape_of_id[ps.id[i]]; k >= 0) gx -= w.moving.ax[k], gz -= w.moving.az[k];
+            if (const int k = w.moving.shape_of_id[ps.id[i]]; k >= 0) gx -= w.moving.acceleration[k].x, gz -= w.moving.acceleration[k].z;
         for (std::uint32_t k = w.neighbours.begin(i), e = w.neighbours.end(i); k < e; ++k) {
             const std::uint32_t j = nbr[k];
             if (ps.kind[j] != fluid) continue;
